@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.18)
+project(twbmr VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TWBMR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TWBMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TWBMR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.3 REQUIRED CONFIG)
+find_package(NLopt REQUIRED CONFIG)
+find_package(Ceres REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(OpenMP REQUIRED)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(fmt REQUIRED CONFIG)
+
+if(TWBMR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# The yaml-cpp target is named yaml-cpp in 0.7 and yaml-cpp::yaml-cpp in 0.8.
+if(TARGET yaml-cpp::yaml-cpp)
+  set(TWBMR_YAML_TARGET yaml-cpp::yaml-cpp)
+else()
+  set(TWBMR_YAML_TARGET yaml-cpp)
+endif()
+
+include(cmake/TwbmrWarnings.cmake)
+
+add_subdirectory(core)
+add_subdirectory(objectives)
+add_subdirectory(tuner)
+add_subdirectory(apps)
+add_subdirectory(bench)
+
+include(CTest)
+if(BUILD_TESTING AND TWBMR_BUILD_TESTS)
+  find_package(GTest REQUIRED CONFIG)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,18 @@
+// The twbmr command line is a table of subcommands, each in a file of its own:
+// parse -> load and validate -> run -> write.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace twbmr {
+
+// Registers a subcommand on app and returns what runs it (exit status).
+using CommandFactory = std::function<std::function<int()>(CLI::App& app)>;
+
+std::function<int()> AddSimulateCommand(CLI::App& app);
+std::function<int()> AddBenchCommand(CLI::App& app);
+
+}  // namespace twbmr

@@ -1,0 +1,22 @@
+#include "apps/job_gains.h"
+
+#include "tuner/input_error.h"
+#include "tuner/job_reader.h"
+
+namespace twbmr {
+
+Gains ResolveGains(const Job& job, const std::string& gains_file) {
+  if (!gains_file.empty()) return LoadGainsFile(gains_file);
+  if (!job.gains) throw InputError(job.file + ": gains: missing; give them in the job or with --gains FILE");
+  return *job.gains;
+}
+
+const Scenario& SelectScenario(const Job& job, const std::string& name) {
+  if (name.empty()) return job.scenarios.front();
+  if (const Scenario* sc = job.FindScenario(name)) return *sc;
+  std::string have;
+  for (const Scenario& s : job.scenarios) have += (have.empty() ? "" : ", ") + s.name;
+  throw InputError(job.file + ": --scenario: no scenario named '" + name + "' (the job has: " + have + ")");
+}
+
+}  // namespace twbmr

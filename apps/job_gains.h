@@ -1,0 +1,16 @@
+// Choices every command makes the same way: which gains, which scenario.
+#pragma once
+
+#include <string>
+
+#include "tuner/job.h"
+
+namespace twbmr {
+
+// The gains of --gains FILE when given, else the job's; InputError if neither.
+Gains ResolveGains(const Job& job, const std::string& gains_file);
+
+// The named scenario, or the first when name is empty; InputError if unknown.
+const Scenario& SelectScenario(const Job& job, const std::string& name);
+
+}  // namespace twbmr

@@ -1,0 +1,42 @@
+// twbmr: tune and identify the hybrid backstepping + FTSMC controller of a
+// two-wheeled balancing robot.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/exceptions.h>
+
+#include "apps/command.h"
+#include "tuner/input_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"twbmr: simulate, tune, identify and check the hybrid backstepping + FTSMC controller "
+               "of a two-wheeled balancing mobile robot"};
+  app.require_subcommand(1);
+  const std::vector<twbmr::CommandFactory> table = {
+      twbmr::AddSimulateCommand,
+      twbmr::AddBenchCommand,
+  };
+  std::vector<std::function<int()>> runners;
+  for (const auto& add : table) runners.push_back(add(app));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;  // usage errors share the bad-input status
+  }
+  for (std::size_t i = 0; i < app.get_subcommands({}).size(); ++i) {
+    if (app.get_subcommands({})[i]->parsed()) {
+      try {
+        return runners[i]();
+      } catch (const twbmr::InputError& e) {
+        std::cerr << "twbmr: error: " << e.what() << "\n";
+        return 2;
+      }
+    }
+  }
+  return 2;
+}

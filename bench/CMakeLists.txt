@@ -1,0 +1,1 @@
+# Benchmarks live behind 'twbmr bench' (apps/bench_command.cc).

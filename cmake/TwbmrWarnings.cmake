@@ -1,0 +1,7 @@
+# One place for the flags every twbmr target shares.
+function(twbmr_target_defaults target)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # Eigen must not spawn its own threads inside our OpenMP regions.
+  target_compile_definitions(${target} PUBLIC EIGEN_DONT_PARALLELIZE)
+endfunction()

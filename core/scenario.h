@@ -1,0 +1,25 @@
+// A resolved scenario: everything one run needs besides the gains and the
+// controller's nominal model (SPEC §4, §6, §9).
+#pragma once
+
+#include <string>
+
+#include "core/controller.h"
+#include "core/disturbance.h"
+#include "core/plant_params.h"
+#include "core/reference.h"
+#include "core/state.h"
+
+namespace twbmr {
+
+struct Scenario {
+  std::string name;
+  double duration = 10;                      // s
+  State initial = State::Zero();             // s(0)
+  Reference reference;                       // what the robot should do
+  Disturbance disturbance;                   // amplitude 0: none
+  PlantParams plant;                         // the true plant (the nominal one unless overridden)
+  ControllerOptions controller;              // the job's options with this scenario's overrides
+};
+
+}  // namespace twbmr

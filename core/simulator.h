@@ -1,0 +1,110 @@
+// The sampled closed loop of SPEC §5: the controller runs at t_k = k Ts on the
+// measured state, its torques are held while classic RK4 integrates the true
+// plant with step Ts / substeps.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "core/controller.h"
+#include "core/plant_model.h"
+#include "core/scenario.h"
+
+namespace twbmr {
+
+// How a run ended.
+enum class Outcome : std::uint8_t {
+  kCompleted,  // reached the scenario's duration
+  kFell,       // |alpha| >= pi/2
+  kNonFinite,  // a state or a control was not finite
+  kSingular,   // |zeta g1 + gamma g2| < 1e-12
+  kStopped,    // the sink asked to stop (e.g. a pruned evaluation)
+};
+
+const char* OutcomeName(Outcome o);
+
+// Row k of a run (SPEC §5, §8): the state at t_k, the controls computed there
+// and the errors.
+struct Sample {
+  int k = 0;
+  double t = 0;
+  State s;
+  ControlOutput control;
+  ReferenceSample ref;
+};
+
+struct RunSummary {
+  Outcome outcome = Outcome::kCompleted;
+  int rows = 0;       // rows emitted
+  double t_end = 0;   // time of the last row
+  bool failed() const { return outcome == Outcome::kFell || outcome == Outcome::kNonFinite || outcome == Outcome::kSingular; }
+};
+
+// Number of samples of a run of the given duration: round(T / Ts) + 1.
+inline int SampleCount(double duration, double Ts) { return static_cast<int>(std::lround(duration / Ts)) + 1; }
+
+// One RK4 step of the plant with the torques held and the disturbance
+// evaluated at the stage times.
+inline State Rk4Step(const PlantParams& p, const State& s, double t, double h, double u1, double u2,
+                     const Disturbance& d) {
+  const auto f = [&](const State& x, double tau) {
+    const double dist = d.At(tau);
+    return StateDerivative(p, x, d.channel == Channel::kU1 ? u1 + dist : u1,
+                           d.channel == Channel::kU2 ? u2 + dist : u2);
+  };
+  const State k1 = f(s, t);
+  const State k2 = f(s + (0.5 * h) * k1, t + 0.5 * h);
+  const State k3 = f(s + (0.5 * h) * k2, t + 0.5 * h);
+  const State k4 = f(s + h * k3, t + h);
+  return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+inline bool AllFinite(const State& s) { return s.allFinite(); }
+
+// Runs the scenario; sink(const Sample&) is called on every row and returns
+// false to stop the run early. No allocation, no virtual call per step.
+template <class Sink>
+RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenario& sc, Sink&& sink) {
+  const ControllerOptions& opt = sc.controller;
+  const Controller controller(nominal, gains, opt);
+  ControllerState cstate;
+  const int n = SampleCount(sc.duration, opt.Ts);
+  const double h = opt.Ts / opt.substeps;
+  RunSummary summary;
+  Sample row;
+  row.s = sc.initial;
+  for (int k = 0; k < n; ++k) {
+    row.k = k;
+    row.t = k * opt.Ts;
+    row.ref = sc.reference.Evaluate(row.t);
+    row.control = controller.Step(row.s, row.ref, &cstate);
+    summary.rows = k + 1;
+    summary.t_end = row.t;
+    Outcome failure = Outcome::kCompleted;
+    if (!AllFinite(row.s)) {
+      failure = Outcome::kNonFinite;
+    } else if (std::abs(row.s[kAlpha]) >= M_PI / 2) {
+      failure = Outcome::kFell;
+    } else if (row.control.singular) {
+      failure = Outcome::kSingular;
+    } else if (!std::isfinite(row.control.u1) || !std::isfinite(row.control.u2)) {
+      failure = Outcome::kNonFinite;
+    }
+    const bool go_on = sink(static_cast<const Sample&>(row));
+    if (failure != Outcome::kCompleted) {
+      summary.outcome = failure;
+      return summary;
+    }
+    if (!go_on) {
+      summary.outcome = Outcome::kStopped;
+      return summary;
+    }
+    if (k + 1 == n) break;
+    for (int j = 0; j < opt.substeps; ++j) {
+      row.s = Rk4Step(sc.plant, row.s, row.t + j * h, h, row.control.u1, row.control.u2, sc.disturbance);
+    }
+  }
+  return summary;
+}
+
+}  // namespace twbmr

@@ -1,0 +1,78 @@
+// Run metrics of SPEC §7, accumulated row by row so that a partial run already
+// gives lower bounds of its final values (pruning in the tuner relies on it).
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/simulator.h"
+
+namespace twbmr {
+
+// Settling bands (SPEC §7 defaults).
+struct Bands {
+  double position = 0.05;  // m, for e_x and e_y
+  double speed = 0.05;     // m/s, for v - V_d
+  double angle = 0.02;     // rad, for alpha and e_beta
+};
+
+// The error signals the metrics watch.
+enum Signal : int { kSigEx = 0, kSigEy, kSigEbeta, kSigAlpha, kSigV, kNumSignals };
+inline constexpr const char* kSignalNames[kNumSignals] = {"e_x", "e_y", "e_beta", "alpha", "v"};
+
+struct SignalMetrics {
+  double iae = 0;     // int |z| dt
+  double ise = 0;     // int z^2 dt
+  double itae = 0;    // int t |z| dt
+  double settle = 0;  // s, last time |z| > band (0 when never)
+};
+
+struct RunMetrics {
+  Outcome outcome = Outcome::kCompleted;
+  double duration = 0;      // s, the scenario's
+  double t_end = 0;         // s, last row; when it fell for a failed run
+  SignalMetrics signal[kNumSignals];
+  double settle_all = 0;    // s, max of the five settling times
+  double overshoot_alpha = 0;  // rad, swing of alpha past 0 against the sign of alpha(0)
+  double max_abs_alpha = 0;    // rad
+  double effort = 0;        // N^2 m^2 s, int (T_L^2 + T_R^2) dt
+  double peak_torque = 0;   // N m, max |T_L|, |T_R|
+  double chatter_u1 = 0;    // N m/s, sum |u1[k] - u1[k-1]| / T
+  double chatter_u2 = 0;
+
+  bool failed() const { return outcome == Outcome::kFell || outcome == Outcome::kNonFinite || outcome == Outcome::kSingular; }
+};
+
+// Names and values of the scalar metrics, for cost terms, tables and files.
+std::vector<std::string> MetricNames();
+// The metric of that name, or NaN for an unknown name.
+double MetricByName(const RunMetrics& m, const std::string& name);
+bool IsMetricName(const std::string& name);
+
+// Integrals use the left rectangle rule over the samples (the zero-order-hold
+// integral of the sampled signal over [0, T]).
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(double duration, double Ts, const Bands& bands = {});
+
+  void Observe(const Sample& row);
+  // The metrics so far; after the last row, the run's metrics.
+  RunMetrics Current(const RunSummary* summary = nullptr) const;
+
+ private:
+  double duration_, Ts_;
+  Bands bands_;
+  RunMetrics m_;
+  bool have_prev_ = false;
+  double prev_z_[kNumSignals] = {};
+  double prev_t_ = 0, prev_u1_ = 0, prev_u2_ = 0, prev_effort_ = 0;
+  double alpha0_ = 0;
+  double chatter1_sum_ = 0, chatter2_sum_ = 0;
+};
+
+// Simulates and returns the metrics (no rows kept).
+RunMetrics EvaluateScenario(const PlantParams& nominal, const Gains& gains, const Scenario& sc,
+                            const Bands& bands = {});
+
+}  // namespace twbmr

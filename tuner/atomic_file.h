@@ -1,0 +1,13 @@
+// Writes a result file all or nothing: the text goes to a temporary file in
+// the same directory, which is renamed over the target only when complete.
+#pragma once
+
+#include <string>
+
+namespace twbmr {
+
+// Throws InputError (exit 2) naming the path when the directory cannot be
+// written, and leaves any earlier file at that path intact.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
+}  // namespace twbmr

@@ -4,19 +4,9 @@
 #include <cmath>
 
 #include "core/plant_model.h"
+#include "core/sliding_terms.h"
 
 namespace twbmr {
-namespace {
-
-double Sign(double e) { return e > 0 ? 1.0 : (e < 0 ? -1.0 : 0.0); }
-
-// sig(e, r) = sign(e) |e|^r, the terminal term of eq. (45).
-double Sig(double e, double r) { return Sign(e) * std::pow(std::abs(e), r); }
-
-// d sig(e, r)/de = r |e|^(r-1), guarded by eps: it is unbounded at e = 0.
-double DPow(double e, double r, double eps) { return r * std::pow(std::max(std::abs(e), eps), r - 1.0); }
-
-}  // namespace
 
 double WrapAngle(double a) {
   double w = std::remainder(a, 2.0 * M_PI);

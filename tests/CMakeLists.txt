@@ -1,0 +1,19 @@
+# Each test file is one executable, registered with ctest through gtest_discover_tests.
+include(GoogleTest)
+
+function(twbmr_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE twbmr::tuner GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    TWBMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TWBMR_EXE="$<TARGET_FILE:twbmr>")
+  twbmr_target_defaults(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+twbmr_test(plant_model_test core/plant_model_test.cc)
+twbmr_test(sliding_terms_test core/sliding_terms_test.cc)
+twbmr_test(simulator_test core/simulator_test.cc)
+twbmr_test(job_reader_test tuner/job_reader_test.cc)
+twbmr_test(cli_test apps/cli_test.cc)
+add_dependencies(cli_test twbmr)

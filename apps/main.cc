@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   const std::vector<twbmr::CommandFactory> table = {
       twbmr::AddSimulateCommand,
       twbmr::AddBenchCommand,
+      twbmr::AddTuneCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));

@@ -66,3 +66,80 @@ scenarios:
     reference: {type: hold}
     disturbance: {channel: u1, amplitude: 0.5, frequency: 20}
     controller: {type: hsmc}
+# The paper's hierarchy (Section 3.3): the balancing loop first, then the
+# heading loop, then the kinematic gains, then a joint polish of all 13 on the
+# robust multi-scenario cost.
+tuning:
+  seed: 1
+  stages:
+    - name: balancing
+      free:
+        c1: {lower: 0.001, upper: 5, scale: log}
+        c2: {lower: 0.0001, upper: 5, scale: log}
+        c3: {lower: 0.1, upper: 50, scale: log}
+        c4: {lower: 0.001, upper: 20, scale: log}
+        k1: {lower: 0.001, upper: 50, scale: log}
+        k2: {lower: 0.01, upper: 50, scale: log}
+        gamma: {lower: 0.001, upper: 2, scale: log}
+        zeta: {lower: 0.001, upper: 2, scale: log}
+      cost:
+        scenarios: [balance]
+        terms: {settle_all: 1, settle_alpha: 0.5, overshoot_alpha: 2, itae_alpha: 0.5, itae_e_x: 0.2}
+        requirements:
+          settle_all: {max: 3.0, weight: 20}
+          overshoot_alpha: {max: 0.4, weight: 20}
+      optimizers:
+        - {algorithm: GN_CRS2_LM, max_evals: 1500}
+        - {algorithm: LN_SBPLX, max_evals: 500}
+      starts: 6
+    - name: heading
+      free:
+        c5: {lower: 0.1, upper: 20, scale: log}
+        k3: {lower: 0.001, upper: 20, scale: log}
+        k4: {lower: 0.01, upper: 50, scale: log}
+      cost:
+        scenarios: [compare]
+        terms: {settle_e_beta: 1, itae_e_beta: 1, settle_all: 0.5}
+      optimizers:
+        - {algorithm: GN_DIRECT_L, max_evals: 200}
+        - {algorithm: LN_SBPLX, max_evals: 100}
+      starts: 2
+    - name: kinematic
+      free:
+        kx: {lower: 0.01, upper: 10, scale: log}
+        kbeta: {lower: 0.01, upper: 10, scale: log}
+      cost:
+        scenarios: [track]
+        terms: {settle_all: 1, itae_e_x: 0.5, itae_e_y: 0.5, overshoot_alpha: 1}
+        requirements:
+          settle_all: {max: 3.0, weight: 20}
+      optimizers:
+        - {algorithm: GN_DIRECT_L, max_evals: 150}
+        - {algorithm: LN_SBPLX, max_evals: 100}
+      starts: 2
+    - name: robust_polish
+      free:
+        kx: {lower: 0.01, upper: 10, scale: log}
+        kbeta: {lower: 0.01, upper: 10, scale: log}
+        c1: {lower: 0.001, upper: 5, scale: log}
+        c2: {lower: 0.0001, upper: 5, scale: log}
+        c3: {lower: 0.1, upper: 50, scale: log}
+        c4: {lower: 0.001, upper: 20, scale: log}
+        c5: {lower: 0.1, upper: 20, scale: log}
+        k1: {lower: 0.001, upper: 50, scale: log}
+        k2: {lower: 0.01, upper: 50, scale: log}
+        k3: {lower: 0.001, upper: 20, scale: log}
+        k4: {lower: 0.01, upper: 50, scale: log}
+        gamma: {lower: 0.001, upper: 2, scale: log}
+        zeta: {lower: 0.001, upper: 2, scale: log}
+      cost:
+        scenarios: [balance, track, robust_dist, robust_payload, robust_dist_balance, robust_payload_balance]
+        weights: [2, 1, 0.5, 0.5, 0.5, 0.5]
+        terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}
+        requirements:
+          settle_all: {max: 3.0, weight: 20}
+          overshoot_alpha: {max: 0.4, weight: 20}
+      optimizers:
+        - {algorithm: LN_SBPLX, max_evals: 300}
+      starts: 2
+      start_spread: 0.1

@@ -10,6 +10,7 @@
 #include "core/gains.h"
 #include "core/plant_params.h"
 #include "core/scenario.h"
+#include "tuner/tuning_spec.h"
 
 namespace twbmr {
 
@@ -19,6 +20,7 @@ struct Job {
   ControllerOptions controller;     // job-level controller options
   std::optional<Gains> gains;       // absent when the job leaves them to --gains
   std::vector<Scenario> scenarios;  // resolved: overrides applied
+  std::optional<TuningSpec> tuning; // the `tuning:` section, when present
 
   // The scenario of that name, or nullptr.
   const Scenario* FindScenario(const std::string& name) const {

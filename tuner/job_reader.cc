@@ -153,6 +153,7 @@ Job LoadJob(const std::string& path) {
     if (!names.insert(sc.name).second) r.Fail("name", "duplicate scenario name '" + sc.name + "'");
     job.scenarios.push_back(std::move(sc));
   }
+  if (root.Has("tuning")) job.tuning = ReadTuning(root.Map("tuning"), job);
   root.Finish();
   return job;
 }

@@ -20,5 +20,12 @@ PlantParams ReadPlant(MapReader r, PlantParams base);
 ControllerOptions ReadController(MapReader r, ControllerOptions base);
 Gains ReadGains(MapReader r);
 Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller);
+// A cost: `scenarios: [names]`, `terms: {metric: weight}`,
+// `requirements: {metric: {max, weight}}`, `combine: sum|worst`, `weights`.
+CostSpec ReadCost(MapReader r, const Job& job);
+TuningSpec ReadTuning(MapReader r, const Job& job);
+
+// The job's scenarios named by a cost, in its order.
+std::vector<Scenario> ResolveScenarios(const Job& job, const CostSpec& cost);
 
 }  // namespace twbmr

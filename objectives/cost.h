@@ -1,0 +1,61 @@
+// Cost of a gain set over one or more scenarios: weighted metric terms plus
+// requirements in normalised form (ratio <= 1 means met), combined by a
+// weighted sum or the worst case. Failed runs get a penalty that still ranks
+// them by how long the robot stayed up.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "objectives/metrics.h"
+
+namespace twbmr {
+
+// weight * metric.
+struct CostTerm {
+  std::string metric;
+  double weight = 1;
+};
+
+// A bound metric <= max; its ratio metric / max is <= 1 when met. Past 1 it
+// adds weight * (ratio - 1): a large weight makes it a hard goal.
+struct Requirement {
+  std::string metric;
+  double max = 1;
+  double weight = 100;
+};
+
+enum class Combine { kSum, kWorst };
+
+struct CostSpec {
+  std::vector<std::string> scenarios;  // names in the job
+  std::vector<double> scenario_weights;  // one per scenario (sum); default 1
+  std::vector<CostTerm> terms;
+  std::vector<Requirement> requirements;
+  Combine combine = Combine::kSum;
+  Bands bands;
+  // A failed run costs failure_penalty * (2 - t_fell / T): always above any
+  // run that stays up (keep the penalty above what terms can reach), lower
+  // the longer the robot stayed up.
+  double failure_penalty = 1e5;
+};
+
+// Cost of one scenario's metrics (a partial run's metrics give a lower bound).
+double ScenarioCost(const CostSpec& spec, const RunMetrics& m);
+
+// Ratio metric / max of each requirement.
+std::vector<double> RequirementRatios(const CostSpec& spec, const RunMetrics& m);
+
+// The outcome of one cost evaluation, kept in the tuner's history.
+struct Evaluation {
+  double cost = std::numeric_limits<double>::infinity();
+  bool pruned = false;                  // stopped early: cost is a lower bound above the bound given
+  Outcome worst = Outcome::kCompleted;  // a failure of any scenario, else completed
+  std::string failed_scenario;          // which one failed (empty when none)
+  double t_fail = 0;                    // when it fell
+  std::vector<RunMetrics> metrics;      // per scenario, in spec order (empty when pruned)
+  std::string Describe() const;         // "completed", "pruned", "fell at 0.42 s in balance", ...
+};
+
+}  // namespace twbmr

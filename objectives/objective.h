@@ -1,0 +1,31 @@
+// Evaluates a CostSpec for a gain set by simulating its scenarios, stopping a
+// run early once its partial cost (a lower bound of the final one) exceeds a
+// bound: most of a search's budget goes to gain sets that fall or are far off.
+#pragma once
+
+#include <vector>
+
+#include "objectives/cost.h"
+
+namespace twbmr {
+
+class Objective {
+ public:
+  // scenarios: the spec's scenarios resolved, in spec order.
+  Objective(const PlantParams& nominal, CostSpec spec, std::vector<Scenario> scenarios);
+
+  // bound: prune once the cost is known to exceed it (infinity: never).
+  Evaluation Evaluate(const Gains& gains, double bound = std::numeric_limits<double>::infinity()) const;
+
+  const CostSpec& spec() const { return spec_; }
+  const std::vector<Scenario>& scenarios() const { return scenarios_; }
+
+ private:
+  double Combine(double total, double part, std::size_t i) const;
+
+  PlantParams nominal_;
+  CostSpec spec_;
+  std::vector<Scenario> scenarios_;
+};
+
+}  // namespace twbmr

@@ -1,0 +1,92 @@
+#include "tuner/nlopt_search.h"
+
+#include <exception>
+
+#include <nlopt.hpp>
+
+#include "tuner/interrupt.h"
+
+namespace twbmr {
+namespace {
+
+struct CallbackContext {
+  const Objective* objective;
+  const SearchSpace* space;
+  StartResult* result;
+  int stage, start;
+  const std::function<void(double)>* on_evaluation;
+  std::exception_ptr error;
+};
+
+double Evaluate(unsigned n, const double* z, double* /*grad: derivative-free only*/, void* data) {
+  auto* ctx = static_cast<CallbackContext*>(data);
+  try {
+    if (Interrupted()) {
+      ctx->result->interrupted = true;
+      throw nlopt::forced_stop();
+    }
+    const Gains gains = ctx->space->ToGains(z);
+    // Prune against this start's own best: the answer then does not depend on
+    // how starts are spread over threads.
+    const Evaluation ev = ctx->objective->Evaluate(gains, ctx->result->best_cost);
+    StartResult& r = *ctx->result;
+    r.history.push_back({ctx->stage, ctx->start, static_cast<int>(r.history.size()), ev.cost, ev.Describe()});
+    if (ev.cost < r.best_cost) {
+      r.best_cost = ev.cost;
+      r.z_best.assign(z, z + n);
+    }
+    (*ctx->on_evaluation)(ev.cost);
+    return ev.cost;
+  } catch (const nlopt::forced_stop&) {
+    throw;
+  } catch (...) {
+    ctx->error = std::current_exception();
+    throw nlopt::forced_stop();
+  }
+}
+
+}  // namespace
+
+StartResult RunStart(const Objective& objective, const SearchSpace& space, const std::vector<OptimizerSpec>& optimizers,
+                     const std::vector<double>& z0, unsigned long seed, int stage, int start,
+                     const std::function<void(double cost)>& on_evaluation) {
+  StartResult result;
+  result.z_best = z0;
+  CallbackContext ctx{&objective, &space, &result, stage, start, &on_evaluation, nullptr};
+  const unsigned n = static_cast<unsigned>(space.dimension());
+  for (std::size_t i = 0; i < optimizers.size() && !result.interrupted; ++i) {
+    const OptimizerSpec& spec = optimizers[i];
+    nlopt::opt opt(spec.algorithm.c_str(), n);
+    opt.set_lower_bounds(space.Lower());
+    opt.set_upper_bounds(space.Upper());
+    opt.set_maxeval(spec.max_evals);
+    if (spec.max_time > 0) opt.set_maxtime(spec.max_time);
+    if (spec.algorithm[0] == 'L') opt.set_xtol_rel(spec.xtol_rel);
+    if (spec.algorithm.rfind("GN_MLSL", 0) == 0 || spec.algorithm.rfind("G_MLSL", 0) == 0) {
+      nlopt::opt local(nlopt::LN_BOBYQA, n);
+      local.set_xtol_rel(1e-4);
+      opt.set_local_optimizer(local);
+    }
+    opt.set_min_objective(Evaluate, &ctx);
+    // NLopt's generator is thread-local: seeding it here makes this start
+    // reproducible on whichever thread runs it.
+    nlopt::srand(seed * 7919 + i);
+    std::vector<double> x = result.z_best;
+    double f = 0;
+    std::string termination;
+    try {
+      termination = nlopt_result_to_string(static_cast<nlopt_result>(opt.optimize(x, f)));
+    } catch (const nlopt::forced_stop&) {
+      termination = "FORCED_STOP";
+    } catch (const nlopt::roundoff_limited&) {
+      termination = "ROUNDOFF_LIMITED";
+    } catch (const std::invalid_argument& e) {
+      termination = std::string("INVALID_ARGS: ") + e.what();
+    }
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    result.terminations.push_back(termination);
+  }
+  return result;
+}
+
+}  // namespace twbmr

@@ -1,0 +1,32 @@
+// The files a tuning run leaves: DIR/gains.yaml (a gain set of SPEC §8 with
+// its cost, metrics and provenance) and DIR/history.csv.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "objectives/metrics.h"
+#include "tuner/job.h"
+#include "tuner/tuner.h"
+
+namespace twbmr {
+
+struct Provenance {
+  std::string job_file;
+  std::string job_hash;  // FNV-1a 64 of the job file's bytes
+  unsigned long seed = 1;
+  int threads = 1;       // recorded, not part of the answer
+};
+
+// FNV-1a 64 of a file's bytes, as "fnv1a64:<hex>".
+std::string HashFile(const std::string& path);
+
+// Gains as YAML flow mapping text, every number shortest-round-trip.
+std::string FormatGainsMap(const Gains& g);
+
+std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job& job,
+                            const std::vector<RunMetrics>& metrics);
+
+std::string FormatHistoryCsv(const TuneResult& r);
+
+}  // namespace twbmr

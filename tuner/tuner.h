@@ -1,0 +1,43 @@
+// The hierarchical tuner: the job's stages in order (inner balancing loop
+// first, paper §3.3), each searched by independent multistarts spread over
+// the threads with dynamic scheduling; results are reduced by start index, so
+// the gains do not depend on the thread count.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "objectives/objective.h"
+#include "tuner/job.h"
+#include "tuner/nlopt_search.h"
+
+namespace twbmr {
+
+struct TuneOptions {
+  int threads = 0;            // 0: OpenMP's default
+  unsigned long seed = 1;     // the job's unless overridden
+  bool progress = true;       // progress lines on stderr
+};
+
+struct StageResult {
+  std::string name;
+  double cost = 0;            // the stage cost of its best gains
+  int evaluations = 0;
+  int best_start = 0;
+  std::vector<std::string> terminations;  // of the best start
+};
+
+struct TuneResult {
+  Gains start;                // the job's gains
+  Gains best;                 // after the last stage run
+  double final_cost = 0;      // the last stage's cost of best
+  bool interrupted = false;
+  bool stabilising = true;    // false when no evaluation of the last stage kept the robot up
+  int evaluations = 0;
+  std::vector<StageResult> stages;
+  std::vector<HistoryRow> history;  // in (stage, start, evaluation) order
+};
+
+TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& options);
+
+}  // namespace twbmr

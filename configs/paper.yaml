@@ -74,12 +74,12 @@ tuning:
   stages:
     - name: balancing
       free:
-        c1: {lower: 0.001, upper: 5, scale: log}
-        c2: {lower: 0.0001, upper: 5, scale: log}
+        c1: {lower: 0.00001, upper: 5, scale: log}
+        c2: {lower: 0.00001, upper: 5, scale: log}
         c3: {lower: 0.1, upper: 50, scale: log}
         c4: {lower: 0.001, upper: 20, scale: log}
-        k1: {lower: 0.001, upper: 50, scale: log}
-        k2: {lower: 0.01, upper: 50, scale: log}
+        k1: {lower: 0.001, upper: 300, scale: log}
+        k2: {lower: 0.01, upper: 500, scale: log}
         gamma: {lower: 0.001, upper: 2, scale: log}
         zeta: {lower: 0.001, upper: 2, scale: log}
       cost:
@@ -89,9 +89,9 @@ tuning:
           settle_all: {max: 3.0, weight: 20}
           overshoot_alpha: {max: 0.4, weight: 20}
       optimizers:
-        - {algorithm: GN_CRS2_LM, max_evals: 1500}
-        - {algorithm: LN_SBPLX, max_evals: 500}
-      starts: 6
+        - {algorithm: GN_CRS2_LM, max_evals: 2500}
+        - {algorithm: LN_SBPLX, max_evals: 800}
+      starts: 8
     - name: heading
       free:
         c5: {lower: 0.1, upper: 20, scale: log}
@@ -121,13 +121,13 @@ tuning:
       free:
         kx: {lower: 0.01, upper: 10, scale: log}
         kbeta: {lower: 0.01, upper: 10, scale: log}
-        c1: {lower: 0.001, upper: 5, scale: log}
-        c2: {lower: 0.0001, upper: 5, scale: log}
+        c1: {lower: 0.00001, upper: 5, scale: log}
+        c2: {lower: 0.00001, upper: 5, scale: log}
         c3: {lower: 0.1, upper: 50, scale: log}
         c4: {lower: 0.001, upper: 20, scale: log}
         c5: {lower: 0.1, upper: 20, scale: log}
-        k1: {lower: 0.001, upper: 50, scale: log}
-        k2: {lower: 0.01, upper: 50, scale: log}
+        k1: {lower: 0.001, upper: 300, scale: log}
+        k2: {lower: 0.01, upper: 500, scale: log}
         k3: {lower: 0.001, upper: 20, scale: log}
         k4: {lower: 0.01, upper: 50, scale: log}
         gamma: {lower: 0.001, upper: 2, scale: log}

@@ -1,5 +1,7 @@
 // The twbmr executable as a user runs it.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -74,6 +76,58 @@ TEST(Cli, BenchPrintsStepsPerSecond) {
   const Result r = RunTwbmr("bench " + kSource + "/configs/paper.yaml --repeat 3");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("steps_per_second: "), std::string::npos);
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Cli, TuneWritesIdenticalGainsWithOneAndTwoThreads) {
+  const std::string a = testing::TempDir() + "tune_t1", b = testing::TempDir() + "tune_t2";
+  const std::string job = kSource + "/tests/data/tune_small.yaml";
+  ASSERT_EQ(RunTwbmr("tune " + job + " --quiet --threads 1 --out " + a).status, 0);
+  ASSERT_EQ(RunTwbmr("tune " + job + " --quiet --threads 2 --out " + b).status, 0);
+  const std::string ga = ReadAll(a + "/gains.yaml");
+  EXPECT_NE(ga.find("gains: {kx: "), std::string::npos);
+  EXPECT_NE(ga.find("interrupted: false"), std::string::npos);
+  EXPECT_EQ(ga, ReadAll(b + "/gains.yaml"));
+  EXPECT_EQ(ReadAll(a + "/history.csv"), ReadAll(b + "/history.csv"));
+  // The written set simulates: it is a gain file of SPEC §8.
+  EXPECT_EQ(RunTwbmr("simulate " + job + " --gains " + a + "/gains.yaml").status, 0);
+}
+
+TEST(Cli, InfeasibleTuningSaysNoStabilisingSetAndExitsOne) {
+  const std::string out = testing::TempDir() + "tune_infeasible";
+  std::filesystem::remove_all(out);
+  const Result r = RunTwbmr("tune " + kSource + "/tests/data/tune_infeasible.yaml --quiet --out " + out);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("no stabilising gain set was found"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out + "/gains.yaml"));
+}
+
+TEST(Cli, SigintDuringTuneLeavesAValidInterruptedGainSet) {
+  const std::string out = testing::TempDir() + "tune_sigint";
+  std::filesystem::remove_all(out);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stderr);
+    execl(kExe.c_str(), kExe.c_str(), "tune", (kSource + "/configs/paper.yaml").c_str(), "--quiet", "--threads", "2",
+          "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  sleep(2);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string g = ReadAll(out + "/gains.yaml");
+  EXPECT_NE(g.find("interrupted: true"), std::string::npos) << g;
+  EXPECT_EQ(RunTwbmr("simulate " + kSource + "/configs/paper.yaml --gains " + out + "/gains.yaml").status, 0);
 }
 
 }  // namespace

@@ -1,0 +1,108 @@
+#include "tuner/tuner.h"
+
+#include <gtest/gtest.h>
+
+#include "objectives/objective.h"
+#include "tuner/job_reader.h"
+
+namespace twbmr {
+namespace {
+
+const std::string kSource = TWBMR_SOURCE_DIR;
+
+Job SmallJob() { return LoadJob(kSource + "/tests/data/tune_small.yaml"); }
+
+TuneResult TuneWith(const Job& job, int threads) {
+  TuneOptions o;
+  o.threads = threads;
+  o.seed = job.tuning->seed;
+  o.progress = false;
+  return Tune(job, *job.tuning, o);
+}
+
+TEST(Tuner, TunedSetBeatsItsStartOnTheSameCost) {
+  const Job job = SmallJob();
+  const TuneResult r = TuneWith(job, 2);
+  const StageSpec& stage = job.tuning->stages[0];
+  const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
+  const double start = objective.Evaluate(*job.gains).cost;
+  const double tuned = objective.Evaluate(r.best).cost;
+  EXPECT_LT(tuned, 0.9 * start);
+  EXPECT_DOUBLE_EQ(tuned, r.final_cost);  // the recorded cost is the set's real cost
+}
+
+TEST(Tuner, SameSeedGivesIdenticalGainsWithOneAndTwoThreads) {
+  const Job job = SmallJob();
+  const TuneResult one = TuneWith(job, 1);
+  const TuneResult two = TuneWith(job, 2);
+  EXPECT_EQ(one.best.ToArray(), two.best.ToArray());
+  EXPECT_EQ(one.evaluations, two.evaluations);
+  ASSERT_EQ(one.history.size(), two.history.size());
+  for (std::size_t i = 0; i < one.history.size(); ++i) ASSERT_EQ(one.history[i].cost, two.history[i].cost) << i;
+}
+
+TEST(Tuner, AnotherSeedSearchesElsewhere) {
+  Job job = SmallJob();
+  const TuneResult a = TuneWith(job, 2);
+  job.tuning->seed = 4;
+  const TuneResult b = TuneWith(job, 2);
+  EXPECT_NE(a.history.back().cost, b.history.back().cost);
+}
+
+TEST(Tuner, RespectsBoundsAndKeepsFrozenGains) {
+  const Job job = SmallJob();
+  const TuneResult r = TuneWith(job, 2);
+  const auto start = job.gains->ToArray();
+  const auto best = r.best.ToArray();
+  const StageSpec& stage = job.tuning->stages[0];
+  std::vector<bool> free(kNumGains, false);
+  for (const GainBound& b : stage.free) {
+    free[b.gain] = true;
+    EXPECT_GE(best[b.gain], b.lower) << kGainNames[b.gain];
+    EXPECT_LE(best[b.gain], b.upper) << kGainNames[b.gain];
+  }
+  for (int i = 0; i < kNumGains; ++i) {
+    if (!free[i]) EXPECT_EQ(best[i], start[i]) << kGainNames[i];
+  }
+  EXPECT_NE(best[GainIndex("c3")], start[GainIndex("c3")]);
+}
+
+TEST(Objective, FailedRunsRankByHowLongTheyStayedUp) {
+  CostSpec spec;
+  spec.terms = {{"settle_all", 1}};
+  RunMetrics early, late, up;
+  early.outcome = late.outcome = Outcome::kFell;
+  early.duration = late.duration = up.duration = 10;
+  early.t_end = 0.5;
+  late.t_end = 4;
+  up.settle_all = 10;
+  EXPECT_GT(ScenarioCost(spec, early), ScenarioCost(spec, late));
+  EXPECT_GT(ScenarioCost(spec, late), ScenarioCost(spec, up));
+}
+
+TEST(Objective, RequirementsAddNothingWhenMetAndGrowPastTheirBound) {
+  CostSpec spec;
+  spec.requirements = {{"overshoot_alpha", 0.4, 10}};
+  RunMetrics m;
+  m.overshoot_alpha = 0.4;
+  EXPECT_DOUBLE_EQ(ScenarioCost(spec, m), 0.0);
+  m.overshoot_alpha = 0.6;
+  EXPECT_NEAR(ScenarioCost(spec, m), 10 * 0.5, 1e-12);
+  EXPECT_NEAR(RequirementRatios(spec, m)[0], 1.5, 1e-12);
+}
+
+TEST(Objective, PrunesAboveTheBoundWithALowerBound) {
+  const Job job = SmallJob();
+  const CostSpec& spec = job.tuning->stages[0].cost;
+  const Objective objective(job.plant, spec, ResolveScenarios(job, spec));
+  const Evaluation full = objective.Evaluate(*job.gains);
+  ASSERT_FALSE(full.pruned);
+  const Evaluation pruned = objective.Evaluate(*job.gains, 0.5 * full.cost);
+  EXPECT_TRUE(pruned.pruned);
+  EXPECT_GT(pruned.cost, 0.5 * full.cost);
+  EXPECT_LE(pruned.cost, full.cost);
+  EXPECT_FALSE(objective.Evaluate(*job.gains, full.cost).pruned);
+}
+
+}  // namespace
+}  // namespace twbmr

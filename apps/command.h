@@ -15,5 +15,6 @@ using CommandFactory = std::function<std::function<int()>(CLI::App& app)>;
 std::function<int()> AddSimulateCommand(CLI::App& app);
 std::function<int()> AddBenchCommand(CLI::App& app);
 std::function<int()> AddTuneCommand(CLI::App& app);
+std::function<int()> AddCheckCommand(CLI::App& app);
 
 }  // namespace twbmr

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       twbmr::AddSimulateCommand,
       twbmr::AddBenchCommand,
       twbmr::AddTuneCommand,
+      twbmr::AddCheckCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));

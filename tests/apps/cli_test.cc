@@ -130,4 +130,64 @@ TEST(Cli, SigintDuringTuneLeavesAValidInterruptedGainSet) {
   EXPECT_EQ(RunTwbmr("simulate " + kSource + "/configs/paper.yaml --gains " + out + "/gains.yaml").status, 0);
 }
 
+// A regression file over a copy of the paper job, recorded with --update.
+std::string RecordedCopy(const std::string& dir, const std::string& job_text) {
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/job.yaml") << job_text;
+  std::ofstream(dir + "/regression.yaml")
+      << "records:\n  - name: start\n    job: job.yaml\n"
+         "    cost: {scenarios: [balance], terms: {settle_all: 1, itae_alpha: 1}}\n"
+         "    recorded: {cost: 0, metrics: {balance.overshoot_alpha: 0}}\n"
+         "    tolerance: {rel: 1e-9, abs: 0}\n";
+  EXPECT_EQ(RunTwbmr("check " + dir + "/regression.yaml --update").status, 0);
+  return dir + "/regression.yaml";
+}
+
+std::string Replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+TEST(Cli, CheckPassesUnchangedAndCatchesAPerturbedGainOrPlant) {
+  const std::string paper = ReadAll(kSource + "/configs/paper.yaml");
+  const std::string dir = testing::TempDir() + "check_case";
+  const std::string file = RecordedCopy(dir, paper);
+  Result r = RunTwbmr("check " + file);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("2 of 2 values within tolerance"), std::string::npos) << r.output;
+
+  std::ofstream(dir + "/job.yaml") << Replaced(paper, "k2: 1.04", "k2: 1.0401");
+  r = RunTwbmr("check " + file);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("DRIFTED"), std::string::npos);
+
+  std::ofstream(dir + "/job.yaml") << Replaced(paper, "m_p: 27,", "m_p: 27.01,");
+  EXPECT_EQ(RunTwbmr("check " + file).status, 1);
+}
+
+TEST(Cli, CheckHonoursItsToleranceAtTheEdge) {
+  const std::string paper = ReadAll(kSource + "/configs/paper.yaml");
+  const std::string dir = testing::TempDir() + "check_edge";
+  const std::string file = RecordedCopy(dir, paper);
+  std::string text = ReadAll(file);
+  // Move the recorded cost by 1e-6 relative: inside rel 2e-6, outside rel 5e-7.
+  const auto at = text.find("cost: ", text.find("recorded:"));
+  const auto end = text.find('\n', at);
+  const double cost = std::stod(text.substr(at + 6, end - at - 6));
+  std::ostringstream moved;
+  moved.precision(17);
+  moved << cost * (1 + 1e-6);
+  text.replace(at + 6, end - at - 6, moved.str());
+  std::ofstream(file) << Replaced(text, "rel: 1e-09", "rel: 2e-06");
+  EXPECT_EQ(RunTwbmr("check " + file).status, 0);
+  std::ofstream(file) << Replaced(text, "rel: 1e-09", "rel: 5e-07");
+  EXPECT_EQ(RunTwbmr("check " + file).status, 1);
+}
+
+TEST(Cli, ShippedRegressionRecordsHold) {
+  const Result r = RunTwbmr("check " + kSource + "/configs/regression.yaml");
+  EXPECT_EQ(r.status, 0) << r.output;
+}
+
 }  // namespace

@@ -1,0 +1,125 @@
+#include "tuner/regression.h"
+
+#include <filesystem>
+#include <iterator>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "objectives/objective.h"
+#include "tuner/job_reader.h"
+
+namespace twbmr {
+namespace {
+
+std::string RelativeTo(const std::string& file, const std::string& path) {
+  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(file).parent_path() / path).string();
+}
+
+RegressionRecord ReadRecord(MapReader r, const std::string& file) {
+  RegressionRecord rec;
+  if (!r.Read("name", &rec.name)) r.FailMissing("name");
+  if (!r.Read("job", &rec.job)) r.FailMissing("job");
+  r.Read("gains", &rec.gains);
+  rec.loaded_job = LoadJob(RelativeTo(file, rec.job));
+  if (!rec.gains.empty()) {
+    rec.loaded_gains = LoadGainsFile(RelativeTo(file, rec.gains));
+  } else if (rec.loaded_job.gains) {
+    rec.loaded_gains = *rec.loaded_job.gains;
+  } else {
+    r.Fail("gains", "the job has no gains: name a gain file");
+  }
+  if (!r.Has("cost")) r.FailMissing("cost");
+  rec.cost_yaml = r.node()["cost"];
+  rec.cost = ReadCost(r.Map("cost"), rec.loaded_job);
+  if (!r.Has("recorded")) r.FailMissing("recorded");
+  MapReader rr = r.Map("recorded");
+  if (!rr.Read("cost", &rec.recorded_cost)) rr.FailMissing("cost");
+  if (rr.Has("metrics")) {
+    MapReader m = rr.Map("metrics");
+    for (const std::string& key : m.Keys()) {
+      const auto dot = key.find('.');
+      if (dot == std::string::npos || !IsMetricName(key.substr(dot + 1))) {
+        m.Fail(key, "expected scenario.metric, e.g. balance.settle_all");
+      }
+      const std::string scenario = key.substr(0, dot);
+      if (std::find(rec.cost.scenarios.begin(), rec.cost.scenarios.end(), scenario) == rec.cost.scenarios.end()) {
+        m.Fail(key, "scenario '" + scenario + "' is not among the cost's scenarios");
+      }
+      double v = 0;
+      m.Read(key, &v);
+      rec.recorded_metrics.emplace_back(key, v);
+    }
+    m.Finish();
+  }
+  rr.Finish();
+  if (r.Has("tolerance")) {
+    MapReader t = r.Map("tolerance");
+    if (t.Read("rel", &rec.tolerance.rel)) RequireNonNegative(t, "rel", rec.tolerance.rel);
+    if (t.Read("abs", &rec.tolerance.abs)) RequireNonNegative(t, "abs", rec.tolerance.abs);
+    t.Finish();
+  }
+  r.Finish();
+  return rec;
+}
+
+std::string FlowYaml(const YAML::Node& node) {
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  return e.c_str();
+}
+
+}  // namespace
+
+RegressionFile LoadRegressionFile(const std::string& path) {
+  RegressionFile f;
+  f.path = path;
+  MapReader root(LoadYamlFile(path), "", path);
+  if (!root.Has("records")) root.FailMissing("records");
+  const YAML::Node list = root.Node("records");
+  if (!list.IsSequence() || list.size() == 0) root.Fail("records", "expected a non-empty list, got " + Describe(list));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    f.records.push_back(ReadRecord(MapReader(list[i], fmt::format("records[{}]", i), path), path));
+  }
+  root.Finish();
+  return f;
+}
+
+std::vector<CheckRow> RunChecks(const RegressionFile& file) {
+  std::vector<CheckRow> rows;
+  for (const RegressionRecord& rec : file.records) {
+    const Objective objective(rec.loaded_job.plant, rec.cost, ResolveScenarios(rec.loaded_job, rec.cost));
+    const Evaluation ev = objective.Evaluate(rec.loaded_gains);
+    rows.push_back({rec.name, "cost", rec.recorded_cost, ev.cost, rec.tolerance});
+    for (const auto& [key, recorded] : rec.recorded_metrics) {
+      const auto dot = key.find('.');
+      const auto at = std::find(rec.cost.scenarios.begin(), rec.cost.scenarios.end(), key.substr(0, dot));
+      const RunMetrics& m = ev.metrics[static_cast<std::size_t>(at - rec.cost.scenarios.begin())];
+      rows.push_back({rec.name, key, recorded, MetricByName(m, key.substr(dot + 1)), rec.tolerance});
+    }
+  }
+  return rows;
+}
+
+std::string FormatRegressionFile(const RegressionFile& file, const std::vector<CheckRow>& rows) {
+  std::map<std::pair<std::string, std::string>, double> now;
+  for (const CheckRow& r : rows) now[{r.record, r.quantity}] = r.now;
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "# Regression records for `twbmr check`; rewritten by `twbmr check --update`.\nrecords:\n");
+  for (const RegressionRecord& rec : file.records) {
+    fmt::format_to(o, "  - name: {}\n    job: {}\n", rec.name, rec.job);
+    if (!rec.gains.empty()) fmt::format_to(o, "    gains: {}\n", rec.gains);
+    fmt::format_to(o, "    cost: {}\n", FlowYaml(rec.cost_yaml));
+    fmt::format_to(o, "    recorded:\n      cost: {}\n", now.at({rec.name, "cost"}));
+    if (!rec.recorded_metrics.empty()) {
+      fmt::format_to(o, "      metrics:\n");
+      for (const auto& [key, v] : rec.recorded_metrics) fmt::format_to(o, "        {}: {}\n", key, now.at({rec.name, key}));
+    }
+    fmt::format_to(o, "    tolerance: {{rel: {}, abs: {}}}\n", rec.tolerance.rel, rec.tolerance.abs);
+  }
+  return fmt::to_string(out);
+}
+
+}  // namespace twbmr

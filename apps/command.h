@@ -16,5 +16,6 @@ std::function<int()> AddSimulateCommand(CLI::App& app);
 std::function<int()> AddBenchCommand(CLI::App& app);
 std::function<int()> AddTuneCommand(CLI::App& app);
 std::function<int()> AddCheckCommand(CLI::App& app);
+std::function<int()> AddReportCommand(CLI::App& app);
 
 }  // namespace twbmr

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       twbmr::AddBenchCommand,
       twbmr::AddTuneCommand,
       twbmr::AddCheckCommand,
+      twbmr::AddReportCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));

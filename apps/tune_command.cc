@@ -10,6 +10,7 @@
 #include "tuner/atomic_file.h"
 #include "tuner/interrupt.h"
 #include "tuner/job_reader.h"
+#include "tuner/report.h"
 #include "tuner/result_files.h"
 #include "tuner/tuner.h"
 
@@ -22,6 +23,7 @@ struct TuneCommandOptions {
   int threads = 0;
   long seed = -1;
   bool quiet = false;
+  bool no_report = false;
 };
 
 void MakeDirectory(const std::string& dir) {
@@ -56,6 +58,7 @@ int RunTune(const TuneCommandOptions& o) {
   const Provenance p{o.job, HashFile(o.job), options.seed, o.threads};
   WriteFileAtomically(o.out + "/gains.yaml", FormatGainsYaml(r, p, job, metrics));
   WriteFileAtomically(o.out + "/history.csv", FormatHistoryCsv(r));
+  if (!o.no_report) WriteReport(job, r.best, {o.out, o.out + "/gains.yaml", o.out + "/history.csv"});
   std::cout << fmt::format("{} evaluations, final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.final_cost, r.interrupted ? " (interrupted)" : "", o.out, o.out);
   if (!o.quiet) std::cout << FormatMetricsTable(names, metrics);
@@ -72,6 +75,7 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   sub->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", o->seed, "Seed (default: the job's tuning.seed)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--quiet", o->quiet, "No progress and no metrics table");
+  sub->add_flag("--no-report", o->no_report, "Skip report.md and its figures");
   return [o] { return RunTune(*o); };
 }
 

@@ -38,7 +38,7 @@ TEST(Cli, SimulateWritesTheCsvAndPrintsMetrics) {
   std::ifstream in(out);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "t,x,y,beta,alpha,v,alpha_dot,beta_dot,u1,u2,T_L,T_R,e_x,e_y,e_beta");
+  EXPECT_EQ(header, "t,x,y,beta,alpha,v,alpha_dot,beta_dot,u1,u2,T_L,T_R,e_x,e_y,e_beta,x_d,y_d,beta_d");
   int lines = 1;
   for (std::string l; std::getline(in, l);) ++lines;
   EXPECT_EQ(lines, 10002);
@@ -188,6 +188,22 @@ TEST(Cli, CheckHonoursItsToleranceAtTheEdge) {
 TEST(Cli, ShippedRegressionRecordsHold) {
   const Result r = RunTwbmr("check " + kSource + "/configs/regression.yaml");
   EXPECT_EQ(r.status, 0) << r.output;
+}
+
+TEST(Cli, ReportWritesMarkdownWithEveryPaperFigure) {
+  const std::string out = testing::TempDir() + "report_case";
+  std::filesystem::remove_all(out);
+  const Result r = RunTwbmr("report " + kSource + "/configs/paper.yaml --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string md = ReadAll(out + "/report.md");
+  for (const char* fig : {"fig3_balance.png", "fig4_track.png", "fig5_disturbance.png", "fig6_payload.png",
+                          "fig7_compare.png", "torques.png"}) {
+    EXPECT_NE(md.find(std::string("](") + fig + ")"), std::string::npos) << fig;
+    // Drawn, or named as missing: never silently absent.
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + fig) || md.find("figures are missing") != std::string::npos) << fig;
+  }
+  EXPECT_NE(md.find("| balance | completed |"), std::string::npos);
+  EXPECT_NE(md.find("FTSMC settles alpha faster than HSMC"), std::string::npos);
 }
 
 }  // namespace

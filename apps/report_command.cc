@@ -1,0 +1,37 @@
+// twbmr report JOB [--gains FILE] --out DIR [--history FILE]
+#include <iostream>
+#include <memory>
+
+#include "apps/command.h"
+#include "apps/job_gains.h"
+#include "tuner/job_reader.h"
+#include "tuner/report.h"
+
+namespace twbmr {
+namespace {
+
+struct ReportCommandOptions {
+  std::string job, gains, out, history;
+};
+
+int RunReport(const ReportCommandOptions& o) {
+  const Job job = LoadJob(o.job);
+  const Gains gains = ResolveGains(job, o.gains);
+  const std::vector<std::string> missing = WriteReport(job, gains, {o.out, o.gains, o.history});
+  std::cout << "wrote " << o.out << "/report.md" << (missing.empty() ? "" : " (figures missing: gnuplot not found)") << "\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddReportCommand(CLI::App& app) {
+  auto o = std::make_shared<ReportCommandOptions>();
+  CLI::App* sub = app.add_subcommand("report", "Write report.md with the paper's figures for a gain set");
+  sub->add_option("JOB", o->job, "Job file (YAML)")->required();
+  sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
+  sub->add_option("--out", o->out, "Report directory")->required();
+  sub->add_option("--history", o->history, "Tuning history.csv, for the convergence figure");
+  return [o] { return RunReport(*o); };
+}
+
+}  // namespace twbmr

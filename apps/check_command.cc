@@ -35,7 +35,7 @@ int RunCheck(const CheckOptions& o) {
     std::cout << fmt::format("updated {}: {} value(s) changed beyond tolerance\n", o.file, drifted);
     return 0;
   }
-  std::cout << fmt::format("{} of {} values within tolerance\n", rows.size() - drifted, rows.size());
+  std::cout << fmt::format("check: {} passed, {} failed\n", rows.size() - drifted, drifted);
   return drifted == 0 ? 0 : 1;
 }
 

@@ -155,7 +155,7 @@ TEST(Cli, CheckPassesUnchangedAndCatchesAPerturbedGainOrPlant) {
   const std::string file = RecordedCopy(dir, paper);
   Result r = RunTwbmr("check " + file);
   EXPECT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("2 of 2 values within tolerance"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("check: 2 passed, 0 failed"), std::string::npos) << r.output;
 
   std::ofstream(dir + "/job.yaml") << Replaced(paper, "k2: 1.04", "k2: 1.0401");
   r = RunTwbmr("check " + file);

@@ -27,9 +27,7 @@ int RunSimulate(const SimulateOptions& o) {
   const std::vector<Sample> rows = RecordRun(job.plant, gains, sc, &summary);
   if (!o.out.empty()) WriteFileAtomically(o.out, FormatRunCsv(rows));
 
-  MetricsAccumulator acc(sc.duration, sc.controller.Ts);
-  for (const Sample& r : rows) acc.Observe(r);
-  const RunMetrics m = acc.Current(&summary);
+  const RunMetrics m = MetricsOfRows(rows, sc, summary);
   std::cout << "scenario " << sc.name << ": " << OutcomeName(summary.outcome) << " at t = " << summary.t_end
             << " s, " << summary.rows << " rows" << (o.out.empty() ? "" : " written to " + o.out) << "\n";
   std::cout << FormatMetricsTable({sc.name}, {m});

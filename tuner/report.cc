@@ -151,9 +151,7 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
     RunSummary summary;
     const std::vector<Sample> rows = RecordRun(job.plant, gains, sc, &summary);
     WriteFileAtomically(data + "/" + sc.name + ".csv", FormatRunCsv(rows));
-    MetricsAccumulator acc(sc.duration, sc.controller.Ts);
-    for (const Sample& r : rows) acc.Observe(r);
-    metrics.push_back(acc.Current(&summary));
+    metrics.push_back(MetricsOfRows(rows, sc, summary));
   }
   const bool have_history = !options.history_file.empty() && fs::exists(options.history_file);
   if (have_history && fs::path(options.history_file) != fs::path(options.out_dir + "/history.csv")) {

@@ -29,4 +29,10 @@ std::vector<Sample> RecordRun(const PlantParams& nominal, const Gains& gains, co
   return rows;
 }
 
+RunMetrics MetricsOfRows(const std::vector<Sample>& rows, const Scenario& sc, const RunSummary& summary) {
+  MetricsAccumulator acc(sc.duration, sc.controller.Ts);
+  for (const Sample& r : rows) acc.Observe(r);
+  return acc.Current(&summary);
+}
+
 }  // namespace twbmr

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/simulator.h"
+#include "objectives/metrics.h"
 
 namespace twbmr {
 
@@ -16,5 +17,8 @@ std::string FormatRunCsv(const std::vector<Sample>& rows);
 // All rows of a run, kept (for files and figures; the tuner keeps none).
 std::vector<Sample> RecordRun(const PlantParams& nominal, const Gains& gains, const Scenario& sc,
                               RunSummary* summary = nullptr);
+
+// The metrics of recorded rows (the same as EvaluateScenario's).
+RunMetrics MetricsOfRows(const std::vector<Sample>& rows, const Scenario& sc, const RunSummary& summary);
 
 }  // namespace twbmr

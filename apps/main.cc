@@ -31,8 +31,10 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;  // usage errors share the bad-input status
   }
-  for (std::size_t i = 0; i < app.get_subcommands({}).size(); ++i) {
-    if (app.get_subcommands({})[i]->parsed()) {
+  // Subcommands are listed in registration order, the order of runners.
+  const std::vector<CLI::App*> subcommands = app.get_subcommands({});
+  for (std::size_t i = 0; i < subcommands.size(); ++i) {
+    if (subcommands[i]->parsed()) {
       try {
         return runners[i]();
       } catch (const twbmr::InputError& e) {

@@ -59,8 +59,6 @@ inline State Rk4Step(const PlantParams& p, const State& s, double t, double h, d
   return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
-inline bool AllFinite(const State& s) { return s.allFinite(); }
-
 // Runs the scenario; sink(const Sample&) is called on every row and returns
 // false to stop the run early. No allocation, no virtual call per step.
 template <class Sink>
@@ -81,7 +79,7 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
     summary.rows = k + 1;
     summary.t_end = row.t;
     Outcome failure = Outcome::kCompleted;
-    if (!AllFinite(row.s)) {
+    if (!row.s.allFinite()) {
       failure = Outcome::kNonFinite;
     } else if (std::abs(row.s[kAlpha]) >= M_PI / 2) {
       failure = Outcome::kFell;

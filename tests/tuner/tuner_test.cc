@@ -62,7 +62,9 @@ TEST(Tuner, RespectsBoundsAndKeepsFrozenGains) {
     EXPECT_LE(best[b.gain], b.upper) << kGainNames[b.gain];
   }
   for (int i = 0; i < kNumGains; ++i) {
-    if (!free[i]) EXPECT_EQ(best[i], start[i]) << kGainNames[i];
+    if (!free[i]) {
+      EXPECT_EQ(best[i], start[i]) << kGainNames[i];
+    }
   }
   EXPECT_NE(best[GainIndex("c3")], start[GainIndex("c3")]);
 }

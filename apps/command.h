@@ -17,5 +17,7 @@ std::function<int()> AddBenchCommand(CLI::App& app);
 std::function<int()> AddTuneCommand(CLI::App& app);
 std::function<int()> AddCheckCommand(CLI::App& app);
 std::function<int()> AddReportCommand(CLI::App& app);
+std::function<int()> AddLogCommand(CLI::App& app);
+std::function<int()> AddIdentifyCommand(CLI::App& app);
 
 }  // namespace twbmr

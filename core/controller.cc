@@ -8,6 +8,20 @@
 
 namespace twbmr {
 
+void ApplyTorques(double u1, double u2, const std::optional<double>& torque_limit, ControlOutput* out) {
+  out->T_L = 0.5 * (u1 - u2);
+  out->T_R = 0.5 * (u1 + u2);
+  if (torque_limit) {
+    out->T_L = std::clamp(out->T_L, -*torque_limit, *torque_limit);
+    out->T_R = std::clamp(out->T_R, -*torque_limit, *torque_limit);
+    // The clamped torques are what the plant receives.
+    u1 = out->T_L + out->T_R;
+    u2 = out->T_R - out->T_L;
+  }
+  out->u1 = u1;
+  out->u2 = u2;
+}
+
 double WrapAngle(double a) {
   double w = std::remainder(a, 2.0 * M_PI);
   if (w <= -M_PI) w += 2.0 * M_PI;
@@ -84,18 +98,7 @@ ControlOutput Controller::Step(const State& s, const ReferenceSample& ref, Contr
   out.S_beta = e_beta1_dot + k.c5 * state->e_beta1;
   double u2 = (beta_ddot_r - a.f3 + k.c5 * e_beta1_dot + k.k3 * Switch(out.S_beta) + k.k4 * out.S_beta) / a.g3;
 
-  out.T_L = 0.5 * (u1 - u2);
-  out.T_R = 0.5 * (u1 + u2);
-  if (options_.torque_limit) {
-    const double lim = *options_.torque_limit;
-    out.T_L = std::clamp(out.T_L, -lim, lim);
-    out.T_R = std::clamp(out.T_R, -lim, lim);
-    // The clamped torques are what the plant receives.
-    u1 = out.T_L + out.T_R;
-    u2 = out.T_R - out.T_L;
-  }
-  out.u1 = u1;
-  out.u2 = u2;
+  ApplyTorques(u1, u2, options_.torque_limit, &out);
 
   // Forward Euler on the controller's integral states, after the torques.
   state->e_x1 += Ts * e_x1_dot;

@@ -44,6 +44,10 @@ struct ControlOutput {
   bool singular = false;                // |zeta g1 + gamma g2| < 1e-12
 };
 
+// Splits u1, u2 into wheel torques, clamps them to the limit (if any) and
+// stores what the plant receives in out (u1, u2, T_L, T_R).
+void ApplyTorques(double u1, double u2, const std::optional<double>& torque_limit, ControlOutput* out);
+
 // Wraps an angle to (-pi, pi].
 double WrapAngle(double a);
 

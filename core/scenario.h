@@ -6,6 +6,7 @@
 
 #include "core/controller.h"
 #include "core/disturbance.h"
+#include "core/excitation.h"
 #include "core/plant_params.h"
 #include "core/reference.h"
 #include "core/state.h"
@@ -18,6 +19,7 @@ struct Scenario {
   State initial = State::Zero();             // s(0)
   Reference reference;                       // what the robot should do
   Disturbance disturbance;                   // amplitude 0: none
+  Excitation excitation;                     // known torques added to the controller's (identification runs)
   PlantParams plant;                         // the true plant (the nominal one unless overridden)
   ControllerOptions controller;              // the job's options with this scenario's overrides
 };

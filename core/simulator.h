@@ -76,6 +76,10 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
     row.t = k * opt.Ts;
     row.ref = sc.reference.Evaluate(row.t);
     row.control = controller.Step(row.s, row.ref, &cstate);
+    if (sc.excitation.active()) {
+      ApplyTorques(row.control.u1 + sc.excitation.u1.At(row.t), row.control.u2 + sc.excitation.u2.At(row.t),
+                   opt.torque_limit, &row.control);
+    }
     summary.rows = k + 1;
     summary.t_end = row.t;
     Outcome failure = Outcome::kCompleted;

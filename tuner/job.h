@@ -10,6 +10,7 @@
 #include "core/gains.h"
 #include "core/plant_params.h"
 #include "core/scenario.h"
+#include "tuner/identify_spec.h"
 #include "tuner/tuning_spec.h"
 
 namespace twbmr {
@@ -21,6 +22,8 @@ struct Job {
   std::optional<Gains> gains;       // absent when the job leaves them to --gains
   std::vector<Scenario> scenarios;  // resolved: overrides applied
   std::optional<TuningSpec> tuning; // the `tuning:` section, when present
+  std::optional<IdentifySpec> identify;  // the `identify:` section
+  std::optional<LogSpec> log;            // the `log:` section (synthetic logs)
 
   // The scenario of that name, or nullptr.
   const Scenario* FindScenario(const std::string& name) const {

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "tuner/identify_reader.h"
+
 namespace twbmr {
 namespace {
 
@@ -61,6 +63,28 @@ Disturbance ReadDisturbance(MapReader r) {
   r.Read("phase", &d.phase);
   r.Finish();
   return d;
+}
+
+Multisine ReadMultisine(MapReader r) {
+  Multisine m;
+  r.Read("amplitude", &m.amplitude);
+  if (r.Read("f_min", &m.f_min)) RequirePositive(r, "f_min", m.f_min);
+  if (r.Read("f_max", &m.f_max) && !(m.f_max >= m.f_min)) {
+    r.Fail("f_max", fmt::format("must be at least f_min ({} Hz), got {}", m.f_min, m.f_max));
+  }
+  if (r.Read("components", &m.components) && m.components < 1) {
+    r.Fail("components", fmt::format("must be >= 1, got {}", m.components));
+  }
+  r.Finish();
+  return m;
+}
+
+Excitation ReadExcitation(MapReader r) {
+  Excitation e;
+  if (r.Has("u1")) e.u1 = ReadMultisine(r.Map("u1"));
+  if (r.Has("u2")) e.u2 = ReadMultisine(r.Map("u2"));
+  r.Finish();
+  return e;
 }
 
 State ReadInitialState(MapReader r) {
@@ -131,6 +155,7 @@ Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerO
   if (r.Has("initial")) sc.initial = ReadInitialState(r.Map("initial"));
   if (r.Has("reference")) sc.reference = ReadReference(r.Map("reference"));
   if (r.Has("disturbance")) sc.disturbance = ReadDisturbance(r.Map("disturbance"));
+  if (r.Has("excitation")) sc.excitation = ReadExcitation(r.Map("excitation"));
   if (r.Has("plant")) sc.plant = ReadPlant(r.Map("plant"), nominal);
   r.Finish();
   return sc;
@@ -154,6 +179,13 @@ Job LoadJob(const std::string& path) {
     job.scenarios.push_back(std::move(sc));
   }
   if (root.Has("tuning")) job.tuning = ReadTuning(root.Map("tuning"), job);
+  if (root.Has("identify")) job.identify = ReadIdentify(root.Map("identify"), job.plant, path);
+  if (root.Has("log")) {
+    job.log = ReadLogSpec(root.Map("log"));
+    if (!job.log->scenario.empty() && !job.FindScenario(job.log->scenario)) {
+      MapReader(root.Node("log"), "log", path).Fail("scenario", "names no scenario of this job: '" + job.log->scenario + "'");
+    }
+  }
   root.Finish();
   return job;
 }

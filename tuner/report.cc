@@ -1,7 +1,6 @@
 #include "tuner/report.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <tuple>
 #include <filesystem>
 #include <iterator>
@@ -10,6 +9,7 @@
 
 #include "objectives/metrics.h"
 #include "tuner/atomic_file.h"
+#include "tuner/gnuplot.h"
 #include "tuner/input_error.h"
 #include "tuner/result_files.h"
 #include "tuner/run_csv.h"
@@ -76,8 +76,6 @@ std::vector<Figure> PaperFigures(bool have_history) {
   }
   return f;
 }
-
-bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 std::string MetricsTable(const Job& job, const std::vector<RunMetrics>& metrics) {
   const char* rows[] = {"settle_all", "settle_e_x", "settle_v", "settle_alpha", "settle_e_beta", "overshoot_alpha",
@@ -162,12 +160,10 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
     const bool all = std::all_of(f.needs.begin(), f.needs.end(), [&](const std::string& n) { return job.FindScenario(n); });
     if (all) figures.push_back(f);
   }
-  std::string script = "set terminal pngcairo size 1100,800 font 'sans,11' noenhanced\nset datafile separator ','\nset key autotitle columnhead\nset grid\nset xlabel 't (s)'\n";
+  std::string script = GnuplotPreamble();
   for (const Figure& f : figures) script += "set output '" + f.file + "'\nset xlabel 't (s)'\nunset title\n" + f.script;
-  WriteFileAtomically(options.out_dir + "/figures.gp", script);
   std::vector<std::string> missing;
-  const bool drawn = HaveGnuplot() &&
-                     std::system(("cd '" + options.out_dir + "' && gnuplot figures.gp 2>gnuplot.log").c_str()) == 0;
+  const bool drawn = RunGnuplot(options.out_dir, script);
   if (!drawn) {
     for (const Figure& f : figures) missing.push_back(f.file);
   }

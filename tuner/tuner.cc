@@ -12,23 +12,15 @@
 
 #include "tuner/interrupt.h"
 #include "tuner/job_reader.h"
+#include "tuner/random.h"
 
 namespace twbmr {
 namespace {
 
-// SplitMix64: a small, fully specified generator, so start points are the
-// same on every platform and library.
-std::uint64_t SplitMix(std::uint64_t& s) {
-  std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 std::vector<double> UnitPoint(unsigned long seed, int stage, int start, int n) {
-  std::uint64_t s = seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + static_cast<std::uint64_t>(start);
+  SplitMix64 rng(seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + static_cast<std::uint64_t>(start));
   std::vector<double> u(static_cast<std::size_t>(n));
-  for (double& x : u) x = static_cast<double>(SplitMix(s) >> 11) * 0x1.0p-53;
+  for (double& x : u) x = rng.Uniform();
   return u;
 }
 

@@ -18,6 +18,8 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
+# fast-cpp-csv-parser (Debian's libfccp-dev) is header-only.
+find_path(TWBMR_FCCP_INCLUDE libfccp/csv.h REQUIRED)
 
 if(TWBMR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -14,13 +14,14 @@ namespace {
 
 struct SimulateOptions {
   std::string job;
+  std::string plant;
   std::string gains;
   std::string scenario;
   std::string out;
 };
 
 int RunSimulate(const SimulateOptions& o) {
-  const Job job = LoadJob(o.job);
+  const Job job = LoadJob(o.job, o.plant);
   const Gains gains = ResolveGains(job, o.gains);
   const Scenario& sc = SelectScenario(job, o.scenario);
   RunSummary summary;
@@ -40,6 +41,7 @@ std::function<int()> AddSimulateCommand(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* sub = app.add_subcommand("simulate", "Run one scenario, write its CSV and print its metrics");
   sub->add_option("JOB", o->job, "Job file (YAML)")->required();
+  sub->add_option("--plant", o->plant, "Nominal plant from this file's plant: mapping (e.g. twbmr identify's result)");
   sub->add_option("--gains", o->gains, "Gain set file (YAML with a gains: mapping); default: the job's gains");
   sub->add_option("--scenario", o->scenario, "Scenario name; default: the job's first");
   sub->add_option("--out", o->out, "Write the run's CSV here");

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libnlopt-cxx-dev libceres-dev libyaml-cpp-dev
-  libgtest-dev libcli11-dev libfmt-dev
+  libgtest-dev libcli11-dev libfmt-dev libfccp-dev
   gnuplot-nox
 )
 missing=()

@@ -385,9 +385,14 @@ std::vector<Eigen::Vector4d> ResimulateInSegments(const PlantParams& plant, cons
   const int length = std::max(1, static_cast<int>(std::lround(segment / log.Ts)));
   std::vector<Eigen::Vector4d> out(log.size());
   ShootingState<double> z;
+  // Each segment starts from the smoothed logged state: the raw one carries
+  // the sensor noise, which the unstable plant would amplify.
+  const SavitzkyGolay sg(51, 3);
+  const std::vector<double>* channel[kShootSize] = {&log.v, &log.alpha, &log.alpha_dot, &log.beta_dot};
   for (int k = 0; k < log.size(); ++k) {
     if (k % length == 0) {
-      for (int c = 0; c < kShootSize; ++c) z[c] = LoggedShootingChannel(log, c, k);
+      const bool inside = k >= sg.half() && k + sg.half() < log.size();
+      for (int c = 0; c < kShootSize; ++c) z[c] = inside ? sg.Smooth(*channel[c], k) : (*channel[c])[k];
     }
     out[k] = z;
     if (k + 1 < log.size()) z = ShootingStep(plant, z, log.Ts, log.u1(k), log.u2(k));

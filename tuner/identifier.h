@@ -49,7 +49,7 @@ class NotIdentifiable : public std::runtime_error {
 IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log);
 
 // Open-loop re-simulation of the log in segments of `segment` seconds, each
-// started from the logged state, with the logged torques held: what a fit
+// started from the (smoothed) logged state, with the logged torques held: what a fit
 // figure compares with the log. Columns v, alpha, alpha_dot, beta_dot.
 std::vector<Eigen::Vector4d> ResimulateInSegments(const PlantParams& plant, const LogData& log, double segment);
 

@@ -52,7 +52,7 @@ bool WriteIdentifyReport(const std::string& out_dir, const std::string& job_file
   std::error_code ec;
   std::filesystem::create_directories(out_dir + "/data", ec);
   if (ec) throw InputError(out_dir + ": cannot create the report directory: " + ec.message());
-  const double segment = 0.5;  // long enough to see the plant's instability act
+  const double segment = 0.25;  // long enough to see the plant's instability act
   WriteFileAtomically(out_dir + "/data/fit.csv", FitCsv(log, ResimulateInSegments(result.plant, log, segment),
                                                         ResimulateInSegments(nominal, log, segment)));
   // The first seconds: enough to see each segment's drift.

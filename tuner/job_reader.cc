@@ -161,11 +161,13 @@ Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerO
   return sc;
 }
 
-Job LoadJob(const std::string& path) {
+Job LoadJob(const std::string& path, const std::string& plant_file) {
   Job job;
   job.file = path;
   MapReader root(LoadYamlFile(path), "", path);
   if (root.Has("plant")) job.plant = ReadPlant(root.Map("plant"), job.plant);
+  // Before the scenarios: their plants are overrides of this one.
+  if (!plant_file.empty()) job.plant = LoadPlantFile(plant_file, job.plant);
   if (root.Has("controller")) job.controller = ReadController(root.Map("controller"), job.controller);
   if (root.Has("gains")) job.gains = ReadGains(root.Map("gains"));
   if (!root.Has("scenarios")) root.FailMissing("scenarios");

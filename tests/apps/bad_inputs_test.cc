@@ -1,0 +1,87 @@
+// Runs the whole bad-input corpus (tests/bad_inputs/cases.txt) through the
+// twbmr executable: every case exits 2 with one message naming file, line and
+// key or column, leaves earlier results untouched, and dies of no signal.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kExe = TWBMR_EXE;
+const std::string kSource = TWBMR_SOURCE_DIR;
+
+struct Case {
+  std::string name, args, expected;
+};
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(' ');
+  const auto e = s.find_last_not_of(' ');
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+std::vector<Case> LoadCases() {
+  std::vector<Case> cases;
+  std::ifstream in(kSource + "/tests/bad_inputs/cases.txt");
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto a = line.find('|');
+    const auto b = line.find('|', a + 1);
+    cases.push_back({Trim(line.substr(0, a)), Trim(line.substr(a + 1, b - a - 1)), Trim(line.substr(b + 1))});
+  }
+  return cases;
+}
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  for (auto p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  return s;
+}
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class BadInput : public testing::TestWithParam<Case> {};
+
+TEST_P(BadInput, ExitsTwoWithOneMessageAndLeavesEarlierResults) {
+  const Case& c = GetParam();
+  const fs::path tmp = fs::path(testing::TempDir()) / ("bad_input_" + c.name);
+  fs::remove_all(tmp);
+  fs::create_directories(tmp / "dir");
+  const std::string earlier = "an earlier result\n";
+  std::ofstream(tmp / "out") << earlier;
+  std::ofstream(tmp / "dir" / "gains.yaml") << earlier;
+  const std::string args = Replace(Replace(c.args, "{OUT}", (tmp / "out").string()), "{DIR}", (tmp / "dir").string());
+
+  const std::string cmd = "cd '" + kSource + "' && " + kExe + " " + args + " 2>'" + (tmp / "stderr").string() + "' >/dev/null";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc)) << c.name << " died of a signal";
+  EXPECT_EQ(WEXITSTATUS(rc), 2) << c.name;
+  const std::string err = Read(tmp / "stderr");
+  EXPECT_NE(err.find(c.expected), std::string::npos) << c.name << ": " << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << c.name << ": one message, got: " << err;
+  EXPECT_EQ(Read(tmp / "out"), earlier) << c.name;
+  EXPECT_EQ(Read(tmp / "dir" / "gains.yaml"), earlier) << c.name;
+  // Nothing else was written: no temporary files left behind either.
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(tmp)) files += e.is_regular_file();
+  EXPECT_EQ(files, 3) << c.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, testing::ValuesIn(LoadCases()),
+                         [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+TEST(BadInputCorpus, CoversTheCasesTheIssueLists) { EXPECT_GE(LoadCases().size(), 30u); }
+
+}  // namespace

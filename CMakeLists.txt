@@ -21,6 +21,15 @@ find_package(fmt REQUIRED CONFIG)
 # fast-cpp-csv-parser (Debian's libfccp-dev) is header-only.
 find_path(TWBMR_FCCP_INCLUDE libfccp/csv.h REQUIRED)
 
+if(TWBMR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TWBMR_FUZZ needs clang (CXX=clang++)")
+  endif()
+  # Everything instrumented for coverage; the targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(TWBMR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -40,6 +49,9 @@ add_subdirectory(objectives)
 add_subdirectory(tuner)
 add_subdirectory(apps)
 add_subdirectory(bench)
+if(TWBMR_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 include(CTest)
 if(BUILD_TESTING AND TWBMR_BUILD_TESTS)

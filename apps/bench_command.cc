@@ -1,5 +1,8 @@
 // twbmr bench [JOB] [--scenario NAME] [--repeat N]: controller samples per
 // second of the simulation core, one thread, no I/O.
+// twbmr bench JOB --tune: the job's whole tuning with 1 and then 2 threads in
+// one run: cost evaluations per second, the speedup, and whether the gains
+// are identical.
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -9,7 +12,9 @@
 #include "apps/command.h"
 #include "apps/job_gains.h"
 #include "objectives/metrics.h"
+#include "tuner/input_error.h"
 #include "tuner/job_reader.h"
+#include "tuner/tuner.h"
 
 namespace twbmr {
 namespace {
@@ -19,10 +24,32 @@ struct BenchOptions {
   std::string gains;
   std::string scenario = "balance";
   int repeat = 200;
+  bool tune = false;
 };
+
+int RunTuneBench(const Job& job) {
+  if (!job.tuning || !job.gains) throw InputError(job.file + ": --tune needs a job with gains and a tuning: section");
+  double seconds[2] = {0, 0};
+  TuneResult result[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    TuneOptions o;
+    o.threads = threads;
+    o.seed = job.tuning->seed;
+    o.progress = false;
+    const auto start = std::chrono::steady_clock::now();
+    result[threads - 1] = Tune(job, *job.tuning, o);
+    seconds[threads - 1] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << fmt::format("threads_{}_seconds: {:.3f}\nthreads_{}_evaluations_per_second: {:.0f}\n", threads,
+                             seconds[threads - 1], threads, result[threads - 1].evaluations / seconds[threads - 1]);
+  }
+  std::cout << fmt::format("evaluations: {}\nspeedup_2_over_1: {:.3f}\nidentical_gains: {}\n", result[0].evaluations,
+                           seconds[0] / seconds[1], result[0].best.ToArray() == result[1].best.ToArray() ? "yes" : "no");
+  return 0;
+}
 
 int RunBench(const BenchOptions& o) {
   const Job job = LoadJob(o.job);
+  if (o.tune) return RunTuneBench(job);
   const Gains gains = ResolveGains(job, o.gains);
   const Scenario& sc = SelectScenario(job, o.scenario);
   long long samples = 0;
@@ -47,11 +74,12 @@ int RunBench(const BenchOptions& o) {
 
 std::function<int()> AddBenchCommand(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* sub = app.add_subcommand("bench", "Measure the simulation core: controller samples per second");
+  CLI::App* sub = app.add_subcommand("bench", "Measure the simulation core (samples per second) or, with --tune, the tuner");
   sub->add_option("JOB", o->job, "Job file (YAML)")->capture_default_str();
   sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
   sub->add_option("--scenario", o->scenario, "Scenario to run")->capture_default_str();
   sub->add_option("--repeat", o->repeat, "Number of runs")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_flag("--tune", o->tune, "Time the job's tuning with 1 and 2 threads: evaluations per second and speedup");
   return [o] { return RunBench(*o); };
 }
 

@@ -19,5 +19,6 @@ std::function<int()> AddCheckCommand(CLI::App& app);
 std::function<int()> AddReportCommand(CLI::App& app);
 std::function<int()> AddLogCommand(CLI::App& app);
 std::function<int()> AddIdentifyCommand(CLI::App& app);
+std::function<int()> AddSweepCommand(CLI::App& app);
 
 }  // namespace twbmr

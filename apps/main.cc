@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       twbmr::AddReportCommand,
       twbmr::AddLogCommand,
       twbmr::AddIdentifyCommand,
+      twbmr::AddSweepCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));

@@ -7,6 +7,8 @@ packages=(
   libgtest-dev libcli11-dev libfmt-dev libfccp-dev
   gnuplot-nox
 )
+# Extra packages some scripts need (e.g. clang for scripts/fuzz.sh).
+for p in ${EXTRA_PACKAGES:-}; do packages+=("$p"); done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

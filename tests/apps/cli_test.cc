@@ -95,6 +95,10 @@ TEST(Cli, TuneWritesIdenticalGainsWithOneAndTwoThreads) {
   EXPECT_NE(ga.find("interrupted: false"), std::string::npos);
   EXPECT_EQ(ga, ReadAll(b + "/gains.yaml"));
   EXPECT_EQ(ReadAll(a + "/history.csv"), ReadAll(b + "/history.csv"));
+  // And on a second run: byte for byte (gains.yaml has no timestamp).
+  const std::string c = testing::TempDir() + "tune_t2_again";
+  ASSERT_EQ(RunTwbmr("tune " + job + " --quiet --threads 2 --out " + c).status, 0);
+  EXPECT_EQ(ga, ReadAll(c + "/gains.yaml"));
   // The written set simulates: it is a gain file of SPEC §8.
   EXPECT_EQ(RunTwbmr("simulate " + job + " --gains " + a + "/gains.yaml").status, 0);
 }
@@ -108,11 +112,11 @@ TEST(Cli, InfeasibleTuningSaysNoStabilisingSetAndExitsOne) {
   EXPECT_FALSE(std::filesystem::exists(out + "/gains.yaml"));
 }
 
-TEST(Cli, SigintDuringTuneLeavesAValidInterruptedGainSet) {
-  const std::string out = testing::TempDir() + "tune_sigint";
+// Sends sig to a tune of the paper job after two seconds; returns its exit
+// status and leaves its output in out.
+int InterruptedTune(const std::string& out, int sig) {
   std::filesystem::remove_all(out);
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
     freopen("/dev/null", "w", stderr);
     execl(kExe.c_str(), kExe.c_str(), "tune", (kSource + "/configs/paper.yaml").c_str(), "--quiet", "--threads", "2",
@@ -120,14 +124,20 @@ TEST(Cli, SigintDuringTuneLeavesAValidInterruptedGainSet) {
     _exit(127);
   }
   sleep(2);
-  kill(pid, SIGINT);
+  kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
-  const std::string g = ReadAll(out + "/gains.yaml");
-  EXPECT_NE(g.find("interrupted: true"), std::string::npos) << g;
-  EXPECT_EQ(RunTwbmr("simulate " + kSource + "/configs/paper.yaml --gains " + out + "/gains.yaml").status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+TEST(Cli, SigintAndSigtermDuringTuneLeaveAValidInterruptedGainSet) {
+  for (const auto& [sig, status] : {std::pair{SIGINT, 130}, std::pair{SIGTERM, 143}}) {
+    const std::string out = testing::TempDir() + "tune_signal_" + std::to_string(sig);
+    EXPECT_EQ(InterruptedTune(out, sig), status);
+    const std::string g = ReadAll(out + "/gains.yaml");
+    EXPECT_NE(g.find("interrupted: true"), std::string::npos) << g;
+    EXPECT_EQ(RunTwbmr("simulate " + kSource + "/configs/paper.yaml --gains " + out + "/gains.yaml").status, 0);
+  }
 }
 
 // A regression file over a copy of the paper job, recorded with --update.

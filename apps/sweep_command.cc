@@ -1,0 +1,174 @@
+// twbmr sweep JOB --stage NAME (--requirement METRIC --values a,b,... | --torque-limits a,b,...)
+//   [--settle S] [--budget F] [--out DIR] [--threads N]
+// Re-runs one tuning stage once per value: with the requirement's bound moved
+// (a Pareto front, e.g. settling time against the overshoot bound), or with
+// every scenario's per-wheel torque limit set (the smallest limit at which the
+// stage's scenarios still settle by S seconds). Writes DIR/sweep.csv and a
+// figure of the front.
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "apps/command.h"
+#include "tuner/atomic_file.h"
+#include "tuner/gnuplot.h"
+#include "tuner/input_error.h"
+#include "tuner/interrupt.h"
+#include "tuner/job_reader.h"
+#include "tuner/result_files.h"
+#include "tuner/tuner.h"
+
+namespace twbmr {
+namespace {
+
+struct SweepOptions {
+  std::string job, stage, requirement, out = "sweep_out";
+  std::vector<double> values, torque_limits;
+  double settle = 3.0;  // s, the settling bound the torque-limit search asks for
+  double budget = 1.0;  // fraction of the stage's evaluations
+  int threads = 0;
+  bool quiet = false;
+};
+
+struct Point {
+  double value = 0;   // the bound or the torque limit
+  double cost = 0;
+  double settle = 0, overshoot = 0, peak = 0;  // worst over the stage's scenarios
+  bool up = true;
+  Gains gains;
+};
+
+const StageSpec& FindStage(const Job& job, const std::string& name) {
+  if (!job.tuning) throw InputError(job.file + ": tuning: missing; nothing to sweep");
+  for (const StageSpec& s : job.tuning->stages) {
+    if (s.name == name) return s;
+  }
+  throw InputError(job.file + ": --stage: no tuning stage named '" + name + "'");
+}
+
+// The job with one value applied: the stage alone, its budget scaled.
+Job Variant(const Job& base, const StageSpec& stage, const SweepOptions& o, double value, bool torque) {
+  Job job = base;
+  StageSpec s = stage;
+  for (OptimizerSpec& opt : s.optimizers) opt.max_evals = std::max(10, static_cast<int>(opt.max_evals * o.budget));
+  if (torque) {
+    for (Scenario& sc : job.scenarios) sc.controller.torque_limit = value;
+  } else {
+    // A hard bound: each point of the front is the best settling the stage
+    // finds while honouring it.
+    constexpr double kHard = 1000;
+    bool found = false;
+    for (Requirement& r : s.cost.requirements) {
+      if (r.metric == o.requirement) r.max = value, r.weight = std::max(r.weight, kHard), found = true;
+    }
+    if (!found) s.cost.requirements.push_back({o.requirement, value, kHard});
+  }
+  job.tuning->stages = {s};
+  return job;
+}
+
+Point Evaluate(const Job& job, const TuneResult& r, double value) {
+  Point p;
+  p.value = value;
+  p.cost = r.final_cost;
+  p.gains = r.best;
+  for (const std::string& name : job.tuning->stages[0].cost.scenarios) {
+    const RunMetrics m = EvaluateScenario(job.plant, r.best, *job.FindScenario(name));
+    p.up = p.up && !m.failed();
+    p.settle = std::max(p.settle, m.settle_all);
+    p.overshoot = std::max(p.overshoot, m.overshoot_alpha);
+    p.peak = std::max(p.peak, m.peak_torque);
+  }
+  return p;
+}
+
+std::string SweepCsv(const std::vector<Point>& points, const std::string& what) {
+  std::string s = what + ",cost,stays_up,settle_all,overshoot_alpha,peak_torque,gains\n";
+  for (const Point& p : points) {
+    s += fmt::format("{},{},{},{},{},{},\"{}\"\n", p.value, p.cost, p.up ? 1 : 0, p.settle, p.overshoot, p.peak,
+                     FormatGainsMap(p.gains));
+  }
+  return s;
+}
+
+std::string SweepScript(bool torque, double settle) {
+  std::string s = GnuplotPreamble() + "set output 'sweep.png'\n";
+  if (torque) {
+    s += fmt::format("set logscale x\nset xlabel 'per-wheel torque limit (N m)'\nset ylabel 'settling time (s)'\n"
+                     "set title 'Re-tuned at each torque limit: settling from alpha(0) = 1 rad'\n"
+                     "plot 'sweep.csv' using 1:4 with linespoints lw 2 pt 7 title 'settle_all', {} with lines dt 2 title 'target'\n",
+                     settle);
+  } else {
+    s += "set xlabel 'alpha overshoot (rad)'\nset ylabel 'settling time (s)'\n"
+         "set title 'Trade-off found by re-tuning with each overshoot bound'\n"
+         "plot 'sweep.csv' using 5:4 with linespoints lw 2 pt 7 title 'tuned sets', "
+         "'' using 5:4:(sprintf('%.2f', $1)) with labels offset 1,1 notitle\n";
+  }
+  return s;
+}
+
+int RunSweep(const SweepOptions& o) {
+  const bool torque = !o.torque_limits.empty();
+  if (torque == !o.values.empty()) throw InputError("sweep: give either --requirement with --values, or --torque-limits");
+  if (!torque && o.requirement.empty()) throw InputError("sweep: --values needs --requirement METRIC");
+  if (!torque && !IsMetricName(o.requirement)) throw InputError("sweep: --requirement: unknown metric '" + o.requirement + "'");
+  const Job base = LoadJob(o.job);
+  if (!base.gains) throw InputError(o.job + ": gains: missing; the sweep starts from the job's gains");
+  const StageSpec& stage = FindStage(base, o.stage);
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) throw InputError(o.out + ": cannot create the output directory: " + ec.message());
+  InstallInterruptHandlers();
+  std::vector<Point> points;
+  for (double value : torque ? o.torque_limits : o.values) {
+    const Job job = Variant(base, stage, o, value, torque);
+    TuneOptions t;
+    t.threads = o.threads;
+    t.seed = base.tuning->seed;
+    t.progress = !o.quiet;
+    const TuneResult r = Tune(job, *job.tuning, t);
+    if (r.interrupted) break;  // keep the points done so far
+    points.push_back(Evaluate(job, r, value));
+    const Point& p = points.back();
+    std::cout << fmt::format("{} {:>8.4g}: settle {:.3f} s, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
+                             torque ? "torque limit" : o.requirement, value, p.settle, p.overshoot, p.peak,
+                             p.up ? "" : " (falls)");
+  }
+  WriteFileAtomically(o.out + "/sweep.csv", SweepCsv(points, torque ? "torque_limit" : o.requirement + "_max"));
+  RunGnuplot(o.out, SweepScript(torque, o.settle));
+  if (torque) {
+    const Point* best = nullptr;
+    for (const Point& p : points) {
+      if (p.up && p.settle <= o.settle && (!best || p.value < best->value)) best = &p;
+    }
+    if (best) {
+      std::cout << fmt::format("smallest torque limit that settles by {} s: {} N m per wheel\n", o.settle, best->value);
+    } else {
+      std::cout << fmt::format("no torque limit of the sweep settles by {} s\n", o.settle);
+    }
+  }
+  return Interrupted() ? InterruptExitStatus() : 0;
+}
+
+}  // namespace
+
+std::function<int()> AddSweepCommand(CLI::App& app) {
+  auto o = std::make_shared<SweepOptions>();
+  CLI::App* sub = app.add_subcommand("sweep", "Re-tune one stage per value: a Pareto front or a torque-limit search");
+  sub->add_option("JOB", o->job, "Job file (YAML) with a tuning: section")->required();
+  sub->add_option("--stage", o->stage, "Tuning stage to re-run")->required();
+  sub->add_option("--requirement", o->requirement, "Metric whose requirement bound is swept (e.g. overshoot_alpha)");
+  sub->add_option("--values", o->values, "Bounds to sweep, comma separated")->delimiter(',');
+  sub->add_option("--torque-limits", o->torque_limits, "Per-wheel torque limits to sweep (N m), comma separated")
+      ->delimiter(',')->check(CLI::PositiveNumber);
+  sub->add_option("--settle", o->settle, "Settling bound of the torque-limit search (s)")->capture_default_str();
+  sub->add_option("--budget", o->budget, "Fraction of the stage's evaluations per value")
+      ->capture_default_str()->check(CLI::Range(0.01, 10.0));
+  sub->add_option("--out", o->out, "Output directory")->capture_default_str();
+  sub->add_option("--threads", o->threads, "Threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_flag("--quiet", o->quiet, "No progress lines");
+  return [o] { return RunSweep(*o); };
+}
+
+}  // namespace twbmr

@@ -1,0 +1,31 @@
+// libFuzzer target: any bytes as an identification log. ReadLog must return a
+// valid log or throw InputError.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "tuner/input_error.h"
+#include "tuner/log_data.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static const std::string path = "/tmp/twbmr_fuzz_log_" + std::to_string(getpid()) + ".csv";
+  FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return 0;
+  std::fwrite(data, 1, size, f);
+  std::fclose(f);
+  try {
+    const twbmr::LogData log = twbmr::ReadLog(path, 0.001);
+    // What ReadLog promises: enough finite, evenly spaced samples.
+    if (log.size() < twbmr::kMinLogSamples) std::abort();
+    for (int k = 0; k < log.size(); ++k) {
+      if (!std::isfinite(log.alpha[k]) || !std::isfinite(log.T_L[k])) std::abort();
+      if (k > 0 && !(log.t[k] > log.t[k - 1])) std::abort();
+    }
+  } catch (const twbmr::InputError&) {
+  }
+  return 0;
+}

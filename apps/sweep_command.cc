@@ -52,12 +52,19 @@ Job Variant(const Job& base, const StageSpec& stage, const SweepOptions& o, doub
   Job job = base;
   StageSpec s = stage;
   for (OptimizerSpec& opt : s.optimizers) opt.max_evals = std::max(10, static_cast<int>(opt.max_evals * o.budget));
+  // A hard bound: each point is the best the stage finds while honouring it.
+  constexpr double kHard = 1000;
   if (torque) {
     for (Scenario& sc : job.scenarios) sc.controller.torque_limit = value;
+    // Settling by o.settle becomes a hard bound; the stage's other
+    // requirements (overshoot) stay as they were, soft, so the search trades
+    // them rather than swinging the robot past -1 rad to settle early.
+    bool found = false;
+    for (Requirement& r : s.cost.requirements) {
+      if (r.metric == "settle_all") r.max = o.settle, r.weight = std::max(r.weight, kHard), found = true;
+    }
+    if (!found) s.cost.requirements.push_back({"settle_all", o.settle, kHard});
   } else {
-    // A hard bound: each point of the front is the best settling the stage
-    // finds while honouring it.
-    constexpr double kHard = 1000;
     bool found = false;
     for (Requirement& r : s.cost.requirements) {
       if (r.metric == o.requirement) r.max = value, r.weight = std::max(r.weight, kHard), found = true;

@@ -1,4 +1,5 @@
 // twbmr identify JOB [--log FILE.csv] [--out FILE.yaml] [--report DIR]
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +10,7 @@
 #include "tuner/identifier.h"
 #include "tuner/identify_report.h"
 #include "tuner/identify_result.h"
+#include "tuner/input_error.h"
 #include "tuner/interrupt.h"
 #include "tuner/job_reader.h"
 #include "tuner/result_files.h"
@@ -48,6 +50,10 @@ int RunIdentify(const IdentifyOptions& o) {
     std::cerr << "twbmr: cannot identify: " << e.what() << "\n";
     return 1;
   }
+  const std::filesystem::path parent = std::filesystem::path(o.out).parent_path();
+  std::error_code ec;
+  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  if (ec) throw InputError(o.out + ": cannot create its directory: " + ec.message());
   WriteFileAtomically(o.out, FormatIdentifyYaml(result, {o.job, HashFile(o.job), spec.log, HashFile(spec.log)}));
   Print(result, o.out);
   if (!o.report.empty()) WriteIdentifyReport(o.report, o.job, job.plant, spec, log, result);

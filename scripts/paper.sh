@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
-# The main job of the README: tune the paper's controller and write its report
-# to reports/paper/, then the trade-offs the paper's claims sit on (a Pareto
-# front of settling time against the overshoot bound, and the smallest torque
-# limit that still settles by 3 s), and the identification example.
+# The main job of the README: the identification example, the trade-offs the
+# paper's claims sit on (a Pareto front of settling time against the overshoot
+# bound, and the torque-limit search), then the tuning of the paper's
+# controller, whose report (reports/paper/report.md) shows all of them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-build/twbmr tune configs/paper.yaml --out reports/paper "$@"
+build/twbmr identify configs/identify.yaml --out reports/paper/identify/identified.yaml --report reports/paper/identify
 build/twbmr sweep configs/paper.yaml --stage balancing --requirement overshoot_alpha \
   --values 0.3,0.35,0.4,0.45,0.5,0.55,0.6 --budget 0.3 --quiet --out reports/paper/pareto
 build/twbmr sweep configs/paper.yaml --stage balancing --torque-limits 50,100,200,400,800,1600 \
   --settle 3.0 --budget 0.3 --quiet --out reports/paper/torque_limit
-build/twbmr identify configs/identify.yaml --out reports/identify/identified.yaml --report reports/identify
+build/twbmr tune configs/paper.yaml --out reports/paper "$@"

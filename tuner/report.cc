@@ -183,6 +183,14 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
                    fmt::join(missing, ", "));
   }
   for (const Figure& f : figures) fmt::format_to(o, "### {}\n\n![{}]({})\n\n", f.title, f.title, f.file);
+  // Figures other commands left in this folder (scripts/paper.sh runs them first).
+  const std::pair<const char*, const char*> extras[] = {
+      {"pareto/sweep.png", "Settling time against the overshoot bound (twbmr sweep, pareto/sweep.csv)"},
+      {"torque_limit/sweep.png", "Settling time against the per-wheel torque limit (twbmr sweep, torque_limit/sweep.csv)"},
+      {"identify/fit.png", "Identification fit (twbmr identify, identify/report.md)"}};
+  for (const auto& [file, title] : extras) {
+    if (fs::exists(options.out_dir + "/" + file)) fmt::format_to(o, "### {}\n\n![{}]({})\n\n", title, title, file);
+  }
   WriteFileAtomically(options.out_dir + "/report.md", fmt::to_string(md));
   return missing;
 }

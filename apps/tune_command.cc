@@ -1,4 +1,4 @@
-// twbmr tune JOB [--out DIR] [--threads N] [--seed S]
+// twbmr tune JOB [--out DIR] [--threads N] [--seed S] [--resume DIR] [--stop-after N]
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -8,6 +8,7 @@
 #include "apps/command.h"
 #include "apps/metrics_table.h"
 #include "tuner/atomic_file.h"
+#include "tuner/checkpoint.h"
 #include "tuner/interrupt.h"
 #include "tuner/job_reader.h"
 #include "tuner/report.h"
@@ -25,6 +26,8 @@ struct TuneCommandOptions {
   long seed = -1;
   bool quiet = false;
   bool no_report = false;
+  std::string resume;   // DIR of an interrupted run
+  long stop_after = 0;  // evaluations, then stop as if interrupted
 };
 
 void MakeDirectory(const std::string& dir) {
@@ -37,13 +40,19 @@ int RunTune(const TuneCommandOptions& o) {
   const Job job = LoadJob(o.job, o.plant);
   if (!job.tuning) throw InputError(o.job + ": tuning: missing; the job has nothing to tune");
   if (!job.gains) throw InputError(o.job + ": gains: missing; tuning starts from the job's gains");
-  MakeDirectory(o.out);
+  const std::string out = o.resume.empty() ? o.out : o.resume;
+  const std::string job_hash = HashFile(o.job);
   TuneOptions options;
   options.threads = o.threads;
   options.seed = o.seed >= 0 ? static_cast<unsigned long>(o.seed) : job.tuning->seed;
   options.progress = !o.quiet;
+  options.stop_after = o.stop_after;
+  if (!o.resume.empty()) options.replay = ReadCheckpoint(o.resume + "/checkpoint.csv", job_hash, options.seed);
+  MakeDirectory(out);
   InstallInterruptHandlers();
   const TuneResult r = Tune(job, *job.tuning, options);
+  // Always: an interrupted run resumes from it, a finished one documents itself.
+  WriteFileAtomically(out + "/checkpoint.csv", FormatCheckpointCsv(r, job_hash, options.seed));
 
   if (!r.stabilising && !r.interrupted) {
     std::cerr << "twbmr: no stabilising gain set was found within the bounds of stage '" << r.stages.back().name
@@ -56,12 +65,12 @@ int RunTune(const TuneCommandOptions& o) {
     metrics.push_back(EvaluateScenario(job.plant, r.best, sc));
     names.push_back(sc.name);
   }
-  const Provenance p{o.job, HashFile(o.job), options.seed, o.threads};
-  WriteFileAtomically(o.out + "/gains.yaml", FormatGainsYaml(r, p, job, metrics));
-  WriteFileAtomically(o.out + "/history.csv", FormatHistoryCsv(r));
-  if (!o.no_report) WriteReport(job, r.best, {o.out, o.out + "/gains.yaml", o.out + "/history.csv"});
-  std::cout << fmt::format("{} evaluations, final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
-                           r.evaluations, r.final_cost, r.interrupted ? " (interrupted)" : "", o.out, o.out);
+  const Provenance p{o.job, job_hash, options.seed, o.threads};
+  WriteFileAtomically(out + "/gains.yaml", FormatGainsYaml(r, p, job, metrics));
+  WriteFileAtomically(out + "/history.csv", FormatHistoryCsv(r));
+  if (!o.no_report) WriteReport(job, r.best, {out, out + "/gains.yaml", out + "/history.csv"});
+  std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
+                           r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet) std::cout << FormatMetricsTable(names, metrics);
   return r.interrupted ? InterruptExitStatus() : 0;
 }
@@ -78,6 +87,9 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   sub->add_option("--seed", o->seed, "Seed (default: the job's tuning.seed)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--quiet", o->quiet, "No progress and no metrics table");
   sub->add_flag("--no-report", o->no_report, "Skip report.md and its figures");
+  sub->add_option("--resume", o->resume, "Continue the interrupted run in DIR from DIR/checkpoint.csv (writes into DIR)");
+  sub->add_option("--stop-after", o->stop_after, "Stop as if interrupted after N evaluations (exit 130)")
+      ->check(CLI::PositiveNumber);
   return [o] { return RunTune(*o); };
 }
 

@@ -16,6 +16,8 @@ void InstallInterruptHandlers() {
   std::signal(SIGTERM, OnSignal);
 }
 
+void RequestStop() { g_signal = SIGINT; }
+
 bool Interrupted() { return g_signal != 0; }
 
 int InterruptExitStatus() { return g_signal == 0 ? 0 : 128 + g_signal; }

@@ -8,6 +8,8 @@ namespace twbmr {
 void InstallInterruptHandlers();
 // True once SIGINT or SIGTERM arrived.
 bool Interrupted();
+// Stops the run as SIGINT would (tune --stop-after).
+void RequestStop();
 // 130 for SIGINT, 143 for SIGTERM, 0 when none arrived.
 int InterruptExitStatus();
 

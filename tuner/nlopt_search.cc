@@ -1,5 +1,6 @@
 #include "tuner/nlopt_search.h"
 
+#include <algorithm>
 #include <exception>
 
 #include <nlopt.hpp>
@@ -15,8 +16,19 @@ struct CallbackContext {
   StartResult* result;
   int stage, start;
   const std::function<void(double)>* on_evaluation;
+  const std::vector<HistoryRow>* replay;
   std::exception_ptr error;
 };
+
+// The recorded row for the next evaluation, if the checkpoint has it for this
+// very point.
+const HistoryRow* Replayed(const CallbackContext& ctx, unsigned n, const double* z) {
+  const std::size_t next = ctx.result->history.size();
+  if (!ctx.replay || next >= ctx.replay->size()) return nullptr;
+  const HistoryRow& row = (*ctx.replay)[next];
+  if (row.z.size() != n || !std::equal(row.z.begin(), row.z.end(), z)) return nullptr;
+  return &row;
+}
 
 double Evaluate(unsigned n, const double* z, double* /*grad: derivative-free only*/, void* data) {
   auto* ctx = static_cast<CallbackContext*>(data);
@@ -25,18 +37,28 @@ double Evaluate(unsigned n, const double* z, double* /*grad: derivative-free onl
       ctx->result->interrupted = true;
       throw nlopt::forced_stop();
     }
-    const Gains gains = ctx->space->ToGains(z);
-    // Prune against this start's own best: the answer then does not depend on
-    // how starts are spread over threads.
-    const Evaluation ev = ctx->objective->Evaluate(gains, ctx->result->best_cost);
     StartResult& r = *ctx->result;
-    r.history.push_back({ctx->stage, ctx->start, static_cast<int>(r.history.size()), ev.cost, ev.Describe()});
-    if (ev.cost < r.best_cost) {
-      r.best_cost = ev.cost;
+    double cost = 0;
+    std::string outcome;
+    if (const HistoryRow* row = Replayed(*ctx, n, z)) {
+      cost = row->cost;
+      outcome = row->outcome;
+      ++r.replayed;
+    } else {
+      // Prune against this start's own best: the answer then does not depend
+      // on how starts are spread over threads.
+      const Evaluation ev = ctx->objective->Evaluate(ctx->space->ToGains(z), r.best_cost);
+      cost = ev.cost;
+      outcome = ev.Describe();
+    }
+    r.history.push_back({ctx->stage, ctx->start, static_cast<int>(r.history.size()), cost, outcome,
+                         std::vector<double>(z, z + n)});
+    if (cost < r.best_cost) {
+      r.best_cost = cost;
       r.z_best.assign(z, z + n);
     }
-    (*ctx->on_evaluation)(ev.cost);
-    return ev.cost;
+    (*ctx->on_evaluation)(cost);
+    return cost;
   } catch (const nlopt::forced_stop&) {
     throw;
   } catch (...) {
@@ -49,10 +71,10 @@ double Evaluate(unsigned n, const double* z, double* /*grad: derivative-free onl
 
 StartResult RunStart(const Objective& objective, const SearchSpace& space, const std::vector<OptimizerSpec>& optimizers,
                      const std::vector<double>& z0, unsigned long seed, int stage, int start,
-                     const std::function<void(double cost)>& on_evaluation) {
+                     const std::function<void(double cost)>& on_evaluation, const std::vector<HistoryRow>* replay) {
   StartResult result;
   result.z_best = z0;
-  CallbackContext ctx{&objective, &space, &result, stage, start, &on_evaluation, nullptr};
+  CallbackContext ctx{&objective, &space, &result, stage, start, &on_evaluation, replay, nullptr};
   const unsigned n = static_cast<unsigned>(space.dimension());
   for (std::size_t i = 0; i < optimizers.size() && !result.interrupted; ++i) {
     const OptimizerSpec& spec = optimizers[i];

@@ -19,6 +19,7 @@ struct HistoryRow {
   int evaluation = 0;  // within the start
   double cost = 0;
   std::string outcome;
+  std::vector<double> z;  // the point, in search coordinates (checkpoints replay it)
 };
 
 struct StartResult {
@@ -27,11 +28,16 @@ struct StartResult {
   std::vector<HistoryRow> history;
   std::vector<std::string> terminations;  // one per optimizer, NLopt's result name
   bool interrupted = false;
+  int replayed = 0;  // evaluations taken from a checkpoint instead of simulated
 };
 
-// on_evaluation is called after every evaluation (progress display).
+// on_evaluation is called after every evaluation (progress display). replay,
+// when given, is this start's history from an interrupted run: NLopt asks the
+// same points again (everything is seeded), and while they match bit for bit
+// their recorded results are used instead of simulating.
 StartResult RunStart(const Objective& objective, const SearchSpace& space, const std::vector<OptimizerSpec>& optimizers,
                      const std::vector<double>& z0, unsigned long seed, int stage, int start,
-                     const std::function<void(double cost)>& on_evaluation);
+                     const std::function<void(double cost)>& on_evaluation,
+                     const std::vector<HistoryRow>* replay = nullptr);
 
 }  // namespace twbmr

@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
+#include <map>
 #include <chrono>
 #include <cstdint>
 #include <iostream>
@@ -62,8 +64,20 @@ class Progress {
 
 }  // namespace
 
+// The replayed rows of each (stage, start), in evaluation order.
+std::map<std::pair<int, int>, std::vector<HistoryRow>> GroupReplay(const std::vector<HistoryRow>& rows) {
+  std::map<std::pair<int, int>, std::vector<HistoryRow>> by_start;
+  for (const HistoryRow& r : rows) by_start[{r.stage, r.start}].push_back(r);
+  for (auto& [key, list] : by_start) {
+    std::sort(list.begin(), list.end(), [](const HistoryRow& a, const HistoryRow& b) { return a.evaluation < b.evaluation; });
+  }
+  return by_start;
+}
+
 TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& options) {
   TuneResult out;
+  const auto replay = GroupReplay(options.replay);
+  std::atomic<long> evaluated{0};
   out.start = *job.gains;
   Gains current = out.start;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
@@ -75,7 +89,10 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     for (const OptimizerSpec& o : stage.optimizers) budget += o.max_evals;
     Progress progress(options.progress, fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name),
                       budget * stage.starts);
-    const auto count = [&progress](double cost) { progress.Count(cost); };
+    const auto count = [&](double cost) {
+      progress.Count(cost);
+      if (options.stop_after > 0 && ++evaluated >= options.stop_after) RequestStop();
+    };
 
     std::vector<StartResult> starts(static_cast<std::size_t>(stage.starts));
     std::vector<std::exception_ptr> errors(starts.size());
@@ -87,8 +104,9 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
         const std::vector<double> z0 = i == 0                     ? centre
                                        : stage.start_spread >= 1 ? space.FromUnit(u)
                                                                  : space.Around(centre, u, stage.start_spread);
+        const auto found = replay.find({static_cast<int>(si), i});
         starts[i] = RunStart(objective, space, stage.optimizers, z0, options.seed * 131 + si * 17 + i,
-                             static_cast<int>(si), i, count);
+                             static_cast<int>(si), i, count, found == replay.end() ? nullptr : &found->second);
       } catch (...) {
         errors[i] = std::current_exception();  // never across the OpenMP region
       }
@@ -104,6 +122,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     for (std::size_t i = 0; i < starts.size(); ++i) {
       if (starts[i].best_cost < starts[best].best_cost) best = i;
       sr.evaluations += static_cast<int>(starts[i].history.size());
+      out.replayed += starts[i].replayed;
       out.history.insert(out.history.end(), starts[i].history.begin(), starts[i].history.end());
       out.interrupted = out.interrupted || starts[i].interrupted;
     }

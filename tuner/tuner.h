@@ -17,6 +17,11 @@ struct TuneOptions {
   int threads = 0;            // 0: OpenMP's default
   unsigned long seed = 1;     // the job's unless overridden
   bool progress = true;       // progress lines on stderr
+  // History of an interrupted run (twbmr tune --resume): its evaluations are
+  // replayed, not simulated again. Rows in any order; empty: a fresh run.
+  std::vector<HistoryRow> replay;
+  // Stop as if interrupted after this many evaluations (0: never).
+  long stop_after = 0;
 };
 
 struct StageResult {
@@ -34,6 +39,7 @@ struct TuneResult {
   bool interrupted = false;
   bool stabilising = true;    // false when no evaluation of the last stage kept the robot up
   int evaluations = 0;
+  int replayed = 0;           // of the evaluations, those taken from the checkpoint
   std::vector<StageResult> stages;
   std::vector<HistoryRow> history;  // in (stage, start, evaluation) order
 };

@@ -103,6 +103,27 @@ TEST(Cli, TuneWritesIdenticalGainsWithOneAndTwoThreads) {
   EXPECT_EQ(RunTwbmr("simulate " + job + " --gains " + a + "/gains.yaml").status, 0);
 }
 
+TEST(Cli, ResumedTuneReplaysTheCheckpointAndEndsWithTheUninterruptedGains) {
+  const std::string job = kSource + "/tests/data/tune_small.yaml";
+  const std::string whole = testing::TempDir() + "tune_whole", cut = testing::TempDir() + "tune_cut";
+  std::filesystem::remove_all(cut);
+  ASSERT_EQ(RunTwbmr("tune " + job + " --quiet --threads 2 --out " + whole).status, 0);
+  // Interrupted after 150 evaluations, as SIGINT would.
+  const Result stopped = RunTwbmr("tune " + job + " --quiet --threads 2 --stop-after 150 --out " + cut);
+  ASSERT_EQ(stopped.status, 130) << stopped.output;
+  EXPECT_NE(ReadAll(cut + "/gains.yaml").find("interrupted: true"), std::string::npos);
+  const Result resumed = RunTwbmr("tune " + job + " --quiet --threads 1 --resume " + cut);
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  // The finished evaluations were replayed, not simulated again.
+  EXPECT_NE(resumed.output.find("(151 replayed from the checkpoint)"), std::string::npos) << resumed.output;
+  EXPECT_EQ(ReadAll(cut + "/gains.yaml"), ReadAll(whole + "/gains.yaml"));
+  EXPECT_EQ(ReadAll(cut + "/history.csv"), ReadAll(whole + "/history.csv"));
+  // A checkpoint is tied to its job and seed.
+  const Result other = RunTwbmr("tune " + job + " --quiet --seed 99 --resume " + cut);
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.output.find("checkpoint.csv:1: the checkpoint is of another job or seed"), std::string::npos) << other.output;
+}
+
 TEST(Cli, InfeasibleTuningSaysNoStabilisingSetAndExitsOne) {
   const std::string out = testing::TempDir() + "tune_infeasible";
   std::filesystem::remove_all(out);

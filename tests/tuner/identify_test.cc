@@ -149,6 +149,25 @@ TEST(Identify, SaysThatTheSmallPitchInertiaIsPoorlyDetermined) {
   EXPECT_TRUE(warned);
 }
 
+TEST(Identify, APitchInertiaLargeEnoughToMatterIsRecoveredWithinFivePercent) {
+  // A body with I_B = 2 kg m^2 (next to m_p L^2 = 7.5): now the data sees it.
+  Example ex;
+  Scenario& sc = const_cast<Scenario&>(ex.scenario());
+  sc.plant.I_B = 2.0;
+  for (IdentifyMethod method : {IdentifyMethod::kEquationError, IdentifyMethod::kMultipleShooting}) {
+    IdentifySpec spec = ex.Spec(method);
+    for (FreeParameter& f : spec.free) {
+      if (std::string(kPlantParamNames[f.param]) == "I_B") f.upper = 10;  // the example's bound is 1
+    }
+    const IdentifyResult r = Identify(ex.job.plant, spec, ex.Log(16));
+    ExpectAccurate(ex, r);
+    const ParameterEstimate& ib = Estimate(r, "I_B");
+    EXPECT_NEAR(ib.value, 2.0, 0.05 * 2.0);
+    // (Coverage of +-2 sigma is checked over seeds by the recovery tests.)
+    EXPECT_LT(ib.std / ib.value, 0.05);
+  }
+}
+
 TEST(Identify, RefusesAStructurallyNonIdentifiableSet) {
   // Only I_C + 2K and I_C - I_A enter the equations.
   const Example ex;

@@ -4,6 +4,7 @@ include(GoogleTest)
 function(twbmr_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE twbmr::tuner GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     TWBMR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TWBMR_EXE="$<TARGET_FILE:twbmr>")

@@ -10,11 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/apps/run_twbmr.h"
+
 namespace {
 
+using namespace twbmr_test;
+
 namespace fs = std::filesystem;
-const std::string kExe = TWBMR_EXE;
-const std::string kSource = TWBMR_SOURCE_DIR;
 
 struct Case {
   std::string name, args, expected;
@@ -45,13 +47,6 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 class BadInput : public testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, ExitsTwoWithOneMessageAndLeavesEarlierResults) {
@@ -68,11 +63,11 @@ TEST_P(BadInput, ExitsTwoWithOneMessageAndLeavesEarlierResults) {
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc)) << c.name << " died of a signal";
   EXPECT_EQ(WEXITSTATUS(rc), 2) << c.name;
-  const std::string err = Read(tmp / "stderr");
+  const std::string err = ReadAll(tmp / "stderr");
   EXPECT_NE(err.find(c.expected), std::string::npos) << c.name << ": " << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << c.name << ": one message, got: " << err;
-  EXPECT_EQ(Read(tmp / "out"), earlier) << c.name;
-  EXPECT_EQ(Read(tmp / "dir" / "gains.yaml"), earlier) << c.name;
+  EXPECT_EQ(ReadAll(tmp / "out"), earlier) << c.name;
+  EXPECT_EQ(ReadAll(tmp / "dir" / "gains.yaml"), earlier) << c.name;
   // Nothing else was written: no temporary files left behind either.
   int files = 0;
   for (const auto& e : fs::recursive_directory_iterator(tmp)) files += e.is_regular_file();

@@ -10,25 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/apps/run_twbmr.h"
+
 namespace {
 
-const std::string kExe = TWBMR_EXE;
-const std::string kSource = TWBMR_SOURCE_DIR;
-
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result RunTwbmr(const std::string& args) {
-  const std::string cmd = kExe + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int rc = pclose(pipe);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc), out};
-}
+using namespace twbmr_test;
 
 TEST(Cli, SimulateWritesTheCsvAndPrintsMetrics) {
   const std::string out = testing::TempDir() + "cli_balance.csv";
@@ -76,13 +62,6 @@ TEST(Cli, BenchPrintsStepsPerSecond) {
   const Result r = RunTwbmr("bench " + kSource + "/configs/paper.yaml --repeat 3");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("steps_per_second: "), std::string::npos);
-}
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(Cli, TuneWritesIdenticalGainsWithOneAndTwoThreads) {

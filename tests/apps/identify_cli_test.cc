@@ -7,28 +7,15 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "tests/apps/run_twbmr.h"
 #include <yaml-cpp/yaml.h>
 
 namespace {
 
+using namespace twbmr_test;
+
 namespace fs = std::filesystem;
-const std::string kExe = TWBMR_EXE;
-const std::string kSource = TWBMR_SOURCE_DIR;
-
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result RunTwbmr(const std::string& args) {
-  const std::string cmd = "cd '" + kSource + "' && " + kExe + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  const int rc = pclose(pipe);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc), out};
-}
 
 TEST(IdentifyCli, TheShippedLogIsReproducedByTwbmrLog) {
   // configs/logs/excited.csv is what `twbmr log configs/identify.yaml` writes.

@@ -20,5 +20,6 @@ std::function<int()> AddReportCommand(CLI::App& app);
 std::function<int()> AddLogCommand(CLI::App& app);
 std::function<int()> AddIdentifyCommand(CLI::App& app);
 std::function<int()> AddSweepCommand(CLI::App& app);
+std::function<int()> AddPolesCommand(CLI::App& app);
 
 }  // namespace twbmr

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       twbmr::AddLogCommand,
       twbmr::AddIdentifyCommand,
       twbmr::AddSweepCommand,
+      twbmr::AddPolesCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));

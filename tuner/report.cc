@@ -133,6 +133,20 @@ std::string Verdicts(const Job& job, const Gains& g, const std::vector<RunMetric
                    f->overshoot_alpha, h->overshoot_alpha, less ? "yes" : "no");
     if (g.c2 == 0 && g.c4 == 0) fmt::format_to(o, "\nWith c2 = c4 = 0 the two controllers are identical: the comparison confirms nothing.\n");
   }
+  if (const RunMetrics* b = Find(job, m, "balance")) {
+    const double settle = std::max({b->signal[kSigEx].settle, b->signal[kSigV].settle, b->signal[kSigAlpha].settle});
+    if (settle > 3 || b->overshoot_alpha > 0.4) {
+      fmt::format_to(o, "\n**Not reproduced: balancing from 1 rad by about 3 s with about 0.4 rad of overshoot.** "
+                        "This set settles in {:.2f} s with {:.2f} rad. On its sliding manifold the balancing loop, "
+                        "linearised upright, is third order, s^3 + a2 s^2 + a1 s + a0 with a1 = rho m_p g L / (A - B rho), "
+                        "a0 = kx a1, a2 = (c3 A - B rho kx) / (A - B rho), rho = gamma/zeta, A = R a11 + a12, "
+                        "B = R a12 + a22: kx, rho and c3 place its three poles anywhere, and faster poles swing the body "
+                        "further past upright. The best placement on a grid (`twbmr poles`) settles in 4.7 s at 0.4 rad; "
+                        "the terminal and integral terms the tuner adds move the trade-off (the overshoot sweep below), "
+                        "but no set found settles by 3 s with less than about 0.6 rad.\n",
+                     settle, b->overshoot_alpha);
+    }
+  }
   return fmt::to_string(out);
 }
 

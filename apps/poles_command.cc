@@ -1,4 +1,4 @@
-// twbmr poles JOB [--scenario NAME] [--max-overshoot RAD] [--step S] [--max-rate R]
+// twbmr poles JOB [--scenario NAME] [--max-overshoot RAD] [--step S] [--max-rate R] [--k1 K] [--k2 K]
 // The linear design of the balancing loop (core/sliding_linearisation.h):
 // place the three poles of its sliding-manifold linearisation on a grid (one
 // real pole and a complex pair), simulate each design from the scenario, and
@@ -26,6 +26,7 @@ struct PolesOptions {
   double max_overshoot = 0.4;  // rad
   double step = 0.25;          // 1/s between grid points
   double max_rate = 8;         // 1/s, the fastest pole tried
+  double k1 = 1, k2 = 500;     // a fast reaching law: the linearisation assumes S stays at 0
 };
 
 struct Design {
@@ -34,7 +35,7 @@ struct Design {
   Gains gains;
 };
 
-Design Simulated(const Job& job, const Gains& base, const Scenario& sc, double r, double sg, double w) {
+Design Simulated(const Job& job, Gains base, const Scenario& sc, double r, double sg, double w) {
   Design d{r, sg, w};
   const double q = sg * sg + w * w;
   Gains g = base;
@@ -51,7 +52,9 @@ Design Simulated(const Job& job, const Gains& base, const Scenario& sc, double r
 
 int RunPoles(const PolesOptions& o) {
   const Job job = LoadJob(o.job);
-  const Gains base = ResolveGains(job, o.gains);
+  Gains base = ResolveGains(job, o.gains);
+  base.k1 = o.k1;
+  base.k2 = o.k2;
   const Scenario& sc = SelectScenario(job, o.scenario);
   std::vector<double> grid;
   for (double v = o.step; v <= o.max_rate + 1e-9; v += o.step) grid.push_back(v);
@@ -90,6 +93,8 @@ std::function<int()> AddPolesCommand(CLI::App& app) {
   sub->add_option("--scenario", o->scenario, "Scenario to simulate")->capture_default_str();
   sub->add_option("--max-overshoot", o->max_overshoot, "Overshoot bound (rad)")->capture_default_str();
   sub->add_option("--step", o->step, "Grid step of the pole rates (1/s)")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--k1", o->k1, "Switching gain of the designs")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub->add_option("--k2", o->k2, "Reaching gain of the designs (1/s)")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--max-rate", o->max_rate, "Fastest pole rate tried (1/s)")->capture_default_str()->check(CLI::PositiveNumber);
   return [o] { return RunPoles(*o); };
 }

@@ -65,9 +65,17 @@ Job Variant(const Job& base, const StageSpec& stage, const SweepOptions& o, doub
     }
     if (!found) s.cost.requirements.push_back({"settle_all", o.settle, kHard});
   } else {
+    // The front: this bound hard; the stage's other requirements stay but
+    // soft (a hard settling bound would pull each point off the front, and
+    // without it the search trades settling away entirely).
+    constexpr double kSoft = 20;
     bool found = false;
     for (Requirement& r : s.cost.requirements) {
-      if (r.metric == o.requirement) r.max = value, r.weight = std::max(r.weight, kHard), found = true;
+      if (r.metric == o.requirement) {
+        r.max = value, r.weight = kHard, found = true;
+      } else {
+        r.weight = std::min(r.weight, kSoft);
+      }
     }
     if (!found) s.cost.requirements.push_back({o.requirement, value, kHard});
   }

@@ -68,7 +68,10 @@ scenarios:
     controller: {type: hsmc}
 # The paper's hierarchy (Section 3.3): the balancing loop first, then the
 # heading loop, then the kinematic gains, then a joint polish of all 13 on the
-# robust multi-scenario cost.
+# robust multi-scenario cost. Settling by 3 s (2.95, a margin) is a hard
+# requirement and the 0.4 rad overshoot a soft one: no set found meets both
+# (README, "What the tuned paper set reaches"), and of the two the settling
+# time is the one the paper's other claims (tracking, robustness) rest on.
 tuning:
   seed: 1
   stages:
@@ -86,7 +89,7 @@ tuning:
         scenarios: [balance]
         terms: {settle_all: 1, settle_alpha: 0.5, overshoot_alpha: 2, itae_alpha: 0.5, itae_e_x: 0.2}
         requirements:
-          settle_all: {max: 3.0, weight: 20}
+          settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
       optimizers:
         - {algorithm: GN_CRS2_LM, max_evals: 2500}
@@ -137,7 +140,7 @@ tuning:
         weights: [2, 1, 0.5, 0.5, 0.5, 0.5]
         terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}
         requirements:
-          settle_all: {max: 3.0, weight: 20}
+          settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
       optimizers:
         - {algorithm: LN_SBPLX, max_evals: 300}

@@ -15,23 +15,23 @@ records:
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [balance, track, robust_dist, robust_payload], terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}}
     recorded:
-      cost: 17.35400516655509
+      cost: 15.45329887972628
       metrics:
-        balance.settle_all: 3.261
-        balance.overshoot_alpha: 0.5384649131828256
-        balance.peak_torque: 2786.995023851925
-        track.settle_all: 3.158
-        robust_payload.settle_all: 3.124
+        balance.settle_all: 2.8810000000000002
+        balance.overshoot_alpha: 0.8079680126955914
+        balance.peak_torque: 183.2801285964359
+        track.settle_all: 2.835
+        robust_payload.settle_all: 2.82
     tolerance: {rel: 1e-09, abs: 1e-12}
   - name: tuned_hsmc_compare
     job: paper.yaml
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [compare, compare_hsmc, compare_dist, compare_dist_hsmc], terms: {settle_alpha: 1, settle_e_beta: 1, overshoot_alpha: 1}}
     recorded:
-      cost: 20.18382066427943
+      cost: 26.238087904987594
       metrics:
-        compare.settle_alpha: 3.303
-        compare_hsmc.settle_alpha: 3.269
-        compare.overshoot_alpha: 0.5186611485586341
-        compare_hsmc.overshoot_alpha: 0.5191983983967146
+        compare.settle_alpha: 3.0620000000000003
+        compare_hsmc.settle_alpha: 3.871
+        compare.overshoot_alpha: 0.7618087504599288
+        compare_hsmc.overshoot_alpha: 0.9229035944838405
     tolerance: {rel: 1e-09, abs: 1e-12}

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build/twbmr identify configs/identify.yaml --out reports/paper/identify/identified.yaml --report reports/paper/identify
 build/twbmr sweep configs/paper.yaml --stage balancing --requirement overshoot_alpha \
-  --values 0.3,0.35,0.4,0.45,0.5,0.55,0.6 --budget 0.3 --quiet --out reports/paper/pareto
-build/twbmr sweep configs/paper.yaml --stage balancing --torque-limits 50,100,200,400,800,1600 \
-  --settle 3.0 --budget 0.3 --quiet --out reports/paper/torque_limit
+  --values 0.3,0.35,0.4,0.45,0.5,0.55,0.6 --budget 1 --quiet --out reports/paper/pareto
+build/twbmr sweep configs/paper.yaml --stage balancing --torque-limits 10,20,30,50,100,200 \
+  --settle 2.95 --budget 0.5 --quiet --out reports/paper/torque_limit
 build/twbmr tune configs/paper.yaml --out reports/paper "$@"

@@ -9,10 +9,14 @@
 
 // Debian's fast-cpp-csv-parser: header mapping, column splitting, line numbers.
 #define CSV_IO_NO_THREAD
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#pragma GCC diagnostic ignored "-Wstringop-truncation"  // in the parser's error messages
+#endif
 #include <libfccp/csv.h>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "tuner/input_error.h"
 

@@ -5,7 +5,9 @@
 # tests/fuzz/corpus/<target>/ so that it stays a regression case.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-EXTRA_PACKAGES="clang" bash scripts/install_deps.sh
+# clang with its runtime (libFuzzer) and OpenMP library: Recommends that
+# install_deps.sh does not pull in by itself.
+EXTRA_PACKAGES="clang libclang-rt-dev libomp-dev" bash scripts/install_deps.sh
 seconds="${FUZZ_SECONDS:-60}"
 CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_FUZZ=ON -DTWBMR_BUILD_TESTS=OFF >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target job_parser_fuzz log_reader_fuzz

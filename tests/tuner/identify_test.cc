@@ -106,29 +106,31 @@ TEST(SavitzkyGolay, HeldAverageMatchesTheDerivativeOfAnIntegratedInput) {
   EXPECT_NEAR(sg.Derivative(x, 50, Ts), sg.HeldAverage(u, 50), 1e-9);
 }
 
-TEST(Identify, EquationErrorRecoversKnownParametersFromNoisyLogs) {
-  const Example ex;
+// Identifies the logs of seeds [first, last) and checks each result's
+// accuracy and their joint calibration; returns the results.
+std::vector<IdentifyResult> RecoverOverSeeds(const Example& ex, IdentifyMethod method, unsigned long first,
+                                             unsigned long last) {
+  std::vector<IdentifyResult> results;
   std::vector<double> z;
-  for (unsigned long seed = 20; seed < 28; ++seed) {
-    const IdentifyResult r = Identify(ex.job.plant, ex.Spec(IdentifyMethod::kEquationError), ex.Log(seed));
-    ExpectAccurate(ex, r);
-    for (double v : ZScores(ex, r)) z.push_back(v);
+  for (unsigned long seed = first; seed < last; ++seed) {
+    results.push_back(Identify(ex.job.plant, ex.Spec(method), ex.Log(seed)));
+    ExpectAccurate(ex, results.back());
+    for (double v : ZScores(ex, results.back())) z.push_back(v);
   }
   ExpectCalibrated(z);
+  return results;
+}
+
+TEST(Identify, EquationErrorRecoversKnownParametersFromNoisyLogs) {
+  RecoverOverSeeds(Example(), IdentifyMethod::kEquationError, 20, 28);
 }
 
 TEST(Identify, MultipleShootingRecoversKnownParametersFromNoisyLogs) {
-  const Example ex;
-  std::vector<double> z;
-  for (unsigned long seed = 40; seed < 43; ++seed) {
-    const IdentifyResult r = Identify(ex.job.plant, ex.Spec(IdentifyMethod::kMultipleShooting), ex.Log(seed));
-    ExpectAccurate(ex, r);
-    for (double v : ZScores(ex, r)) z.push_back(v);
+  for (const IdentifyResult& r : RecoverOverSeeds(Example(), IdentifyMethod::kMultipleShooting, 40, 43)) {
     // Output error: the residuals are the sensor noise.
     const double sigma[] = {0.005, 0.002, 0.01, 0.01};
     for (std::size_t c = 0; c < r.channels.size(); ++c) EXPECT_NEAR(r.rms[c], sigma[c], 0.1 * sigma[c]) << r.channels[c];
   }
-  ExpectCalibrated(z);
 }
 
 TEST(Identify, ShippedLogMeetsTheTargetsWithEveryTruthInsideTwoSigma) {

@@ -27,8 +27,7 @@ struct IdentifyOptions {
 
 void Print(const IdentifyResult& r, const std::string& out) {
   for (const ParameterEstimate& e : r.estimates) {
-    std::cout << fmt::format("{:>4} = {:<12.6g} +- {:.3g} ({:.2g} %)\n", kPlantParamNames[e.param], e.value, e.std,
-                             100 * e.std / std::max(std::abs(e.value), 1e-300));
+    std::cout << fmt::format("{:>4} = {:<12.6g} +- {:.3g} ({})\n", kPlantParamNames[e.param], e.value, e.std, e.RelativeStd());
   }
   std::cout << fmt::format("{} iterations ({}), {:.2f} s; condition {:.3g}; written to {}\n", r.iterations, r.termination,
                            r.seconds, r.condition, out);

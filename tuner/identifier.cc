@@ -276,7 +276,7 @@ double CheckIdentifiable(const IdentifySpec& spec, const Eigen::MatrixXd& H, con
   const double condition = std::sqrt(lmax / std::max(lambda[0], 1e-300));
   if (condition > 1e4) {
     Eigen::VectorXd d = scale.asDiagonal() * eig.eigenvectors().col(0);
-    d /= d.cwiseAbs().maxCoeff();
+    d /= d[FirstSignificant(d)];
     res->warnings.push_back(fmt::format("the log excites {} only weakly (condition {:.3g} in relative units): "
                                         "add excitation or fix one of these parameters",
                                         Combination(spec, d), condition));
@@ -338,12 +338,17 @@ void Summarise(const Built& b, const IdentifySpec& spec, const std::vector<doubl
     if (e.at_bound) res->warnings.push_back(fmt::format("{} ended at a bound ({}): its std means little; widen the bounds", name, e.value));
     const double rel = e.std / std::max(std::abs(e.value), 1e-300);
     if (rel > kPoorlyDetermined) {
-      res->warnings.push_back(fmt::format("{} is poorly determined: {:.4g} +- {:.2g} ({:.0f} %)", name, e.value, e.std, 100 * rel));
+      res->warnings.push_back(fmt::format("{} is poorly determined: {:.4g} +- {:.2g} ({})", name, e.value, e.std, e.RelativeStd()));
     }
   }
 }
 
 }  // namespace
+
+std::string ParameterEstimate::RelativeStd() const {
+  if (!(std < std::abs(value))) return "> 100 %";
+  return fmt::format("{:.2g} %", 100 * std / std::abs(value));
+}
 
 IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log) {
   const auto t0 = std::chrono::steady_clock::now();

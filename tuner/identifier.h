@@ -19,6 +19,9 @@ struct ParameterEstimate {
   int param = 0;  // index in kPlantParamNames
   double initial = 0, value = 0, std = 0;
   bool at_bound = false;
+
+  // "0.25 %", or "> 100 %" once the std exceeds the value (a 0 estimate included).
+  std::string RelativeStd() const;
 };
 
 struct IdentifyResult {

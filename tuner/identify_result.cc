@@ -62,8 +62,8 @@ std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance
 std::string FormatEstimatesTable(const IdentifyResult& r) {
   std::string s = "| parameter | initial | estimate | std | relative std |\n|---|---:|---:|---:|---:|\n";
   for (const ParameterEstimate& e : r.estimates) {
-    s += fmt::format("| {} | {:.6g} | {:.6g} | {:.3g} | {:.3g} % |\n", kPlantParamNames[e.param], e.initial, e.value, e.std,
-                     100 * e.std / std::max(std::abs(e.value), 1e-300));
+    s += fmt::format("| {} | {:.6g} | {:.6g} | {:.3g} | {} |\n", kPlantParamNames[e.param], e.initial, e.value, e.std,
+                     e.RelativeStd());
   }
   return s;
 }

@@ -170,6 +170,25 @@ TEST(Identify, APitchInertiaLargeEnoughToMatterIsRecoveredWithinFivePercent) {
   }
 }
 
+TEST(Identify, SaysWhenALogWithoutExcitationIsTooPoor) {
+  // The same closed loop with no excitation: settled, it carries little.
+  Example ex;
+  const_cast<Scenario&>(ex.scenario()).excitation = Excitation{};
+  const IdentifyResult r = Identify(ex.job.plant, ex.Spec(IdentifyMethod::kEquationError), ex.Log(17));
+  bool weak = false;
+  for (const std::string& w : r.warnings) weak = weak || w.find("only weakly") != std::string::npos;
+  EXPECT_TRUE(weak);
+  EXPECT_GT(r.condition, 1e4);
+  const ParameterEstimate& ib = Estimate(r, "I_B");
+  EXPECT_GT(ib.std, std::abs(ib.value) * 0.5);  // no precision claimed
+}
+
+TEST(Identify, RelativeStdSaysWhenTheStdExceedsTheValue) {
+  EXPECT_EQ((ParameterEstimate{0, 1, 30, 0.3}).RelativeStd(), "1 %");
+  EXPECT_EQ((ParameterEstimate{0, 1, 0, 0.05}).RelativeStd(), "> 100 %");
+  EXPECT_EQ((ParameterEstimate{0, 1, -0.01, 0.05}).RelativeStd(), "> 100 %");
+}
+
 TEST(Identify, RefusesAStructurallyNonIdentifiableSet) {
   // Only I_C + 2K and I_C - I_A enter the equations.
   const Example ex;

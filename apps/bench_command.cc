@@ -3,6 +3,10 @@
 // twbmr bench JOB --tune: the job's whole tuning with 1 and then 2 threads in
 // one run: cost evaluations per second, the speedup, and whether the gains
 // are identical.
+// twbmr bench JOB --identify: the job's identification by both methods on
+// its log, one thread. Every mode ends with the process's peak memory.
+#include <sys/resource.h>
+
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -12,7 +16,9 @@
 #include "apps/command.h"
 #include "apps/job_gains.h"
 #include "objectives/metrics.h"
+#include "tuner/identifier.h"
 #include "tuner/input_error.h"
+#include "tuner/log_data.h"
 #include "tuner/job_reader.h"
 #include "tuner/tuner.h"
 
@@ -25,7 +31,31 @@ struct BenchOptions {
   std::string scenario = "balance";
   int repeat = 200;
   bool tune = false;
+  bool identify = false;
 };
+
+// Peak resident memory of this process so far (Linux reports KiB).
+double PeakMebibytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+int RunIdentifyBench(const Job& job) {
+  if (!job.identify) throw InputError(job.file + ": --identify needs a job with an identify: section");
+  const LogData log = ReadLog(job.identify->log, job.controller.Ts);
+  for (IdentifyMethod method : {IdentifyMethod::kEquationError, IdentifyMethod::kMultipleShooting}) {
+    IdentifySpec spec = *job.identify;
+    spec.method = method;
+    const auto start = std::chrono::steady_clock::now();
+    const IdentifyResult r = Identify(job.plant, spec, log);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const char* name = method == IdentifyMethod::kEquationError ? "equation_error" : "multiple_shooting";
+    std::cout << fmt::format("{}_seconds: {:.3f}\n{}_iterations: {}\n", name, seconds, name, r.iterations);
+  }
+  std::cout << fmt::format("samples: {}\npeak_memory_mib: {:.1f}\n", log.size(), PeakMebibytes());
+  return 0;
+}
 
 int RunTuneBench(const Job& job) {
   if (!job.tuning || !job.gains) throw InputError(job.file + ": --tune needs a job with gains and a tuning: section");
@@ -44,12 +74,14 @@ int RunTuneBench(const Job& job) {
   }
   std::cout << fmt::format("evaluations: {}\nspeedup_2_over_1: {:.3f}\nidentical_gains: {}\n", result[0].evaluations,
                            seconds[0] / seconds[1], result[0].best.ToArray() == result[1].best.ToArray() ? "yes" : "no");
+  std::cout << fmt::format("peak_memory_mib: {:.1f}\n", PeakMebibytes());
   return 0;
 }
 
 int RunBench(const BenchOptions& o) {
   const Job job = LoadJob(o.job);
   if (o.tune) return RunTuneBench(job);
+  if (o.identify) return RunIdentifyBench(job);
   const Gains gains = ResolveGains(job, o.gains);
   const Scenario& sc = SelectScenario(job, o.scenario);
   long long samples = 0;
@@ -66,6 +98,7 @@ int RunBench(const BenchOptions& o) {
   std::cout << fmt::format("scenario: {}\nruns: {}\nsamples: {}\nseconds: {:.4f}\n", sc.name, o.repeat, samples, seconds);
   std::cout << fmt::format("ms_per_run: {:.4f}\n", 1e3 * seconds / o.repeat);
   std::cout << fmt::format("steps_per_second: {:.0f}\n", samples / seconds);
+  std::cout << fmt::format("peak_memory_mib: {:.1f}\n", PeakMebibytes());
   std::cerr << fmt::format("(checksum {:.6g})\n", checksum);
   return 0;
 }
@@ -79,6 +112,7 @@ std::function<int()> AddBenchCommand(CLI::App& app) {
   sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
   sub->add_option("--scenario", o->scenario, "Scenario to run")->capture_default_str();
   sub->add_option("--repeat", o->repeat, "Number of runs")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_flag("--identify", o->identify, "Time the job's identification by both methods on its log");
   sub->add_flag("--tune", o->tune, "Time the job's tuning with 1 and 2 threads: evaluations per second and speedup");
   return [o] { return RunBench(*o); };
 }

@@ -62,6 +62,15 @@ TEST(Cli, BenchPrintsStepsPerSecond) {
   const Result r = RunTwbmr("bench " + kSource + "/configs/paper.yaml --repeat 3");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("steps_per_second: "), std::string::npos);
+  EXPECT_NE(r.output.find("peak_memory_mib: "), std::string::npos);
+}
+
+TEST(Cli, BenchTimesBothIdentificationMethods) {
+  const Result r = RunTwbmr("bench configs/identify.yaml --identify");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("equation_error_seconds: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("multiple_shooting_seconds: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("samples: 10001"), std::string::npos) << r.output;
 }
 
 TEST(Cli, TuneWritesIdenticalGainsWithOneAndTwoThreads) {

@@ -30,8 +30,13 @@ std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance
   fmt::format_to(o, "# Plant parameters identified by twbmr identify{}.\n", r.interrupted ? " (INTERRUPTED: best so far)" : "");
   fmt::format_to(o, "parameters:\n");
   for (const ParameterEstimate& e : r.estimates) {
-    fmt::format_to(o, "  {}: {{value: {}, std: {}, initial: {}}}\n", kPlantParamNames[e.param], e.value, e.std, e.initial);
+    fmt::format_to(o, "  {}: {{value: {}, std: {}}}\n", kPlantParamNames[e.param], e.value, e.std);
   }
+  fmt::format_to(o, "initial: {{");
+  for (std::size_t i = 0; i < r.estimates.size(); ++i) {
+    fmt::format_to(o, "{}{}: {}", i ? ", " : "", kPlantParamNames[r.estimates[i].param], r.estimates[i].initial);
+  }
+  fmt::format_to(o, "}}\n");
   fmt::format_to(o, "correlation:\n  names: [");
   for (std::size_t i = 0; i < r.estimates.size(); ++i) fmt::format_to(o, "{}{}", i ? ", " : "", kPlantParamNames[r.estimates[i].param]);
   fmt::format_to(o, "]\n  matrix:\n");

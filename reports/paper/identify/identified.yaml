@@ -1,9 +1,10 @@
 # Plant parameters identified by twbmr identify.
 parameters:
-  m_p: {value: 30.055705474697223, std: 0.07625407723781752, initial: 20}
-  J: {value: 0.029950629771546593, std: 5.513947465008734e-05, initial: 0.01}
-  I_B: {value: 0.00628968288985471, std: 0.002891172012004737, initial: 0.01}
-  c: {value: 0.9001655655496744, std: 0.0007284922996680979, initial: 0.3}
+  m_p: {value: 30.055705474697223, std: 0.07625407723781752}
+  J: {value: 0.029950629771546593, std: 5.513947465008734e-05}
+  I_B: {value: 0.00628968288985471, std: 0.002891172012004737}
+  c: {value: 0.9001655655496744, std: 0.0007284922996680979}
+initial: {m_p: 20, J: 0.01, I_B: 0.01, c: 0.3}
 correlation:
   names: [m_p, J, I_B, c]
   matrix:

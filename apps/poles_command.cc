@@ -36,7 +36,10 @@ struct Design {
 };
 
 Design Simulated(const Job& job, Gains base, const Scenario& sc, double r, double sg, double w) {
-  Design d{r, sg, w};
+  Design d;
+  d.real = r;
+  d.sigma = sg;
+  d.omega = w;
   const double q = sg * sg + w * w;
   Gains g = base;
   g.c1 = g.c2 = g.c4 = 0;  // the linear design

@@ -50,14 +50,30 @@ inline constexpr const char* kPlantParamNames[] = {"D",   "L",   "R",   "m_p", "
                                                    "K",   "I_A", "I_B", "I_C", "g",   "c"};
 inline constexpr int kNumPlantParams = 12;
 
+// The member at index i of kPlantParamNames (0 <= i < kNumPlantParams).
+template <typename T>
+T& PlantParamAt(PlantParamsT<T>& p, int i) {
+  T* const fields[] = {&p.D, &p.L, &p.R, &p.m_p, &p.m_w, &p.J, &p.K, &p.I_A, &p.I_B, &p.I_C, &p.g, &p.c};
+  return *fields[i];
+}
+template <typename T>
+const T& PlantParamAt(const PlantParamsT<T>& p, int i) {
+  return PlantParamAt(const_cast<PlantParamsT<T>&>(p), i);
+}
+
+// Index of the named parameter in kPlantParamNames, or -1.
+inline int PlantParamIndex(const std::string_view name) {
+  for (int i = 0; i < kNumPlantParams; ++i) {
+    if (name == kPlantParamNames[i]) return i;
+  }
+  return -1;
+}
+
 // Pointer to the named member, or nullptr for an unknown name.
 template <typename T>
 T* PlantParamByName(PlantParamsT<T>& p, const std::string_view name) {
-  T* const fields[] = {&p.D, &p.L, &p.R, &p.m_p, &p.m_w, &p.J, &p.K, &p.I_A, &p.I_B, &p.I_C, &p.g, &p.c};
-  for (int i = 0; i < kNumPlantParams; ++i) {
-    if (name == kPlantParamNames[i]) return fields[i];
-  }
-  return nullptr;
+  const int i = PlantParamIndex(name);
+  return i < 0 ? nullptr : &PlantParamAt(p, i);
 }
 
 }  // namespace twbmr

@@ -50,8 +50,8 @@ void InitProblem(Built* b, const PlantParams& nominal, const IdentifySpec& spec)
   b->problem = std::make_unique<ceres::Problem>(b->options);
   b->loss = MakeLoss(spec);
   PlantParams p = nominal;
-  for (const FreeParameter& f : spec.free) *PlantParamByName(p, kPlantParamNames[f.param]) = f.initial;
-  for (int i = 0; i < kNumPlantParams; ++i) b->theta[i] = *PlantParamByName(p, kPlantParamNames[i]);
+  for (const FreeParameter& f : spec.free) PlantParamAt(p, f.param) = f.initial;
+  for (int i = 0; i < kNumPlantParams; ++i) b->theta[i] = PlantParamAt(p, i);
 }
 
 void FreeTheta(Built* b, const IdentifySpec& spec) {

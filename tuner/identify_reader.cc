@@ -19,13 +19,6 @@ bool MayBeFree(const std::string& name) {
   return false;
 }
 
-int PlantParamIndex(const std::string& name) {
-  for (int i = 0; i < kNumPlantParams; ++i) {
-    if (name == kPlantParamNames[i]) return i;
-  }
-  return -1;
-}
-
 FreeParameter ReadFreeParameter(MapReader r, int index, double nominal) {
   FreeParameter f;
   f.param = index;
@@ -93,10 +86,10 @@ IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const std::st
   MapReader free = r.Map("free");
   const std::vector<std::string> names = free.Keys();
   if (names.empty()) r.Fail("free", "names no parameter to identify");
-  PlantParams p = nominal;
   for (const std::string& name : names) {
     if (!MayBeFree(name)) free.Fail(name, "cannot be identified: expected one of m_p c I_A I_B I_C J K L m_w");
-    spec.free.push_back(ReadFreeParameter(free.Map(name), PlantParamIndex(name), *PlantParamByName(p, name)));
+    const int index = PlantParamIndex(name);
+    spec.free.push_back(ReadFreeParameter(free.Map(name), index, PlantParamAt(nominal, index)));
   }
   free.Finish();
   // In the order of kPlantParamNames, the order of the tangent space of the

@@ -17,7 +17,7 @@ namespace twbmr {
 template <typename T>
 PlantParamsT<T> PlantFromArray(const T* theta) {
   PlantParamsT<T> p;
-  for (int i = 0; i < kNumPlantParams; ++i) *PlantParamByName(p, kPlantParamNames[i]) = theta[i];
+  for (int i = 0; i < kNumPlantParams; ++i) PlantParamAt(p, i) = theta[i];
   return p;
 }
 

@@ -56,7 +56,7 @@ std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance
   for (const std::string& w : r.warnings) fmt::format_to(o, "  - {}\n", Quote(w));
   fmt::format_to(o, "plant: {{");
   for (int i = 0; i < kNumPlantParams; ++i) {
-    fmt::format_to(o, "{}{}: {}", i ? ", " : "", kPlantParamNames[i], *PlantParamByName(const_cast<PlantParams&>(r.plant), kPlantParamNames[i]));
+    fmt::format_to(o, "{}{}: {}", i ? ", " : "", kPlantParamNames[i], PlantParamAt(r.plant, i));
   }
   fmt::format_to(o, "}}\n");
   fmt::format_to(o, "job: {}\njob_hash: {}\nlog: {}\nlog_hash: {}\n", Quote(p.job_file), p.job_hash, Quote(p.log_file), p.log_hash);

@@ -22,7 +22,7 @@ std::array<double, kNumPlantParams> Theta() {
   p.J = 0.03;
   p.I_B = 0.02;
   std::array<double, kNumPlantParams> theta{};
-  for (int i = 0; i < kNumPlantParams; ++i) theta[i] = *PlantParamByName(p, kPlantParamNames[i]);
+  for (int i = 0; i < kNumPlantParams; ++i) theta[i] = PlantParamAt(p, i);
   return theta;
 }
 

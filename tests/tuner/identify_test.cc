@@ -35,7 +35,7 @@ struct Example {
   }
   double True(int param) const {
     PlantParams p = scenario().plant;
-    return *PlantParamByName(p, kPlantParamNames[param]);
+    return PlantParamAt(p, param);
   }
 };
 

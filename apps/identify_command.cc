@@ -49,10 +49,8 @@ int RunIdentify(const IdentifyOptions& o) {
     std::cerr << "twbmr: cannot identify: " << e.what() << "\n";
     return 1;
   }
-  const std::filesystem::path parent = std::filesystem::path(o.out).parent_path();
-  std::error_code ec;
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  if (ec) throw InputError(o.out + ": cannot create its directory: " + ec.message());
+  const std::string parent = std::filesystem::path(o.out).parent_path().string();
+  if (!parent.empty()) MakeDirectories(parent, "output");
   WriteFileAtomically(o.out, FormatIdentifyYaml(result, {o.job, HashFile(o.job), spec.log, HashFile(spec.log)}));
   Print(result, o.out);
   if (!o.report.empty()) WriteIdentifyReport(o.report, o.job, job.plant, spec, log, result);

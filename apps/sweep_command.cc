@@ -131,9 +131,7 @@ int RunSweep(const SweepOptions& o) {
   const Job base = LoadJob(o.job);
   if (!base.gains) throw InputError(o.job + ": gains: missing; the sweep starts from the job's gains");
   const StageSpec& stage = FindStage(base, o.stage);
-  std::error_code ec;
-  std::filesystem::create_directories(o.out, ec);
-  if (ec) throw InputError(o.out + ": cannot create the output directory: " + ec.message());
+  MakeDirectories(o.out, "output");
   InstallInterruptHandlers();
   std::vector<Point> points;
   for (double value : torque ? o.torque_limits : o.values) {

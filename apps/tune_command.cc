@@ -1,5 +1,4 @@
 // twbmr tune JOB [--out DIR] [--threads N] [--seed S] [--resume DIR] [--stop-after N]
-#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -30,12 +29,6 @@ struct TuneCommandOptions {
   long stop_after = 0;  // evaluations, then stop as if interrupted
 };
 
-void MakeDirectory(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError(dir + ": cannot create the output directory: " + ec.message());
-}
-
 int RunTune(const TuneCommandOptions& o) {
   const Job job = LoadJob(o.job, o.plant);
   if (!job.tuning) throw InputError(o.job + ": tuning: missing; the job has nothing to tune");
@@ -48,7 +41,7 @@ int RunTune(const TuneCommandOptions& o) {
   options.progress = !o.quiet;
   options.stop_after = o.stop_after;
   if (!o.resume.empty()) options.replay = ReadCheckpoint(o.resume + "/checkpoint.csv", job_hash, options.seed);
-  MakeDirectory(out);
+  MakeDirectories(out, "output");
   InstallInterruptHandlers();
   const TuneResult r = Tune(job, *job.tuning, options);
   // Always: an interrupted run resumes from it, a finished one documents itself.

@@ -14,6 +14,12 @@
 
 namespace twbmr {
 
+void MakeDirectories(const std::string& dir, const std::string& what) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir + ": cannot create the " + what + " directory: " + ec.message());
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);

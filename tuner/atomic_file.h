@@ -10,4 +10,8 @@ namespace twbmr {
 // written, and leaves any earlier file at that path intact.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
+// Creates dir and its parents; InputError "dir: cannot create the <what>
+// directory: reason" when it cannot.
+void MakeDirectories(const std::string& dir, const std::string& what);
+
 }  // namespace twbmr

@@ -1,6 +1,5 @@
 #include "tuner/identify_report.h"
 
-#include <filesystem>
 #include <iterator>
 
 #include <fmt/format.h>
@@ -9,7 +8,6 @@
 #include "tuner/gnuplot.h"
 #include "tuner/identify_result.h"
 #include "tuner/identify_residuals.h"
-#include "tuner/input_error.h"
 
 namespace twbmr {
 namespace {
@@ -49,9 +47,7 @@ std::string FitScript(double t_max) {
 
 bool WriteIdentifyReport(const std::string& out_dir, const std::string& job_file, const PlantParams& nominal,
                          const IdentifySpec& spec, const LogData& log, const IdentifyResult& result) {
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir + "/data", ec);
-  if (ec) throw InputError(out_dir + ": cannot create the report directory: " + ec.message());
+  MakeDirectories(out_dir + "/data", "report");
   const double segment = 0.25;  // long enough to see the plant's instability act
   WriteFileAtomically(out_dir + "/data/fit.csv", FitCsv(log, ResimulateInSegments(result.plant, log, segment),
                                                         ResimulateInSegments(nominal, log, segment)));

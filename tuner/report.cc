@@ -155,9 +155,7 @@ std::string Verdicts(const Job& job, const Gains& g, const std::vector<RunMetric
 std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const ReportOptions& options) {
   namespace fs = std::filesystem;
   const std::string data = options.out_dir + "/data";
-  std::error_code ec;
-  fs::create_directories(data, ec);
-  if (ec) throw InputError(data + ": cannot create the report directory: " + ec.message());
+  MakeDirectories(data, "report");
   std::vector<RunMetrics> metrics;
   for (const Scenario& sc : job.scenarios) {
     RunSummary summary;
@@ -167,6 +165,7 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
   }
   const bool have_history = !options.history_file.empty() && fs::exists(options.history_file);
   if (have_history && fs::path(options.history_file) != fs::path(options.out_dir + "/history.csv")) {
+    std::error_code ec;  // best effort: the report is written without it
     fs::copy_file(options.history_file, options.out_dir + "/history.csv", fs::copy_options::overwrite_existing, ec);
   }
   std::vector<Figure> figures;

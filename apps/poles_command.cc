@@ -1,11 +1,16 @@
 // twbmr poles JOB [--scenario NAME] [--max-overshoot RAD] [--step S] [--max-rate R] [--k1 K] [--k2 K]
+//                  [--tilts a,b,... [--out DIR]]
 // The linear design of the balancing loop (core/sliding_linearisation.h):
 // place the three poles of its sliding-manifold linearisation on a grid (one
 // real pole and a complex pair), simulate each design from the scenario, and
 // print the one that settles first with the overshoot bound met. It bounds
 // what kx, gamma/zeta and c3 alone can do; the tuner adds the terminal terms.
+// With --tilts it reruns the grid from smaller initial tilts, bands and bound
+// scaled alike, so that the smallest tilt shows the linear model's own limit
+// and the larger ones how the nonlinearity of a 1 rad start costs settling.
 #include <omp.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -16,41 +21,185 @@
 #include "core/sliding_linearisation.h"
 #include "objectives/metrics.h"
 #include "tuner/job_reader.h"
+#include "tuner/atomic_file.h"
+#include "tuner/gnuplot.h"
+#include "tuner/input_error.h"
 #include "tuner/result_files.h"
 
 namespace twbmr {
 namespace {
 
 struct PolesOptions {
-  std::string job, gains, scenario = "balance";
-  double max_overshoot = 0.4;  // rad
+  std::string job, gains, scenario = "balance", out;
+  double max_overshoot = 0.4;  // rad, from the scenario's own tilt
   double step = 0.25;          // 1/s between grid points
   double max_rate = 8;         // 1/s, the fastest pole tried
   double k1 = 1, k2 = 500;     // a fast reaching law: the linearisation assumes S stays at 0
+  std::vector<double> tilts;   // rad: rerun the grid from each initial tilt
 };
 
 struct Design {
   double real = 0, sigma = 0, omega = 0;  // poles -real and -sigma +- j omega
   double settle = 1e9, overshoot = 0, peak = 0;
+  bool up = false;
   Gains gains;
 };
 
-Design Simulated(const Job& job, Gains base, const Scenario& sc, double r, double sg, double w) {
+// The scenario started from `scale` times its initial state, with the bands
+// scaled alike: for the linearisation the response is then the same curve.
+struct ScaledCase {
+  Scenario scenario;
+  Bands bands;
+  double scale = 1;
+};
+
+ScaledCase Scaled(const Scenario& sc, double scale) {
+  ScaledCase c{sc, {}, scale};
+  c.scenario.initial = sc.initial * scale;
+  c.bands.position *= scale;
+  c.bands.speed *= scale;
+  c.bands.angle *= scale;
+  return c;
+}
+
+Gains Placed(const Job& job, Gains g, double r, double sg, double w) {
+  const double q = sg * sg + w * w;
+  g.c1 = g.c2 = g.c4 = 0;  // the linear design
+  return PlaceBalancingPoles(job.plant, g, {r + 2 * sg, 2 * sg * r + q, r * q});
+}
+
+// Settling and overshoot (relative to the scale) of the design on the case.
+// The switching gain k1 scales too: it is a torque, and unscaled it would
+// chatter across bands scaled far below it.
+void Simulate(const Job& job, const ScaledCase& c, Design* d) {
+  Gains g = d->gains;
+  g.k1 *= c.scale;
+  const RunMetrics m = EvaluateScenario(job.plant, g, c.scenario, c.bands);
+  d->up = !m.failed();
+  if (!d->up) return;
+  d->settle = std::max({m.signal[kSigEx].settle, m.signal[kSigV].settle, m.signal[kSigAlpha].settle});
+  d->overshoot = m.overshoot_alpha / c.scale;
+  d->peak = m.peak_torque;
+}
+
+Design Simulated(const Job& job, const Gains& base, const ScaledCase& c, double r, double sg, double w) {
   Design d;
   d.real = r;
   d.sigma = sg;
   d.omega = w;
-  const double q = sg * sg + w * w;
-  Gains g = base;
-  g.c1 = g.c2 = g.c4 = 0;  // the linear design
-  d.gains = PlaceBalancingPoles(job.plant, g, {r + 2 * sg, 2 * sg * r + q, r * q});
+  d.gains = Placed(job, base, r, sg, w);
   if (!(d.gains.c3 > 0 && d.gains.kx > 0 && d.gains.gamma > 0)) return d;
-  const RunMetrics m = EvaluateScenario(job.plant, d.gains, sc);
-  if (m.failed()) return d;
-  d.settle = std::max({m.signal[kSigEx].settle, m.signal[kSigV].settle, m.signal[kSigAlpha].settle});
-  d.overshoot = m.overshoot_alpha;
-  d.peak = m.peak_torque;
+  Simulate(job, c, &d);
   return d;
+}
+
+// The grid's fastest design with the overshoot bound met; settle 1e9 if none.
+Design Fastest(const Job& job, const Gains& base, const ScaledCase& c, const PolesOptions& o, int* simulated) {
+  std::vector<double> grid;
+  for (double v = o.step; v <= o.max_rate + 1e-9; v += o.step) grid.push_back(v);
+  const int n = static_cast<int>(grid.size());
+  const int total = n * n * (n + 1);  // omega also takes 0
+  std::vector<Design> designs(static_cast<std::size_t>(total));
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int i = 0; i < total; ++i) {
+    const int a = i / (n * (n + 1)), b = (i / (n + 1)) % n, k = i % (n + 1);
+    designs[i] = Simulated(job, base, c, grid[a], grid[b], k == 0 ? 0.0 : grid[k - 1]);
+  }
+  // Reduced in grid order: the answer does not depend on the threads.
+  Design best;
+  for (const Design& d : designs) {
+    if (d.up && d.overshoot <= o.max_overshoot && d.settle < best.settle) best = d;
+  }
+  *simulated = total;
+  return best;
+}
+
+// unit: how the overshoot reads ("rad", or "x the tilt" when scaled).
+std::string Describe(const Design& d, const char* unit) {
+  return fmt::format("poles -{} and -{} +- {}j; settles in {:.3f} s, overshoot {:.3f} {}, peak torque {:.0f} N m",
+                     d.real, d.sigma, d.omega, d.settle, d.overshoot, unit, d.peak);
+}
+
+int RunSingle(const Job& job, const Gains& base, const Scenario& sc, const PolesOptions& o) {
+  int total = 0;
+  const Design best = Fastest(job, base, Scaled(sc, 1), o, &total);
+  std::cout << fmt::format("{} designs simulated on {}\n", total, sc.name);
+  if (best.settle >= 1e9) {
+    std::cout << fmt::format("no design of the grid keeps the overshoot within {} rad\n", o.max_overshoot);
+    return 0;
+  }
+  std::cout << fmt::format("fastest with overshoot <= {} rad: {}\n", o.max_overshoot, Describe(best, "rad"));
+  std::cout << "gains: " << FormatGainsMap(best.gains) << "\n";
+  return 0;
+}
+
+// One row per tilt: the fastest design from that tilt, and the design that is
+// fastest from the smallest tilt (the linear optimum) simulated from it.
+struct TiltRow {
+  double tilt = 0;
+  Design fastest, linear_optimum;
+};
+
+std::string TiltCsv(const std::vector<TiltRow>& rows, const PlantParams& p) {
+  std::string s = "tilt,fastest_settle,fastest_overshoot_ratio,fastest_peak_torque,fastest_rho,"
+                  "singular_rho,linear_optimum_up,linear_optimum_settle,linear_optimum_overshoot_ratio,fastest_gains\n";
+  for (const TiltRow& r : rows) {
+    const Design& f = r.fastest;
+    const Design& l = r.linear_optimum;
+    const bool found = f.settle < 1e9;
+    s += fmt::format("{},{},{},{},{},{},{},{},{},\"{}\"\n", r.tilt, found ? fmt::format("{}", f.settle) : "nan",
+                     found ? fmt::format("{}", f.overshoot) : "nan", f.peak, f.gains.gamma / f.gains.zeta,
+                     SingularRho(p, r.tilt), l.up ? 1 : 0, l.up ? fmt::format("{}", l.settle) : "nan",
+                     l.up ? fmt::format("{}", l.overshoot) : "nan", found ? FormatGainsMap(f.gains) : "");
+  }
+  return s;
+}
+
+std::string TiltScript(double max_overshoot, double step) {
+  return GnuplotPreamble() + fmt::format(
+      "set output 'tilt.png'\nset multiplot layout 2,1 title 'Linear designs of the balancing loop (twbmr poles, grid step {} /s)'\n"
+      "set xlabel 'initial tilt alpha(0) (rad)'\nset yrange [0:*]\n"
+      "set ylabel 'settling time (s)'\nset title 'Fastest design with overshoot <= {} x the tilt (bands scaled with the tilt)'\n"
+      "plot 'tilt.csv' using 1:2 with linespoints lw 2 pt 7 title 'fastest design from this tilt', "
+      "3 with lines dt 2 title 'paper: about 3 s'\n"
+      "set ylabel 'overshoot / tilt'\nset title 'The small-tilt optimum started from larger tilts (missing where it falls)'\n"
+      "plot 'tilt.csv' using 1:9 with linespoints lw 2 pt 5 title 'small-tilt optimum', "
+      "{} with lines dt 2 title 'bound'\nunset multiplot\n",
+      step, max_overshoot, max_overshoot);
+}
+
+int RunTilts(const Job& job, const Gains& base, const Scenario& sc, const PolesOptions& o) {
+  const double alpha0 = sc.initial[kAlpha];
+  if (alpha0 == 0) throw InputError(o.job + ": scenario '" + sc.name + "' starts upright; --tilts scales its initial tilt");
+  std::vector<double> tilts = o.tilts;
+  std::sort(tilts.begin(), tilts.end());
+  if (!o.out.empty()) MakeDirectories(o.out, "output");
+  std::vector<TiltRow> rows;
+  for (double tilt : tilts) {
+    const ScaledCase c = Scaled(sc, tilt / alpha0);
+    TiltRow row;
+    row.tilt = tilt;
+    int total = 0;
+    row.fastest = Fastest(job, base, c, o, &total);
+    if (rows.empty()) {
+      row.linear_optimum = row.fastest;
+    } else {
+      row.linear_optimum.gains = rows.front().fastest.gains;
+      Simulate(job, c, &row.linear_optimum);
+    }
+    rows.push_back(row);
+    const Design& f = row.fastest;
+    std::cout << fmt::format("tilt {:.3g} rad: {}; small-tilt optimum: {}\n", tilt,
+                             f.settle < 1e9 ? Describe(f, "x the tilt") : "no design within the bound",
+                             row.linear_optimum.up ? fmt::format("{:.3f} s, overshoot {:.3f} x the tilt",
+                                                                 row.linear_optimum.settle, row.linear_optimum.overshoot)
+                                                   : "falls");
+  }
+  if (!o.out.empty()) {
+    WriteFileAtomically(o.out + "/tilt.csv", TiltCsv(rows, job.plant));
+    RunGnuplot(o.out, TiltScript(o.max_overshoot, o.step));
+  }
+  return 0;
 }
 
 int RunPoles(const PolesOptions& o) {
@@ -59,31 +208,7 @@ int RunPoles(const PolesOptions& o) {
   base.k1 = o.k1;
   base.k2 = o.k2;
   const Scenario& sc = SelectScenario(job, o.scenario);
-  std::vector<double> grid;
-  for (double v = o.step; v <= o.max_rate + 1e-9; v += o.step) grid.push_back(v);
-  const int n = static_cast<int>(grid.size());
-  const int total = n * n * (n + 1);  // omega also takes 0
-  std::vector<Design> designs(static_cast<std::size_t>(total));
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < total; ++i) {
-    const int a = i / (n * (n + 1)), b = (i / (n + 1)) % n, c = i % (n + 1);
-    designs[i] = Simulated(job, base, sc, grid[a], grid[b], c == 0 ? 0.0 : grid[c - 1]);
-  }
-  // Reduced in grid order: the answer does not depend on the threads.
-  const Design* best = nullptr;
-  for (const Design& d : designs) {
-    if (d.overshoot <= o.max_overshoot && d.settle < 1e9 && (!best || d.settle < best->settle)) best = &d;
-  }
-  std::cout << fmt::format("{} designs simulated on {}\n", total, sc.name);
-  if (!best) {
-    std::cout << fmt::format("no design of the grid keeps the overshoot within {} rad\n", o.max_overshoot);
-    return 0;
-  }
-  std::cout << fmt::format("fastest with overshoot <= {} rad: poles -{} and -{} +- {}j; settles in {:.3f} s, "
-                           "overshoot {:.3f} rad, peak torque {:.0f} N m\n",
-                           o.max_overshoot, best->real, best->sigma, best->omega, best->settle, best->overshoot, best->peak);
-  std::cout << "gains: " << FormatGainsMap(best->gains) << "\n";
-  return 0;
+  return o.tilts.empty() ? RunSingle(job, base, sc, o) : RunTilts(job, base, sc, o);
 }
 
 }  // namespace
@@ -99,6 +224,9 @@ std::function<int()> AddPolesCommand(CLI::App& app) {
   sub->add_option("--k1", o->k1, "Switching gain of the designs")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--k2", o->k2, "Reaching gain of the designs (1/s)")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--max-rate", o->max_rate, "Fastest pole rate tried (1/s)")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--tilts", o->tilts, "Initial tilts (rad) to rerun the grid from, comma separated; bands and bound scale with them")
+      ->delimiter(',')->check(CLI::PositiveNumber);
+  sub->add_option("--out", o->out, "With --tilts: write DIR/tilt.csv and DIR/tilt.png");
   return [o] { return RunPoles(*o); };
 }
 

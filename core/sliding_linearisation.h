@@ -21,11 +21,23 @@ struct BalancingPolynomial {
   double a2 = 0, a1 = 0, a0 = 0;  // s^3 + a2 s^2 + a1 s + a0
 };
 
-// A and B of the torque-free combination of the equations, upright.
-inline void TorqueFreeInertias(const PlantParams& p, double* A, double* B) {
-  const Mechanics<double> m = ComputeMechanics(p, 0.0, 0.0, 0.0, 0.0);
+// A and B of the torque-free combination of the equations at tilt alpha
+// (upright by default, where the linearisation lives).
+inline void TorqueFreeInertias(const PlantParams& p, double* A, double* B, double alpha = 0) {
+  const Mechanics<double> m = ComputeMechanics(p, alpha, 0.0, 0.0, 0.0);
   *A = p.R * m.a11 + m.a12;
   *B = p.R * m.a12 + m.a22;
+}
+
+// The gamma/zeta at which the u1 denominator zeta g1 + gamma g2 (proportional
+// to B rho - A) vanishes at tilt alpha: A/B, 2.10 upright and 1.56 at 1 rad
+// for the paper's robot, since a12 = m_p L cos(alpha) shrinks A faster than B.
+// A design with a larger rho has its control law change sign before the body
+// is upright, so the fast placements of the linear design fall from 1 rad.
+inline double SingularRho(const PlantParams& p, double alpha) {
+  double A = 0, B = 0;
+  TorqueFreeInertias(p, &A, &B, alpha);
+  return A / B;
 }
 
 inline BalancingPolynomial BalancingPolynomialOf(const PlantParams& p, const Gains& g) {

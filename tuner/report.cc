@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/sliding_linearisation.h"
 #include "objectives/metrics.h"
 #include "tuner/atomic_file.h"
 #include "tuner/gnuplot.h"
@@ -137,14 +138,20 @@ std::string Verdicts(const Job& job, const Gains& g, const std::vector<RunMetric
     const double settle = std::max({b->signal[kSigEx].settle, b->signal[kSigV].settle, b->signal[kSigAlpha].settle});
     if (settle > 3 || b->overshoot_alpha > 0.4) {
       fmt::format_to(o, "\n**Not reproduced: balancing from 1 rad by about 3 s with about 0.4 rad of overshoot.** "
-                        "This set settles in {:.2f} s with {:.2f} rad. On its sliding manifold the balancing loop, "
-                        "linearised upright, is third order, s^3 + a2 s^2 + a1 s + a0 with a1 = rho m_p g L / (A - B rho), "
-                        "a0 = kx a1, a2 = (c3 A - B rho kx) / (A - B rho), rho = gamma/zeta, A = R a11 + a12, "
-                        "B = R a12 + a22: kx, rho and c3 place its three poles anywhere, and faster poles swing the body "
-                        "further past upright. The best placement on a grid (`twbmr poles`) settles in 4.7 s at 0.4 rad; "
-                        "the terminal and integral terms the tuner adds move the trade-off (the overshoot sweep below), "
-                        "but no set found settles by 3 s with less than about 0.6 rad.\n",
-                     settle, b->overshoot_alpha);
+                        "This set settles in {:.2f} s with {:.2f} rad. The limit is the controller's structure at a 1 rad "
+                        "start, not the search. On its sliding manifold the balancing loop, linearised upright, is third "
+                        "order, s^3 + a2 s^2 + a1 s + a0 with a1 = rho m_p g L / (A - B rho), a0 = kx a1, "
+                        "a2 = (c3 A - B rho kx) / (A - B rho), rho = gamma/zeta, A = R a11 + a12, B = R a12 + a22, and "
+                        "kx, rho and c3 place its poles anywhere. Linearly that is enough: from a small tilt, with the "
+                        "bands and the bound scaled alike, the best placement settles in about 1.8 s with 0.4 times the "
+                        "tilt (`twbmr poles --tilts`, the figure \"Linear designs against the initial tilt\" below). "
+                        "But the fast placements need rho near A/B, where the denominator of u1 vanishes, and A/B falls "
+                        "with the tilt (a12 = m_p L cos(alpha)): {:.2f} upright, {:.2f} at 1 rad. From larger tilts the "
+                        "small-tilt optimum overshoots more and more, and from 1 rad it falls; the placements that keep "
+                        "0.4 rad from 1 rad settle in 4.7 s at best, and the terminal and integral terms the tuner adds "
+                        "move the trade-off only a little (the overshoot sweep below): no set found settles by 3 s with "
+                        "less than about 0.6 rad.\n",
+                     settle, b->overshoot_alpha, SingularRho(job.plant, 0.0), SingularRho(job.plant, 1.0));
     }
   }
   return fmt::to_string(out);
@@ -200,6 +207,7 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
   const std::pair<const char*, const char*> extras[] = {
       {"pareto/sweep.png", "Settling time against the overshoot bound (twbmr sweep, pareto/sweep.csv)"},
       {"torque_limit/sweep.png", "Settling time against the per-wheel torque limit (twbmr sweep, torque_limit/sweep.csv)"},
+      {"poles/tilt.png", "Linear designs against the initial tilt (twbmr poles --tilts, poles/tilt.csv)"},
       {"identify/fit.png", "Identification fit (twbmr identify, identify/report.md)"}};
   for (const auto& [file, title] : extras) {
     if (fs::exists(options.out_dir + "/" + file)) fmt::format_to(o, "### {}\n\n![{}]({})\n\n", title, title, file);

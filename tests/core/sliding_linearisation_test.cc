@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/simulator.h"
+#include "objectives/metrics.h"
 
 namespace twbmr {
 namespace {
@@ -81,6 +82,47 @@ TEST(SlidingLinearisation, PredictsTheSmallSignalBalancingResponse) {
     z += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   EXPECT_LT(worst, 0.02 * 0.01) << "alpha differs from the linear model by " << worst << " rad";
+}
+
+// The fastest linear design with overshoot <= 0.4 x the tilt from a small tilt
+// (twbmr poles --tilts): poles -3, -5, -5. README, "What the tuned paper set
+// reaches": it meets 1.8 s linearly, overshoots more and more from larger
+// tilts, and falls from 1 rad, where its rho exceeds the singular A/B.
+constexpr BalancingPolynomial kSmallTiltOptimum{13, 55, 75};  // (s + 3)(s + 5)^2
+
+RunMetrics FromTilt(const PlantParams& p, const Gains& g, double tilt) {
+  Scenario sc;
+  sc.duration = 10;
+  sc.initial[kAlpha] = tilt;
+  sc.plant = p;
+  Bands bands;  // scaled with the tilt, as twbmr poles --tilts does
+  bands.position *= tilt;
+  bands.speed *= tilt;
+  bands.angle *= tilt;
+  return EvaluateScenario(p, g, sc, bands);
+}
+
+TEST(SlidingLinearisation, TheSmallTiltOptimumDegradesWithTheTiltAndFallsFromOneRadian) {
+  const PlantParams p;
+  Gains g = LinearDesign(p);
+  g.zeta = 0.08;
+  g = PlaceBalancingPoles(p, g, kSmallTiltOptimum);
+  const double rho = g.gamma / g.zeta;
+  EXPECT_GT(rho, SingularRho(p, 1.0)) << "the law's denominator changes sign before 1 rad";
+  EXPECT_LT(rho, SingularRho(p, 0.0));
+  EXPECT_NEAR(SingularRho(p, 0.0), 2.10, 0.01);
+  EXPECT_NEAR(SingularRho(p, 1.0), 1.56, 0.01);
+
+  const RunMetrics small = FromTilt(p, g, 0.01);
+  ASSERT_FALSE(small.failed());
+  EXPECT_NEAR(small.overshoot_alpha / 0.01, 0.4, 0.03);
+  EXPECT_LT(small.settle_all, 2.0);  // the linear model's limit: well inside the paper's 3 s
+
+  const RunMetrics half = FromTilt(p, g, 0.5);
+  ASSERT_FALSE(half.failed());
+  EXPECT_GT(half.overshoot_alpha / 0.5, 0.6) << "the nonlinearity nearly doubles the relative overshoot";
+
+  EXPECT_TRUE(FromTilt(p, g, 1.0).failed());
 }
 
 }  // namespace

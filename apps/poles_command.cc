@@ -170,7 +170,9 @@ std::string TiltScript(double max_overshoot, double step) {
 
 int RunTilts(const Job& job, const Gains& base, const Scenario& sc, const PolesOptions& o) {
   const double alpha0 = sc.initial[kAlpha];
-  if (alpha0 == 0) throw InputError(o.job + ": scenario '" + sc.name + "' starts upright; --tilts scales its initial tilt");
+  if (alpha0 == 0) {
+    throw InputError(o.job + ": scenarios: '" + sc.name + "' starts upright (alpha 0); --tilts needs a tilted start to scale");
+  }
   std::vector<double> tilts = o.tilts;
   std::sort(tilts.begin(), tilts.end());
   if (!o.out.empty()) MakeDirectories(o.out, "output");

@@ -74,3 +74,13 @@ plot 'data/balance.csv' using 1:11 with lines lw 2 title 'T_L', 'data/balance.cs
 set title 'track'
 plot 'data/track.csv' using 1:11 with lines lw 2 title 'T_L', 'data/track.csv' using 1:12 with lines lw 2 title 'T_R'
 unset multiplot
+set output 'convergence.png'
+set xlabel 't (s)'
+unset title
+set datafile separator ','
+set logscale y
+set xlabel 'evaluation'
+set ylabel 'best cost so far'
+set title 'Tuning convergence, stage by stage'
+plot 'history.csv' using 1:5 every ::1 with lines lw 2 title 'best so far (resets at each stage)'
+unset logscale y

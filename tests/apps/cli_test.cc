@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -223,6 +224,32 @@ TEST(Cli, ReportWritesMarkdownWithEveryPaperFigure) {
   }
   EXPECT_NE(md.find("| balance | completed |"), std::string::npos);
   EXPECT_NE(md.find("FTSMC settles alpha faster than HSMC"), std::string::npos);
+}
+
+TEST(Cli, PolesFromASmallTiltReachesTheLinearLimitThatOneRadianMisses) {
+  // A coarse grid (poles 1 to 7 /s): from 0.01 rad, bands scaled, the linear
+  // design settles well inside 3 s; from 1 rad no design of the grid does
+  // with the same relative overshoot, and the small-tilt optimum falls.
+  const std::string out = testing::TempDir() + "poles_tilts";
+  std::filesystem::remove_all(out);
+  const Result r = RunTwbmr("poles " + kSource + "/configs/paper.yaml --tilts 1,0.01 --step 1 --max-rate 7 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out + "/tilt.csv");
+  std::string header, small, large;
+  std::getline(in, header);
+  std::getline(in, small);
+  std::getline(in, large);
+  ASSERT_EQ(header.rfind("tilt,fastest_settle,fastest_overshoot_ratio,", 0), 0u) << header;
+  double tilt = 0, settle = 0, ratio = 0;
+  ASSERT_EQ(std::sscanf(small.c_str(), "%lf,%lf,%lf", &tilt, &settle, &ratio), 3) << small;
+  EXPECT_EQ(tilt, 0.01);  // sorted: the smallest tilt first
+  EXPECT_LT(settle, 2.5);
+  EXPECT_LE(ratio, 0.4);
+  ASSERT_EQ(std::sscanf(large.c_str(), "%lf,%lf", &tilt, &settle), 2) << large;
+  EXPECT_EQ(tilt, 1.0);
+  EXPECT_TRUE(std::isnan(settle) || settle > 4.0) << large;  // nan: no design of the grid within the bound
+  EXPECT_NE(r.output.find("tilt 1 rad: poles"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("small-tilt optimum: falls"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -47,6 +47,8 @@ struct Design {
 
 // The scenario started from `scale` times its initial state, with the bands
 // scaled alike: for the linearisation the response is then the same curve.
+// The reference and any disturbance stay as they are (the balance case holds
+// the origin undisturbed).
 struct ScaledCase {
   Scenario scenario;
   Bands bands;

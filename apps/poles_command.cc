@@ -20,10 +20,10 @@
 #include "apps/job_gains.h"
 #include "core/sliding_linearisation.h"
 #include "objectives/metrics.h"
-#include "tuner/job_reader.h"
 #include "tuner/atomic_file.h"
 #include "tuner/gnuplot.h"
 #include "tuner/input_error.h"
+#include "tuner/job_reader.h"
 #include "tuner/result_files.h"
 
 namespace twbmr {

@@ -4,8 +4,11 @@
 // (a Pareto front, e.g. settling time against the overshoot bound), or with
 // every scenario's per-wheel torque limit set (the smallest limit at which the
 // stage's scenarios still settle by S seconds). Writes DIR/sweep.csv and a
-// figure of the front.
+// figure of the front. Its front_settle_all column is, for a requirement
+// sweep, the fastest set of the whole sweep that meets the row's bound; for a
+// torque-limit sweep (where a set is tuned for its own clamp), the row's own.
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include <fmt/format.h>
@@ -35,6 +38,8 @@ struct Point {
   double value = 0;   // the bound or the torque limit
   double cost = 0;
   double settle = 0, overshoot = 0, peak = 0;  // worst over the stage's scenarios
+  double swept = 0;   // the swept requirement's metric, worst over them
+  double front = 0;   // the best settling of any set of the sweep that meets this bound
   bool up = true;
   Gains gains;
 };
@@ -83,7 +88,7 @@ Job Variant(const Job& base, const StageSpec& stage, const SweepOptions& o, doub
   return job;
 }
 
-Point Evaluate(const Job& job, const TuneResult& r, double value) {
+Point Evaluate(const Job& job, const TuneResult& r, double value, const std::string& swept) {
   Point p;
   p.value = value;
   p.cost = r.final_cost;
@@ -94,15 +99,28 @@ Point Evaluate(const Job& job, const TuneResult& r, double value) {
     p.settle = std::max(p.settle, m.settle_all);
     p.overshoot = std::max(p.overshoot, m.overshoot_alpha);
     p.peak = std::max(p.peak, m.peak_torque);
+    if (!swept.empty()) p.swept = std::max(p.swept, MetricByName(m, swept));
   }
+  p.front = p.up ? p.settle : std::numeric_limits<double>::quiet_NaN();
   return p;
 }
 
+// Each search is local and noisy, so a looser bound's own run may settle later
+// than a set found for a tighter one. The front is what the sweep as a whole
+// knows: for each bound, the fastest set of any of its runs that meets it.
+void FillFront(std::vector<Point>* points) {
+  for (Point& p : *points) {
+    for (const Point& q : *points) {
+      if (q.up && q.swept <= p.value && !(q.settle >= p.front)) p.front = q.settle;
+    }
+  }
+}
+
 std::string SweepCsv(const std::vector<Point>& points, const std::string& what) {
-  std::string s = what + ",cost,stays_up,settle_all,overshoot_alpha,peak_torque,gains\n";
+  std::string s = what + ",cost,stays_up,settle_all,overshoot_alpha,peak_torque,front_settle_all,gains\n";
   for (const Point& p : points) {
-    s += fmt::format("{},{},{},{},{},{},\"{}\"\n", p.value, p.cost, p.up ? 1 : 0, p.settle, p.overshoot, p.peak,
-                     FormatGainsMap(p.gains));
+    s += fmt::format("{},{},{},{},{},{},{},\"{}\"\n", p.value, p.cost, p.up ? 1 : 0, p.settle, p.overshoot, p.peak,
+                     p.front, FormatGainsMap(p.gains));
   }
   return s;
 }
@@ -117,8 +135,9 @@ std::string SweepScript(bool torque, double settle) {
   } else {
     s += "set xlabel 'alpha overshoot (rad)'\nset ylabel 'settling time (s)'\n"
          "set title 'Trade-off found by re-tuning with each overshoot bound'\n"
-         "plot 'sweep.csv' using 5:4 with linespoints lw 2 pt 7 title 'tuned sets', "
-         "'' using 5:4:(sprintf('%.2f', $1)) with labels offset 1,1 notitle\n";
+         "plot 'sweep.csv' using 5:4 with points pt 7 ps 1.5 title 'the set tuned for each bound (labelled)', "
+         "'' using 5:4:(sprintf('%.2f', $1)) with labels offset 1,1 notitle, "
+         "'' using 1:7 with steps lw 2 title 'front: fastest set of the sweep within the bound'\n";
   }
   return s;
 }
@@ -142,12 +161,13 @@ int RunSweep(const SweepOptions& o) {
     t.progress = !o.quiet;
     const TuneResult r = Tune(job, *job.tuning, t);
     if (r.interrupted) break;  // keep the points done so far
-    points.push_back(Evaluate(job, r, value));
+    points.push_back(Evaluate(job, r, value, torque ? "" : o.requirement));
     const Point& p = points.back();
     std::cout << fmt::format("{} {:>8.4g}: settle {:.3f} s, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
                              torque ? "torque limit" : o.requirement, value, p.settle, p.overshoot, p.peak,
                              p.up ? "" : " (falls)");
   }
+  if (!torque) FillFront(&points);
   WriteFileAtomically(o.out + "/sweep.csv", SweepCsv(points, torque ? "torque_limit" : o.requirement + "_max"));
   RunGnuplot(o.out, SweepScript(torque, o.settle));
   if (torque) {

@@ -3,11 +3,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -250,6 +253,62 @@ TEST(Cli, PolesFromASmallTiltReachesTheLinearLimitThatOneRadianMisses) {
   EXPECT_TRUE(std::isnan(settle) || settle > 4.0) << large;  // nan: no design of the grid within the bound
   EXPECT_NE(r.output.find("tilt 1 rad: poles"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("small-tilt optimum: falls"), std::string::npos) << r.output;
+}
+
+// The rows of DIR/sweep.csv: value, stays_up, settle_all, overshoot_alpha, peak_torque, front_settle_all.
+std::vector<std::array<double, 6>> SweepRows(const std::string& dir) {
+  std::ifstream in(dir + "/sweep.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind(",cost,stays_up,settle_all,overshoot_alpha,peak_torque,front_settle_all,gains"),
+            line.find(",cost,"))
+      << line;
+  std::vector<std::array<double, 6>> rows;
+  while (std::getline(in, line)) {
+    std::array<double, 6> r{};
+    double cost = 0;
+    EXPECT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &r[0], &cost, &r[1], &r[2], &r[3], &r[4], &r[5]), 7)
+        << line;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(Cli, OvershootSweepHonoursEachBoundAndItsFrontNeverRises) {
+  const std::string out = testing::TempDir() + "sweep_front";
+  std::filesystem::remove_all(out);
+  const Result r = RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing --requirement overshoot_alpha "
+                            "--values 0.9,0.6,0.75 --quiet --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto rows = SweepRows(out);
+  ASSERT_EQ(rows.size(), 3u);
+  const int by_bound[] = {1, 2, 0};  // 0.6, 0.75, 0.9: the rows keep the command's order
+  for (int k = 0; k < 3; ++k) {
+    const auto& [bound, up, settle, overshoot, peak, front] = rows[by_bound[k]];
+    ASSERT_EQ(up, 1) << "bound " << bound;
+    EXPECT_LE(overshoot, bound + 1e-3) << "the bound is hard";
+    EXPECT_LE(front, settle) << "the front is at least as good as the bound's own run";
+    double fastest_within = std::numeric_limits<double>::infinity();
+    for (const auto& q : rows) {
+      if (q[3] <= bound) fastest_within = std::min(fastest_within, q[2]);
+    }
+    EXPECT_EQ(front, fastest_within) << "bound " << bound << ": only sets that meet it count";
+    if (k > 0) {
+      EXPECT_LE(front, rows[by_bound[k - 1]][5]) << "a looser bound keeps every set a tighter one allows";
+    }
+  }
+}
+
+TEST(Cli, TorqueLimitSweepClampsEveryWheel) {
+  const std::string out = testing::TempDir() + "sweep_torque";
+  std::filesystem::remove_all(out);
+  const Result r = RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing --torque-limits 40,400 "
+                            "--settle 3.5 --quiet --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto rows = SweepRows(out);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const auto& row : rows) EXPECT_LE(row[4], row[0] + 1e-9) << "peak torque above the limit " << row[0];
+  EXPECT_NE(r.output.find("torque limit"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -133,7 +133,7 @@ std::string SweepScript(bool torque, double settle) {
                      "plot 'sweep.csv' using 1:4 with linespoints lw 2 pt 7 title 'settle_all', {} with lines dt 2 title 'target'\n",
                      settle);
   } else {
-    s += "set xlabel 'alpha overshoot (rad)'\nset ylabel 'settling time (s)'\n"
+    s += "set xlabel 'alpha overshoot (rad)'\nset ylabel 'settling time (s)'\nset offsets 0, 0.1, 0, 0\n"
          "set title 'Trade-off found by re-tuning with each overshoot bound'\n"
          "plot 'sweep.csv' using 5:4 with points pt 7 ps 1.5 title 'the set tuned for each bound (labelled)', "
          "'' using 5:4:(sprintf('%.2f', $1)) with labels offset 1,1 notitle, "
@@ -167,7 +167,15 @@ int RunSweep(const SweepOptions& o) {
                              torque ? "torque limit" : o.requirement, value, p.settle, p.overshoot, p.peak,
                              p.up ? "" : " (falls)");
   }
-  if (!torque) FillFront(&points);
+  if (!torque) {
+    FillFront(&points);
+    for (const Point& p : points) {
+      if (p.front < p.settle) {
+        std::cout << fmt::format("front at {} {:.4g}: {:.3f} s, by a set of the sweep tuned for a tighter bound\n",
+                                 o.requirement, p.value, p.front);
+      }
+    }
+  }
   WriteFileAtomically(o.out + "/sweep.csv", SweepCsv(points, torque ? "torque_limit" : o.requirement + "_max"));
   RunGnuplot(o.out, SweepScript(torque, o.settle));
   if (torque) {

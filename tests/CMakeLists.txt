@@ -17,6 +17,12 @@ twbmr_test(sliding_terms_test core/sliding_terms_test.cc)
 twbmr_test(simulator_test core/simulator_test.cc)
 twbmr_test(sliding_linearisation_test core/sliding_linearisation_test.cc)
 twbmr_test(job_reader_test tuner/job_reader_test.cc)
+# Under the sanitizer build GCC 12 warns -Wmaybe-uninitialized inside
+# libstdc++'s <regex> (std::function moves in its NFA), a false positive of
+# that compiler; the test's own code is not involved.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(job_reader_test PRIVATE -Wno-maybe-uninitialized)
+endif()
 twbmr_test(cli_test apps/cli_test.cc)
 add_dependencies(cli_test twbmr)
 twbmr_test(tuner_test tuner/tuner_test.cc)

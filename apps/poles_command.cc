@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <limits>
 #include <memory>
 
 #include <fmt/format.h>
@@ -95,7 +96,7 @@ Design Simulated(const Job& job, const Gains& base, const ScaledCase& c, double 
   return d;
 }
 
-// The grid's fastest design with the overshoot bound met; settle 1e9 if none.
+// The grid's fastest design with the overshoot bound met; not up if none is.
 Design Fastest(const Job& job, const Gains& base, const ScaledCase& c, const PolesOptions& o, int* simulated) {
   std::vector<double> grid;
   for (double v = o.step; v <= o.max_rate + 1e-9; v += o.step) grid.push_back(v);
@@ -126,7 +127,7 @@ int RunSingle(const Job& job, const Gains& base, const Scenario& sc, const Poles
   int total = 0;
   const Design best = Fastest(job, base, Scaled(sc, 1), o, &total);
   std::cout << fmt::format("{} designs simulated on {}\n", total, sc.name);
-  if (best.settle >= 1e9) {
+  if (!best.up) {
     std::cout << fmt::format("no design of the grid keeps the overshoot within {} rad\n", o.max_overshoot);
     return 0;
   }
@@ -142,17 +143,18 @@ struct TiltRow {
   Design fastest, linear_optimum;
 };
 
+// A result of the design, or NaN (written "nan") where it has none.
+double IfUp(const Design& d, double value) { return d.up ? value : std::numeric_limits<double>::quiet_NaN(); }
+
 std::string TiltCsv(const std::vector<TiltRow>& rows, const PlantParams& p) {
   std::string s = "tilt,fastest_settle,fastest_overshoot_ratio,fastest_peak_torque,fastest_rho,"
                   "singular_rho,linear_optimum_up,linear_optimum_settle,linear_optimum_overshoot_ratio,fastest_gains\n";
   for (const TiltRow& r : rows) {
     const Design& f = r.fastest;
     const Design& l = r.linear_optimum;
-    const bool found = f.settle < 1e9;
-    s += fmt::format("{},{},{},{},{},{},{},{},{},\"{}\"\n", r.tilt, found ? fmt::format("{}", f.settle) : "nan",
-                     found ? fmt::format("{}", f.overshoot) : "nan", f.peak, f.gains.gamma / f.gains.zeta,
-                     SingularRho(p, r.tilt), l.up ? 1 : 0, l.up ? fmt::format("{}", l.settle) : "nan",
-                     l.up ? fmt::format("{}", l.overshoot) : "nan", found ? FormatGainsMap(f.gains) : "");
+    s += fmt::format("{},{},{},{},{},{},{},{},{},\"{}\"\n", r.tilt, IfUp(f, f.settle), IfUp(f, f.overshoot), f.peak,
+                     f.gains.gamma / f.gains.zeta, SingularRho(p, r.tilt), l.up ? 1 : 0, IfUp(l, l.settle),
+                     IfUp(l, l.overshoot), f.up ? FormatGainsMap(f.gains) : "");
   }
   return s;
 }
@@ -194,7 +196,7 @@ int RunTilts(const Job& job, const Gains& base, const Scenario& sc, const PolesO
     rows.push_back(row);
     const Design& f = row.fastest;
     std::cout << fmt::format("tilt {:.3g} rad: {}; small-tilt optimum: {}\n", tilt,
-                             f.settle < 1e9 ? Describe(f, "x the tilt") : "no design within the bound",
+                             f.up ? Describe(f, "x the tilt") : "no design within the bound",
                              row.linear_optimum.up ? fmt::format("{:.3f} s, overshoot {:.3f} x the tilt",
                                                                  row.linear_optimum.settle, row.linear_optimum.overshoot)
                                                    : "falls");

@@ -152,8 +152,8 @@ std::string TiltCsv(const std::vector<TiltRow>& rows, const PlantParams& p) {
   for (const TiltRow& r : rows) {
     const Design& f = r.fastest;
     const Design& l = r.linear_optimum;
-    s += fmt::format("{},{},{},{},{},{},{},{},{},\"{}\"\n", r.tilt, IfUp(f, f.settle), IfUp(f, f.overshoot), f.peak,
-                     f.gains.gamma / f.gains.zeta, SingularRho(p, r.tilt), l.up ? 1 : 0, IfUp(l, l.settle),
+    s += fmt::format("{},{},{},{},{},{},{},{},{},\"{}\"\n", r.tilt, IfUp(f, f.settle), IfUp(f, f.overshoot), IfUp(f, f.peak),
+                     IfUp(f, f.gains.gamma / f.gains.zeta), SingularRho(p, r.tilt), l.up ? 1 : 0, IfUp(l, l.settle),
                      IfUp(l, l.overshoot), f.up ? FormatGainsMap(f.gains) : "");
   }
   return s;

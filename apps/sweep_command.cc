@@ -7,6 +7,7 @@
 // figure of the front. Its front_settle_all column is, for a requirement
 // sweep, the fastest set of the whole sweep that meets the row's bound; for a
 // torque-limit sweep (where a set is tuned for its own clamp), the row's own.
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -111,7 +112,7 @@ Point Evaluate(const Job& job, const TuneResult& r, double value, const std::str
 void FillFront(std::vector<Point>* points) {
   for (Point& p : *points) {
     for (const Point& q : *points) {
-      if (q.up && q.swept <= p.value && !(q.settle >= p.front)) p.front = q.settle;
+      if (q.up && q.swept <= p.value && (std::isnan(p.front) || q.settle < p.front)) p.front = q.settle;
     }
   }
 }

@@ -117,8 +117,7 @@ TEST(Cli, ResumedTuneReplaysTheCheckpointAndEndsWithTheUninterruptedGains) {
 }
 
 TEST(Cli, InfeasibleTuningSaysNoStabilisingSetAndExitsOne) {
-  const std::string out = testing::TempDir() + "tune_infeasible";
-  std::filesystem::remove_all(out);
+  const std::string out = FreshDir("tune_infeasible");
   const Result r = RunTwbmr("tune " + kSource + "/tests/data/tune_infeasible.yaml --quiet --out " + out);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("no stabilising gain set was found"), std::string::npos) << r.output;
@@ -214,8 +213,7 @@ TEST(Cli, ShippedRegressionRecordsHold) {
 }
 
 TEST(Cli, ReportWritesMarkdownWithEveryPaperFigure) {
-  const std::string out = testing::TempDir() + "report_case";
-  std::filesystem::remove_all(out);
+  const std::string out = FreshDir("report_case");
   const Result r = RunTwbmr("report " + kSource + "/configs/paper.yaml --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string md = ReadAll(out + "/report.md");
@@ -233,8 +231,7 @@ TEST(Cli, PolesFromASmallTiltReachesTheLinearLimitThatOneRadianMisses) {
   // A coarse grid (poles 1 to 7 /s): from 0.01 rad, bands scaled, the linear
   // design settles well inside 3 s; from 1 rad no design of the grid does
   // with the same relative overshoot, and the small-tilt optimum falls.
-  const std::string out = testing::TempDir() + "poles_tilts";
-  std::filesystem::remove_all(out);
+  const std::string out = FreshDir("poles_tilts");
   const Result r = RunTwbmr("poles " + kSource + "/configs/paper.yaml --tilts 1,0.01 --step 1 --max-rate 7 --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(out + "/tilt.csv");
@@ -275,8 +272,7 @@ std::vector<std::array<double, 6>> SweepRows(const std::string& dir) {
 }
 
 TEST(Cli, OvershootSweepHonoursEachBoundAndItsFrontNeverRises) {
-  const std::string out = testing::TempDir() + "sweep_front";
-  std::filesystem::remove_all(out);
+  const std::string out = FreshDir("sweep_front");
   const Result r = RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing --requirement overshoot_alpha "
                             "--values 0.9,0.6,0.75 --quiet --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
@@ -300,8 +296,7 @@ TEST(Cli, OvershootSweepHonoursEachBoundAndItsFrontNeverRises) {
 }
 
 TEST(Cli, TorqueLimitSweepClampsEveryWheel) {
-  const std::string out = testing::TempDir() + "sweep_torque";
-  std::filesystem::remove_all(out);
+  const std::string out = FreshDir("sweep_torque");
   const Result r = RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing --torque-limits 40,400 "
                             "--settle 3.5 --quiet --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;

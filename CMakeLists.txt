@@ -44,11 +44,16 @@ endif()
 
 include(cmake/TwbmrWarnings.cmake)
 
+# One library per concern, each linking only what it uses; dependencies run
+# one way: base, core -> objectives -> io -> tuner, identify -> report -> apps.
+add_subdirectory(base)
 add_subdirectory(core)
 add_subdirectory(objectives)
+add_subdirectory(io)
 add_subdirectory(tuner)
+add_subdirectory(identify)
+add_subdirectory(report)
 add_subdirectory(apps)
-add_subdirectory(bench)
 if(TWBMR_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

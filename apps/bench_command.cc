@@ -16,10 +16,10 @@
 #include "apps/command.h"
 #include "apps/job_gains.h"
 #include "objectives/metrics.h"
-#include "tuner/identifier.h"
-#include "tuner/input_error.h"
-#include "tuner/log_data.h"
-#include "tuner/job_reader.h"
+#include "identify/identifier.h"
+#include "base/input_error.h"
+#include "io/log_csv.h"
+#include "io/job_reader.h"
 #include "tuner/tuner.h"
 
 namespace twbmr {

@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
-#include "tuner/atomic_file.h"
-#include "tuner/regression.h"
+#include "io/atomic_file.h"
+#include "report/regression.h"
 
 namespace twbmr {
 namespace {

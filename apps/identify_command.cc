@@ -6,14 +6,15 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
-#include "tuner/atomic_file.h"
-#include "tuner/identifier.h"
-#include "tuner/identify_report.h"
-#include "tuner/identify_result.h"
-#include "tuner/input_error.h"
-#include "tuner/interrupt.h"
-#include "tuner/job_reader.h"
-#include "tuner/result_files.h"
+#include "io/atomic_file.h"
+#include "identify/identifier.h"
+#include "report/identify_report.h"
+#include "identify/identify_result.h"
+#include "base/input_error.h"
+#include "base/interrupt.h"
+#include "io/job_reader.h"
+#include "io/log_csv.h"
+#include "io/file_hash.h"
 
 namespace twbmr {
 namespace {

@@ -1,7 +1,7 @@
 #include "apps/job_gains.h"
 
-#include "tuner/input_error.h"
-#include "tuner/job_reader.h"
+#include "base/input_error.h"
+#include "io/job_reader.h"
 
 namespace twbmr {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "tuner/job.h"
+#include "io/job.h"
 
 namespace twbmr {
 

@@ -5,9 +5,10 @@
 
 #include "apps/command.h"
 #include "apps/job_gains.h"
-#include "tuner/atomic_file.h"
-#include "tuner/job_reader.h"
-#include "tuner/synthetic_log.h"
+#include "io/atomic_file.h"
+#include "io/job_reader.h"
+#include "io/log_csv.h"
+#include "identify/synthetic_log.h"
 
 namespace twbmr {
 namespace {

@@ -3,14 +3,12 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
-#include <glog/logging.h>
 #include <yaml-cpp/exceptions.h>
 
 #include "apps/command.h"
-#include "tuner/input_error.h"
+#include "base/input_error.h"
 
 int main(int argc, char** argv) {
-  google::InitGoogleLogging(argv[0]);  // ceres logs through glog
   CLI::App app{"twbmr: simulate, tune, identify and check the hybrid backstepping + FTSMC controller "
                "of a two-wheeled balancing mobile robot"};
   app.require_subcommand(1);

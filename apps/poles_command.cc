@@ -21,11 +21,11 @@
 #include "apps/job_gains.h"
 #include "core/sliding_linearisation.h"
 #include "objectives/metrics.h"
-#include "tuner/atomic_file.h"
-#include "tuner/gnuplot.h"
-#include "tuner/input_error.h"
-#include "tuner/job_reader.h"
-#include "tuner/result_files.h"
+#include "io/atomic_file.h"
+#include "report/gnuplot.h"
+#include "base/input_error.h"
+#include "io/job_reader.h"
+#include "io/gain_file.h"
 
 namespace twbmr {
 namespace {
@@ -132,7 +132,7 @@ int RunSingle(const Job& job, const Gains& base, const Scenario& sc, const Poles
     return 0;
   }
   std::cout << fmt::format("fastest with overshoot <= {} rad: {}\n", o.max_overshoot, Describe(best, "rad"));
-  std::cout << "gains: " << FormatGainsMap(best.gains) << "\n";
+  std::cout << "gains: " << FormatGainsFlow(best.gains) << "\n";
   return 0;
 }
 
@@ -154,7 +154,7 @@ std::string TiltCsv(const std::vector<TiltRow>& rows, const PlantParams& p) {
     const Design& l = r.linear_optimum;
     s += fmt::format("{},{},{},{},{},{},{},{},{},\"{}\"\n", r.tilt, IfUp(f, f.settle), IfUp(f, f.overshoot), IfUp(f, f.peak),
                      IfUp(f, f.gains.gamma / f.gains.zeta), SingularRho(p, r.tilt), l.up ? 1 : 0, IfUp(l, l.settle),
-                     IfUp(l, l.overshoot), f.up ? FormatGainsMap(f.gains) : "");
+                     IfUp(l, l.overshoot), f.up ? FormatGainsFlow(f.gains) : "");
   }
   return s;
 }

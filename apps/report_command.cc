@@ -4,8 +4,8 @@
 
 #include "apps/command.h"
 #include "apps/job_gains.h"
-#include "tuner/job_reader.h"
-#include "tuner/report.h"
+#include "io/job_reader.h"
+#include "report/report.h"
 
 namespace twbmr {
 namespace {

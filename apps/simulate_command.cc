@@ -4,10 +4,10 @@
 
 #include "apps/command.h"
 #include "apps/job_gains.h"
-#include "apps/metrics_table.h"
-#include "tuner/atomic_file.h"
-#include "tuner/job_reader.h"
-#include "tuner/run_csv.h"
+#include "report/metrics_table.h"
+#include "io/atomic_file.h"
+#include "io/job_reader.h"
+#include "io/run_csv.h"
 
 namespace twbmr {
 namespace {

@@ -15,12 +15,12 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
-#include "tuner/atomic_file.h"
-#include "tuner/gnuplot.h"
-#include "tuner/input_error.h"
-#include "tuner/interrupt.h"
-#include "tuner/job_reader.h"
-#include "tuner/result_files.h"
+#include "io/atomic_file.h"
+#include "report/gnuplot.h"
+#include "base/input_error.h"
+#include "base/interrupt.h"
+#include "io/job_reader.h"
+#include "io/gain_file.h"
 #include "tuner/tuner.h"
 
 namespace twbmr {
@@ -121,7 +121,7 @@ std::string SweepCsv(const std::vector<Point>& points, const std::string& what) 
   std::string s = what + ",cost,stays_up,settle_all,overshoot_alpha,peak_torque,front_settle_all,gains\n";
   for (const Point& p : points) {
     s += fmt::format("{},{},{},{},{},{},{},\"{}\"\n", p.value, p.cost, p.up ? 1 : 0, p.settle, p.overshoot, p.peak,
-                     p.front, FormatGainsMap(p.gains));
+                     p.front, FormatGainsFlow(p.gains));
   }
   return s;
 }

@@ -5,13 +5,14 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
-#include "apps/metrics_table.h"
-#include "tuner/atomic_file.h"
+#include "report/metrics_table.h"
+#include "io/atomic_file.h"
 #include "tuner/checkpoint.h"
-#include "tuner/interrupt.h"
-#include "tuner/job_reader.h"
-#include "tuner/report.h"
-#include "tuner/result_files.h"
+#include "base/interrupt.h"
+#include "io/job_reader.h"
+#include "report/report.h"
+#include "io/file_hash.h"
+#include "tuner/tune_files.h"
 #include "tuner/tuner.h"
 
 namespace twbmr {

@@ -13,4 +13,15 @@ const char* OutcomeName(Outcome o) {
   return "unknown";
 }
 
+std::vector<Sample> RecordRun(const PlantParams& nominal, const Gains& gains, const Scenario& sc, RunSummary* summary) {
+  std::vector<Sample> rows;
+  rows.reserve(static_cast<std::size_t>(SampleCount(sc.duration, sc.controller.Ts)));
+  const RunSummary s = Simulate(nominal, gains, sc, [&](const Sample& row) {
+    rows.push_back(row);
+    return true;
+  });
+  if (summary) *summary = s;
+  return rows;
+}
+
 }  // namespace twbmr

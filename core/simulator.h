@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "core/controller.h"
 #include "core/plant_model.h"
@@ -108,5 +109,9 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
   }
   return summary;
 }
+
+// All rows of a run, kept (for files and figures; the tuner keeps none).
+std::vector<Sample> RecordRun(const PlantParams& nominal, const Gains& gains, const Scenario& sc,
+                              RunSummary* summary = nullptr);
 
 }  // namespace twbmr

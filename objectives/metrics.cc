@@ -123,4 +123,10 @@ RunMetrics EvaluateScenario(const PlantParams& nominal, const Gains& gains, cons
   return acc.Current(&summary);
 }
 
+RunMetrics MetricsOfRows(const std::vector<Sample>& rows, const Scenario& sc, const RunSummary& summary) {
+  MetricsAccumulator acc(sc.duration, sc.controller.Ts);
+  for (const Sample& r : rows) acc.Observe(r);
+  return acc.Current(&summary);
+}
+
 }  // namespace twbmr

@@ -75,4 +75,7 @@ class MetricsAccumulator {
 RunMetrics EvaluateScenario(const PlantParams& nominal, const Gains& gains, const Scenario& sc,
                             const Bands& bands = {});
 
+// The metrics of recorded rows (the same as EvaluateScenario's).
+RunMetrics MetricsOfRows(const std::vector<Sample>& rows, const Scenario& sc, const RunSummary& summary);
+
 }  // namespace twbmr

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "tuner/input_error.h"
+#include "base/input_error.h"
 
 namespace twbmr {
 namespace {

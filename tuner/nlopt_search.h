@@ -25,11 +25,17 @@ struct HistoryRow {
 struct StartResult {
   std::vector<double> z_best;
   double best_cost = std::numeric_limits<double>::infinity();
+  bool best_stays_up = false;  // the best point's runs all completed
   std::vector<HistoryRow> history;
   std::vector<std::string> terminations;  // one per optimizer, NLopt's result name
   bool interrupted = false;
   int replayed = 0;  // evaluations taken from a checkpoint instead of simulated
 };
+
+// NLopt's word on an optimizer before any run: an algorithm it does not
+// know, one that needs derivatives, or settings it refuses are InputErrors
+// naming the job's key (exit 2), not failed searches.
+void CheckOptimizer(const OptimizerSpec& spec, const SearchSpace& space);
 
 // on_evaluation is called after every evaluation (progress display). replay,
 // when given, is this start's history from an interrupted run: NLopt asks the

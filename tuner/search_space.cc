@@ -26,7 +26,7 @@ Gains SearchSpace::ToGains(const double* z) const {
   std::array<double, kNumGains> a = frozen_.ToArray();
   for (std::size_t i = 0; i < free_.size(); ++i) {
     const GainBound& b = free_[i];
-    a[b.gain] = std::clamp(b.log_scale ? std::exp(z[i]) : z[i], b.lower, b.upper);
+    a[b.gain_index] = std::clamp(b.log_scale ? std::exp(z[i]) : z[i], b.lower, b.upper);
   }
   return Gains::FromArray(a);
 }
@@ -34,7 +34,7 @@ Gains SearchSpace::ToGains(const double* z) const {
 std::vector<double> SearchSpace::FromGains(const Gains& g) const {
   const std::array<double, kNumGains> a = g.ToArray();
   std::vector<double> z;
-  for (const GainBound& b : free_) z.push_back(Coord(b, std::clamp(a[b.gain], b.lower, b.upper)));
+  for (const GainBound& b : free_) z.push_back(Coord(b, std::clamp(a[b.gain_index], b.lower, b.upper)));
   return z;
 }
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/gains.h"
-#include "tuner/tuning_spec.h"
+#include "io/tuning_spec.h"
 
 namespace twbmr {
 

@@ -12,9 +12,9 @@
 
 #include <fmt/format.h>
 
-#include "tuner/interrupt.h"
-#include "tuner/job_reader.h"
-#include "tuner/random.h"
+#include "base/interrupt.h"
+#include "io/job_reader.h"
+#include "core/random.h"
 
 namespace twbmr {
 namespace {
@@ -62,8 +62,6 @@ class Progress {
   double last_print_ = -1;
 };
 
-}  // namespace
-
 // The replayed rows of each (stage, start), in evaluation order.
 std::map<std::pair<int, int>, std::vector<HistoryRow>> GroupReplay(const std::vector<HistoryRow>& rows) {
   std::map<std::pair<int, int>, std::vector<HistoryRow>> by_start;
@@ -74,7 +72,17 @@ std::map<std::pair<int, int>, std::vector<HistoryRow>> GroupReplay(const std::ve
   return by_start;
 }
 
+}  // namespace
+
+void CheckTuning(const Job& job, const TuningSpec& spec) {
+  for (const StageSpec& stage : spec.stages) {
+    const SearchSpace space(stage.free, *job.gains);
+    for (const OptimizerSpec& o : stage.optimizers) CheckOptimizer(o, space);
+  }
+}
+
 TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& options) {
+  CheckTuning(job, spec);
   TuneResult out;
   const auto replay = GroupReplay(options.replay);
   std::atomic<long> evaluated{0};
@@ -132,7 +140,8 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     out.evaluations += sr.evaluations;
     if (std::isfinite(sr.cost)) current = space.ToGains(starts[best].z_best.data());
     out.final_cost = sr.cost;
-    out.stabilising = sr.cost < stage.cost.failure_penalty;
+    // From the runs' outcomes: no cost threshold holds once weights vary.
+    out.stabilising = starts[best].best_stays_up;
     out.stages.push_back(sr);
   }
   out.best = current;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "objectives/objective.h"
-#include "tuner/job.h"
+#include "io/job.h"
 #include "tuner/nlopt_search.h"
 
 namespace twbmr {
@@ -43,6 +43,10 @@ struct TuneResult {
   std::vector<StageResult> stages;
   std::vector<HistoryRow> history;  // in (stage, start, evaluation) order
 };
+
+// Every optimizer of every stage as NLopt would take it; an InputError
+// naming the job's key otherwise. Tune calls it before any run.
+void CheckTuning(const Job& job, const TuningSpec& spec);
 
 TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& options);
 

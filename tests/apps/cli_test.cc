@@ -201,9 +201,9 @@ TEST(Cli, CheckHonoursItsToleranceAtTheEdge) {
   moved.precision(17);
   moved << cost * (1 + 1e-6);
   text.replace(at + 6, end - at - 6, moved.str());
-  std::ofstream(file) << Replaced(text, "rel: 1e-09", "rel: 2e-06");
+  std::ofstream(file) << Replaced(text, "rel: 1.0e-09", "rel: 2e-06");
   EXPECT_EQ(RunTwbmr("check " + file).status, 0);
-  std::ofstream(file) << Replaced(text, "rel: 1e-09", "rel: 5e-07");
+  std::ofstream(file) << Replaced(text, "rel: 1.0e-09", "rel: 5e-07");
   EXPECT_EQ(RunTwbmr("check " + file).status, 1);
 }
 

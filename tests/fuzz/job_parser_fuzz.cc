@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <string>
 
-#include "tuner/input_error.h"
-#include "tuner/job_reader.h"
+#include "base/input_error.h"
+#include "io/job_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/twbmr_fuzz_job_" + std::to_string(getpid()) + ".yaml";

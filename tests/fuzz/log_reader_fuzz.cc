@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "tuner/input_error.h"
-#include "tuner/log_data.h"
+#include "base/input_error.h"
+#include "io/log_csv.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::string path = "/tmp/twbmr_fuzz_log_" + std::to_string(getpid()) + ".csv";

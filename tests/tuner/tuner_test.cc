@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "objectives/objective.h"
-#include "tuner/job_reader.h"
+#include "io/job_reader.h"
 
 namespace twbmr {
 namespace {
@@ -57,9 +57,9 @@ TEST(Tuner, RespectsBoundsAndKeepsFrozenGains) {
   const StageSpec& stage = job.tuning->stages[0];
   std::vector<bool> free(kNumGains, false);
   for (const GainBound& b : stage.free) {
-    free[b.gain] = true;
-    EXPECT_GE(best[b.gain], b.lower) << kGainNames[b.gain];
-    EXPECT_LE(best[b.gain], b.upper) << kGainNames[b.gain];
+    free[b.gain_index] = true;
+    EXPECT_GE(best[b.gain_index], b.lower) << kGainNames[b.gain_index];
+    EXPECT_LE(best[b.gain_index], b.upper) << kGainNames[b.gain_index];
   }
   for (int i = 0; i < kNumGains; ++i) {
     if (!free[i]) {

@@ -1,0 +1,6 @@
+# What every concern above the model shares: the input-error type and the
+# interrupt flag. No external library.
+add_library(twbmr_base interrupt.cc)
+add_library(twbmr::base ALIAS twbmr_base)
+target_include_directories(twbmr_base PUBLIC ${PROJECT_SOURCE_DIR})
+twbmr_target_defaults(twbmr_base)

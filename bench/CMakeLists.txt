@@ -1,1 +1,0 @@
-# Benchmarks live behind 'twbmr bench' (apps/bench_command.cc).

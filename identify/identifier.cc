@@ -1,0 +1,411 @@
+#include "identify/identifier.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+
+#include <Eigen/Dense>
+#include <ceres/ceres.h>
+#include <fmt/format.h>
+
+#include "objectives/identify_residuals.h"
+#include "base/input_error.h"
+#include "base/interrupt.h"
+#include "objectives/savitzky_golay.h"
+
+namespace twbmr {
+namespace {
+
+// A relative eigenvalue of the scaled information matrix below this is a
+// direction the equations cannot see at all (round-off level), as opposed to
+// one the data merely excites poorly.
+constexpr double kStructuralRcond = 1e-12;
+// Relative standard deviations above this are reported as poorly determined.
+constexpr double kPoorlyDetermined = 0.1;
+
+std::unique_ptr<ceres::LossFunction> MakeLoss(const IdentifySpec& spec) {
+  switch (spec.loss) {
+    case LossType::kHuber: return std::make_unique<ceres::HuberLoss>(spec.loss_scale);
+    case LossType::kCauchy: return std::make_unique<ceres::CauchyLoss>(spec.loss_scale);
+    default: return nullptr;
+  }
+}
+
+// Everything a built problem needs to stay alive.
+struct Built {
+  ceres::Problem::Options options;
+  std::unique_ptr<ceres::Problem> problem;
+  std::unique_ptr<ceres::LossFunction> loss;
+  double theta[kNumPlantParams];
+  std::vector<std::array<double, kShootSize>> segment_states;  // multiple shooting only
+  std::vector<double*> blocks;  // theta first
+  std::vector<ceres::ResidualBlockId> residual_blocks;
+  std::vector<std::string> channels;
+  std::vector<double> channel_sigma;  // to turn whitened residuals back into units
+  int correlation_lags = 20;
+};
+
+void InitProblem(Built* b, const PlantParams& nominal, const IdentifySpec& spec) {
+  b->options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  b->problem = std::make_unique<ceres::Problem>(b->options);
+  b->loss = MakeLoss(spec);
+  PlantParams p = nominal;
+  for (const FreeParameter& f : spec.free) PlantParamAt(p, f.param) = f.initial;
+  for (int i = 0; i < kNumPlantParams; ++i) b->theta[i] = PlantParamAt(p, i);
+}
+
+void FreeTheta(Built* b, const IdentifySpec& spec) {
+  std::vector<int> constant;
+  for (int i = 0; i < kNumPlantParams; ++i) {
+    bool free = false;
+    for (const FreeParameter& f : spec.free) free = free || f.param == i;
+    if (!free) constant.push_back(i);
+  }
+  if (!constant.empty()) b->problem->SetManifold(b->theta, new ceres::SubsetManifold(kNumPlantParams, constant));
+  for (const FreeParameter& f : spec.free) {
+    b->problem->SetParameterLowerBound(b->theta, f.param, f.lower);
+    b->problem->SetParameterUpperBound(b->theta, f.param, f.upper);
+  }
+}
+
+void BuildEquationError(Built* b, const IdentifySpec& spec, const LogData& log) {
+  const SavitzkyGolay sg(spec.window, spec.order);
+  const int h = sg.half();
+  if (log.size() < 2 * h + 2 + kMinLogSamples / 2) {
+    throw InputError(fmt::format("{}: {} samples are too few for a smoothing window of {}", log.file, log.size(), spec.window));
+  }
+  const double* sigma = spec.noise.sigma;
+  const double dg = sg.DerivativeGain(log.Ts);
+  const EquationNoise noise{sigma[kLogV] * dg, sigma[kLogAlphaDot] * dg, sigma[kLogBetaDot] * dg,
+                            sigma[kLogAlpha] * sg.IntervalAverageGain()};
+  // Whitened residuals are reported in units of their noise.
+  b->channels = {"translation", "pitch", "yaw"};
+  b->channel_sigma = {1.0, 1.0, 1.0};
+  b->correlation_lags = 2 * h;
+  std::vector<double> u1(log.size()), u2(log.size());
+  for (int k = 0; k < log.size(); ++k) u1[k] = log.u1(k), u2[k] = log.u2(k);
+  b->blocks = {b->theta};
+  for (int k = h; k < log.size() - h; ++k) {
+    EquationErrorResidual r;
+    r.noise = noise;
+    r.s = {sg.IntervalAverage(log.alpha, k), sg.IntervalAverage(log.v, k), sg.IntervalAverage(log.alpha_dot, k),
+           sg.IntervalAverage(log.beta_dot, k), sg.Derivative(log.v, k, log.Ts), sg.Derivative(log.alpha_dot, k, log.Ts),
+           sg.Derivative(log.beta_dot, k, log.Ts), sg.HeldAverage(u1, k), sg.HeldAverage(u2, k)};
+    auto* cost = new ceres::AutoDiffCostFunction<EquationErrorResidual, 3, kNumPlantParams>(new EquationErrorResidual(r));
+    b->residual_blocks.push_back(b->problem->AddResidualBlock(cost, b->loss.get(), b->theta));
+  }
+}
+
+void BuildMultipleShooting(Built* b, const IdentifySpec& spec, const LogData& log) {
+  const int length = std::max(2, static_cast<int>(std::lround(spec.segment / log.Ts)));
+  const int segments = (log.size() - 1) / length;
+  if (segments < 1) throw InputError(fmt::format("{}: shorter than one segment of {} s", log.file, spec.segment));
+  const double sigma[kShootSize] = {spec.noise.sigma[kLogV], spec.noise.sigma[kLogAlpha], spec.noise.sigma[kLogAlphaDot],
+                                    spec.noise.sigma[kLogBetaDot]};
+  b->channels = {kShootingNames[0], kShootingNames[1], kShootingNames[2], kShootingNames[3]};
+  b->channel_sigma.assign(sigma, sigma + kShootSize);
+  b->segment_states.resize(segments + 1);
+  for (int i = 0; i <= segments; ++i) {
+    for (int c = 0; c < kShootSize; ++c) b->segment_states[i][c] = LoggedShootingChannel(log, c, i * length);
+  }
+  const ScalarLoss loss{spec.loss, spec.loss_scale};
+  b->blocks = {b->theta};
+  for (auto& z : b->segment_states) b->blocks.push_back(z.data());
+  for (int i = 0; i < segments; ++i) {
+    auto* r = new SegmentResidual{&log, i * length, length, {}, {}, loss};
+    for (int c = 0; c < kShootSize; ++c) {
+      r->sigma[c] = sigma[c];
+      r->continuity_sigma[c] = 0.01 * sigma[c];  // continuity is (nearly) a constraint
+    }
+    auto* cost = new ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kShootSize, kShootSize, kNumPlantParams>(
+        r, r->num_residuals());
+    b->residual_blocks.push_back(b->problem->AddResidualBlock(cost, nullptr, b->segment_states[i].data(),
+                                                              b->segment_states[i + 1].data(), b->theta));
+  }
+  auto* last = new BoundaryResidual{};
+  for (int c = 0; c < kShootSize; ++c) {
+    last->y[c] = LoggedShootingChannel(log, c, segments * length);
+    last->sigma[c] = sigma[c];
+  }
+  last->loss = loss;
+  b->residual_blocks.push_back(b->problem->AddResidualBlock(
+      new ceres::AutoDiffCostFunction<BoundaryResidual, kShootSize, kShootSize>(last), nullptr,
+      b->segment_states.back().data()));
+}
+
+// Stops the solver at the next iteration after SIGINT or SIGTERM.
+class InterruptCallback : public ceres::IterationCallback {
+ public:
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return Interrupted() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+};
+
+ceres::Solver::Summary Solve(Built* b, const IdentifySpec& spec, bool* interrupted) {
+  ceres::Solver::Options o;
+  o.minimizer_type = ceres::TRUST_REGION;
+  o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  o.linear_solver_type = spec.method == IdentifyMethod::kEquationError ? ceres::DENSE_QR : ceres::SPARSE_NORMAL_CHOLESKY;
+  if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE) &&
+      !ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::EIGEN_SPARSE)) {
+    o.linear_solver_type = ceres::DENSE_QR;
+  }
+  o.max_num_iterations = spec.max_iterations;
+  o.num_threads = 1;  // the same numbers on every machine
+  o.logging_type = ceres::SILENT;
+  o.function_tolerance = 1e-10;
+  o.parameter_tolerance = 1e-10;
+  InterruptCallback callback;
+  o.callbacks.push_back(&callback);
+  ceres::Solver::Summary summary;
+  ceres::Solve(o, b->problem.get(), &summary);
+  *interrupted = Interrupted();
+  return summary;
+}
+
+// What the Jacobian at the solution says about the free plant parameters.
+struct Information {
+  Eigen::MatrixXd H;     // J'J reduced onto the free parameters (segment states eliminated)
+  Eigen::MatrixXd meat;  // HAC estimate of the score covariance (equation error), else empty
+  std::vector<double> residuals;
+};
+
+// Newey-West estimate of cov(sum_k g_k), g_k = J_k' r_k the score of residual
+// block k: the smoothing filter correlates neighbouring samples' residuals, so
+// the plain J'J underestimates the spread of the estimates.
+Eigen::MatrixXd HacMeat(const ceres::CRSMatrix& J, const std::vector<double>& r, int rows_per_block, int n_free, int lags) {
+  const int blocks = J.num_rows / rows_per_block;
+  std::vector<Eigen::VectorXd> g(blocks, Eigen::VectorXd::Zero(n_free));
+  for (int row = 0; row < J.num_rows; ++row) {
+    for (int i = J.rows[row]; i < J.rows[row + 1]; ++i) {
+      if (J.cols[i] < n_free) g[row / rows_per_block][J.cols[i]] += J.values[i] * r[row];
+    }
+  }
+  Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(n_free, n_free);
+  for (int lag = 0; lag <= lags; ++lag) {
+    Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(n_free, n_free);
+    for (int k = lag; k < blocks; ++k) acc += g[k] * g[k - lag].transpose();
+    const double w = 1.0 - static_cast<double>(lag) / (lags + 1);
+    meat += lag == 0 ? acc : w * (acc + acc.transpose());
+  }
+  return meat;
+}
+
+// J'J of the whitened problem over all parameter blocks (tangent space,
+// theta's free entries first), reduced onto the free plant parameters by
+// eliminating the segment states (a Schur complement).
+Information EvaluateInformation(Built* b, const IdentifySpec& spec) {
+  const int n_free = static_cast<int>(spec.free.size());
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks.assign(b->blocks.begin(), b->blocks.end());
+  eo.residual_blocks = b->residual_blocks;
+  eo.num_threads = 1;
+  ceres::CRSMatrix J;
+  double cost = 0;
+  Information info;
+  b->problem->Evaluate(eo, &cost, &info.residuals, nullptr, &J);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(J.num_cols, J.num_cols);
+  for (int row = 0; row < J.num_rows; ++row) {
+    for (int i = J.rows[row]; i < J.rows[row + 1]; ++i) {
+      for (int j = J.rows[row]; j < J.rows[row + 1]; ++j) H(J.cols[i], J.cols[j]) += J.values[i] * J.values[j];
+    }
+  }
+  if (spec.method == IdentifyMethod::kEquationError) {
+    info.meat = HacMeat(J, info.residuals, static_cast<int>(b->channels.size()), n_free, b->correlation_lags);
+  }
+  const int n_other = J.num_cols - n_free;
+  if (n_other == 0) {
+    info.H = H;
+    return info;
+  }
+  const Eigen::MatrixXd Hss = H.bottomRightCorner(n_other, n_other);
+  const Eigen::MatrixXd Hst = H.bottomLeftCorner(n_other, n_free);
+  info.H = H.topLeftCorner(n_free, n_free) - Hst.transpose() * Hss.ldlt().solve(Hst);
+  return info;
+}
+
+// "I_A, I_C and K in proportion 1 : 1 : -0.5": a direction in parameter space.
+std::string Combination(const IdentifySpec& spec, const Eigen::VectorXd& direction) {
+  std::vector<std::string> names, parts;
+  for (std::size_t i = 0; i < spec.free.size(); ++i) {
+    const double a = direction[static_cast<int>(i)];
+    if (std::abs(a) < 1e-3) continue;
+    names.push_back(kPlantParamNames[spec.free[i].param]);
+    parts.push_back(fmt::format("{:.3g}", a));
+  }
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return names.size() == 1 ? list : list + " in proportion " + fmt::format("{}", fmt::join(parts, " : "));
+}
+
+// Index of the first entry of d that is not negligible (to normalise by it).
+int FirstSignificant(const Eigen::VectorXd& d) {
+  const double big = d.cwiseAbs().maxCoeff();
+  for (int i = 0; i < d.size(); ++i) {
+    if (std::abs(d[i]) > 1e-3 * big) return i;
+  }
+  return 0;
+}
+
+// Throws NotIdentifiable for a direction the fit cannot see; returns the
+// condition number of the Jacobian in relative units.
+double CheckIdentifiable(const IdentifySpec& spec, const Eigen::MatrixXd& H, const double* theta, IdentifyResult* res) {
+  const int n = static_cast<int>(spec.free.size());
+  Eigen::VectorXd scale(n);
+  for (int i = 0; i < n; ++i) {
+    const FreeParameter& f = spec.free[i];
+    scale[i] = std::max(std::abs(theta[f.param]), 1e-3 * (f.upper - f.lower));
+  }
+  const Eigen::MatrixXd Hs = scale.asDiagonal() * H * scale.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Hs);
+  const Eigen::VectorXd lambda = eig.eigenvalues();  // ascending
+  const double lmax = std::max(lambda[n - 1], 1e-300);
+  std::string problems;
+  for (int i = 0; i < n; ++i) {
+    if (lambda[i] > kStructuralRcond * lmax) break;
+    Eigen::VectorXd d = scale.asDiagonal() * eig.eigenvectors().col(i);
+    d /= d[FirstSignificant(d)];
+    problems += fmt::format("{}changing {} leaves the fit unchanged", problems.empty() ? "" : "; ", Combination(spec, d));
+  }
+  if (!problems.empty()) {
+    throw NotIdentifiable("the free parameters are not identifiable together: " + problems +
+                          " (free fewer of them, or fix one of each combination at a measured value)");
+  }
+  const double condition = std::sqrt(lmax / std::max(lambda[0], 1e-300));
+  if (condition > 1e4) {
+    Eigen::VectorXd d = scale.asDiagonal() * eig.eigenvectors().col(0);
+    d /= d[FirstSignificant(d)];
+    res->warnings.push_back(fmt::format("the log excites {} only weakly (condition {:.3g} in relative units): "
+                                        "add excitation or fix one of these parameters",
+                                        Combination(spec, d), condition));
+  }
+  return condition;
+}
+
+void ComputeCovariance(Built* b, const IdentifySpec& spec, const Information& info, IdentifyResult* res) {
+  ceres::Covariance::Options co;
+  co.num_threads = 1;
+  co.algorithm_type = ceres::SPARSE_QR;
+  res->covariance = "sparse_qr";
+  std::vector<std::pair<const double*, const double*>> blocks = {{b->theta, b->theta}};
+  auto cov = std::make_unique<ceres::Covariance>(co);
+  if (!cov->Compute(blocks, b->problem.get())) {
+    // Rank-deficient Jacobian: the SVD gives a pseudo-inverse instead.
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;
+    res->covariance = "dense_svd";
+    cov = std::make_unique<ceres::Covariance>(co);
+    if (!cov->Compute(blocks, b->problem.get())) throw NotIdentifiable("the covariance of the estimates cannot be computed");
+  }
+  double full[kNumPlantParams * kNumPlantParams];
+  cov->GetCovarianceBlock(b->theta, b->theta, full);
+  const int n = static_cast<int>(spec.free.size());
+  Eigen::MatrixXd c(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) c(i, j) = full[spec.free[i].param * kNumPlantParams + spec.free[j].param];
+  }
+  if (info.meat.size() > 0) {
+    c = c * info.meat * c;  // sandwich: (J'J)^-1 cov(score) (J'J)^-1
+    res->covariance += "+newey_west";
+  } else {
+    c *= res->std_scale * res->std_scale;
+  }
+  res->correlation.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    res->estimates[i].std = std::sqrt(std::max(0.0, c(i, i)));
+    for (int j = 0; j < n; ++j) {
+      const double d = std::sqrt(c(i, i) * c(j, j));
+      res->correlation(i, j) = d > 0 ? c(i, j) / d : (i == j ? 1.0 : 0.0);
+    }
+  }
+}
+
+void Summarise(const Built& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res) {
+  const int channels = static_cast<int>(b.channels.size());
+  res->channels = b.channels;
+  res->rms.assign(channels, 0.0);
+  const int n = static_cast<int>(r.size()) / channels;
+  for (int k = 0; k < n; ++k) {
+    for (int c = 0; c < channels; ++c) res->rms[c] += r[k * channels + c] * r[k * channels + c];
+  }
+  for (int c = 0; c < channels; ++c) res->rms[c] = std::sqrt(res->rms[c] / n) * b.channel_sigma[c];
+  for (ParameterEstimate& e : res->estimates) {
+    const char* name = kPlantParamNames[e.param];
+    const FreeParameter& f = *std::find_if(spec.free.begin(), spec.free.end(), [&](const FreeParameter& x) { return x.param == e.param; });
+    e.at_bound = e.value <= f.lower + 1e-9 * (f.upper - f.lower) || e.value >= f.upper - 1e-9 * (f.upper - f.lower);
+    if (e.at_bound) res->warnings.push_back(fmt::format("{} ended at a bound ({}): its std means little; widen the bounds", name, e.value));
+    const double rel = e.std / std::max(std::abs(e.value), 1e-300);
+    if (rel > kPoorlyDetermined) {
+      res->warnings.push_back(fmt::format("{} is poorly determined: {:.4g} +- {:.2g} ({})", name, e.value, e.std, e.RelativeStd()));
+    }
+  }
+}
+
+}  // namespace
+
+std::string ParameterEstimate::RelativeStd() const {
+  if (!(std < std::abs(value))) return "> 100 %";
+  return fmt::format("{:.2g} %", 100 * std / std::abs(value));
+}
+
+IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log) {
+  static std::once_flag glog_ready;  // Ceres logs through glog, which wants one initialisation
+  std::call_once(glog_ready, [] { google::InitGoogleLogging("twbmr"); });
+  const auto t0 = std::chrono::steady_clock::now();
+  Built b;
+  InitProblem(&b, nominal, spec);
+  if (spec.method == IdentifyMethod::kEquationError) {
+    BuildEquationError(&b, spec, log);
+  } else {
+    BuildMultipleShooting(&b, spec, log);
+  }
+  FreeTheta(&b, spec);
+
+  IdentifyResult res;
+  res.method = spec.method;
+  const ceres::Solver::Summary summary = Solve(&b, spec, &res.interrupted);
+  res.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  res.termination = ceres::TerminationTypeToString(summary.termination_type);
+  res.initial_cost = summary.initial_cost;
+  res.final_cost = summary.final_cost;
+  res.residuals = summary.num_residuals;
+  res.plant = PlantFromArray(b.theta);
+  for (const FreeParameter& f : spec.free) res.estimates.push_back({f.param, f.initial, b.theta[f.param], 0, false});
+
+  const Information info = EvaluateInformation(&b, spec);
+  res.condition = CheckIdentifiable(spec, info.H, b.theta, &res);
+  // Multiple shooting's residuals are white: scale ceres' covariance by the
+  // reduced chi-square when the noise levels were understated. Equation
+  // error's are filtered, hence correlated: a sandwich estimate instead.
+  const int dof = std::max(1, res.residuals - static_cast<int>(spec.free.size()) -
+                                  kShootSize * static_cast<int>(b.segment_states.size()));
+  res.std_scale = std::sqrt(std::max(1.0, 2 * res.final_cost / dof));
+  ComputeCovariance(&b, spec, info, &res);
+  Summarise(b, spec, info.residuals, &res);
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+std::vector<Eigen::Vector4d> ResimulateInSegments(const PlantParams& plant, const LogData& log, double segment) {
+  const int length = std::max(1, static_cast<int>(std::lround(segment / log.Ts)));
+  std::vector<Eigen::Vector4d> out(log.size());
+  ShootingState<double> z;
+  // Each segment starts from the smoothed logged state: the raw one carries
+  // the sensor noise, which the unstable plant would amplify.
+  const SavitzkyGolay sg(51, 3);
+  const std::vector<double>* channel[kShootSize] = {&log.v, &log.alpha, &log.alpha_dot, &log.beta_dot};
+  for (int k = 0; k < log.size(); ++k) {
+    if (k % length == 0) {
+      const bool inside = k >= sg.half() && k + sg.half() < log.size();
+      for (int c = 0; c < kShootSize; ++c) z[c] = inside ? sg.Smooth(*channel[c], k) : (*channel[c])[k];
+    }
+    out[k] = z;
+    if (k + 1 < log.size()) z = ShootingStep(plant, z, log.Ts, log.u1(k), log.u2(k));
+  }
+  return out;
+}
+
+}  // namespace twbmr

@@ -1,0 +1,101 @@
+#include "identify/identify_result.h"
+
+#include <iterator>
+
+#include <ceres/version.h>
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "io/yaml_writer.h"
+
+namespace twbmr {
+namespace {
+
+const char* MethodName(IdentifyMethod m) {
+  return m == IdentifyMethod::kEquationError ? "equation_error" : "multiple_shooting";
+}
+
+const char* EstimateName(const ParameterEstimate& e) { return kPlantParamNames[e.param]; }
+
+void EmitEstimates(YAML::Emitter& out, const IdentifyResult& r) {
+  out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
+  for (const ParameterEstimate& e : r.estimates) {
+    out << YAML::Key << EstimateName(e) << YAML::Value << YAML::Flow << YAML::BeginMap;
+    EmitKeyFloat(out, "value", e.value);
+    EmitKeyFloat(out, "std", e.std);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "initial" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (const ParameterEstimate& e : r.estimates) EmitKeyFloat(out, EstimateName(e), e.initial);
+  out << YAML::EndMap;
+}
+
+void EmitCorrelation(YAML::Emitter& out, const IdentifyResult& r) {
+  out << YAML::Key << "correlation" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "names" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const ParameterEstimate& e : r.estimates) out << EstimateName(e);
+  out << YAML::EndSeq;
+  out << YAML::Key << "matrix" << YAML::Value << YAML::BeginSeq;
+  for (int i = 0; i < r.correlation.rows(); ++i) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (int j = 0; j < r.correlation.cols(); ++j) out << YamlFloat{r.correlation(i, j)};
+    out << YAML::EndSeq;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+}
+
+void EmitFit(YAML::Emitter& out, const IdentifyResult& r) {
+  out << YAML::Key << "fit" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "method" << YAML::Value << MethodName(r.method);
+  out << YAML::Key << "residuals" << YAML::Value << r.residuals;
+  out << YAML::Key << "iterations" << YAML::Value << r.iterations;
+  out << YAML::Key << "termination" << YAML::Value << r.termination;
+  EmitKeyFloat(out, "initial_cost", r.initial_cost);
+  EmitKeyFloat(out, "final_cost", r.final_cost);
+  EmitKeyFloat(out, "condition", r.condition);
+  out << YAML::Key << "covariance" << YAML::Value << r.covariance;
+  EmitKeyFloat(out, "std_scale", r.std_scale);
+  out << YAML::Key << "rms" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (std::size_t c = 0; c < r.channels.size(); ++c) EmitKeyFloat(out, r.channels[c].c_str(), r.rms[c]);
+  out << YAML::EndMap << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance& p) {
+  YAML::Emitter out;
+  out << YAML::Comment(
+      fmt::format("Plant parameters identified by twbmr identify{}.", r.interrupted ? " (INTERRUPTED: best so far)" : ""));
+  out << YAML::BeginMap;
+  EmitEstimates(out, r);
+  EmitCorrelation(out, r);
+  EmitFit(out, r);
+  out << YAML::Key << "interrupted" << YAML::Value << r.interrupted;
+  out << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
+  for (const std::string& w : r.warnings) out << YAML::DoubleQuoted << w;
+  out << YAML::EndSeq;
+  out << YAML::Key << "plant" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (int i = 0; i < kNumPlantParams; ++i) EmitKeyFloat(out, kPlantParamNames[i], PlantParamAt(r.plant, i));
+  out << YAML::EndMap;
+  out << YAML::Key << "job" << YAML::Value << YAML::DoubleQuoted << p.job_file;
+  out << YAML::Key << "job_hash" << YAML::Value << p.job_hash;
+  out << YAML::Key << "log" << YAML::Value << YAML::DoubleQuoted << p.log_file;
+  out << YAML::Key << "log_hash" << YAML::Value << p.log_hash;
+  out << YAML::Key << "versions" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "twbmr" << YAML::Value << YAML::DoubleQuoted << TWBMR_VERSION;
+  out << YAML::Key << "ceres" << YAML::Value << YAML::DoubleQuoted << CERES_VERSION_STRING;
+  out << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string FormatEstimatesTable(const IdentifyResult& r) {
+  std::string s = "| parameter | initial | estimate | std | relative std |\n|---|---:|---:|---:|---:|\n";
+  for (const ParameterEstimate& e : r.estimates) {
+    s += fmt::format("| {} | {:.6g} | {:.6g} | {:.3g} | {} |\n", kPlantParamNames[e.param], e.initial, e.value, e.std,
+                     e.RelativeStd());
+  }
+  return s;
+}
+
+}  // namespace twbmr

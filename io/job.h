@@ -1,0 +1,37 @@
+// A job file (SPEC §9): plant, controller, gains, scenarios and, for the tuner
+// and the identifier, what to search. Plain aggregates with defaults.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/controller.h"
+#include "core/gains.h"
+#include "core/plant_params.h"
+#include "core/scenario.h"
+#include "objectives/identify_spec.h"
+#include "io/tuning_spec.h"
+
+namespace twbmr {
+
+struct Job {
+  std::string file;                 // where it was read from (messages, relative paths)
+  PlantParams plant;                // the controller's nominal model
+  ControllerOptions controller;     // job-level controller options
+  std::optional<Gains> gains;       // absent when the job leaves them to --gains
+  std::vector<Scenario> scenarios;  // resolved: overrides applied
+  std::optional<TuningSpec> tuning; // the `tuning:` section, when present
+  std::optional<IdentifySpec> identify;  // the `identify:` section
+  std::optional<LogSpec> log;            // the `log:` section (synthetic logs)
+
+  // The scenario of that name, or nullptr.
+  const Scenario* FindScenario(const std::string& name) const {
+    for (const Scenario& s : scenarios) {
+      if (s.name == name) return &s;
+    }
+    return nullptr;
+  }
+};
+
+}  // namespace twbmr

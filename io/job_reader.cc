@@ -1,0 +1,201 @@
+#include "io/job_reader.h"
+
+#include <set>
+
+#include <fmt/format.h>
+
+#include "io/identify_reader.h"
+
+namespace twbmr {
+namespace {
+
+void RequireOddPositive(MapReader& r, const std::string& key, int value) {
+  if (value <= 0 || value % 2 == 0) r.Fail(key, fmt::format("must be a positive odd integer, got {}", value));
+}
+
+ControllerType ReadControllerType(MapReader& r, ControllerType base) {
+  std::string type;
+  if (!r.Read("type", &type)) return base;
+  if (type == "ftsmc") return ControllerType::kFtsmc;
+  if (type == "hsmc") return ControllerType::kHsmc;
+  r.Fail("type", "expected ftsmc or hsmc, got '" + type + "'");
+}
+
+Reference ReadReference(MapReader r) {
+  Reference ref;
+  std::string type = "hold";
+  r.Read("type", &type);
+  if (type == "hold") {
+    ref.type = ReferenceType::kHold;
+    r.Read("x", &ref.x0);
+    r.Read("y", &ref.y0);
+    r.Read("beta", &ref.heading);
+  } else if (type == "line" || type == "circle") {
+    ref.type = type == "line" ? ReferenceType::kLine : ReferenceType::kCircle;
+    r.Read("v", &ref.v);
+    r.Read("heading", &ref.heading);
+    r.Read("x0", &ref.x0);
+    r.Read("y0", &ref.y0);
+    if (ref.type == ReferenceType::kCircle) {
+      r.Read("radius", &ref.radius);
+      if (ref.radius == 0) r.Fail("radius", "must not be 0");
+    }
+  } else {
+    r.Fail("type", "expected hold, line or circle, got '" + type + "'");
+  }
+  r.Finish();
+  return ref;
+}
+
+Disturbance ReadDisturbance(MapReader r) {
+  Disturbance d;
+  std::string channel = "u1";
+  r.Read("channel", &channel);
+  if (channel == "u1") {
+    d.channel = Channel::kU1;
+  } else if (channel == "u2") {
+    d.channel = Channel::kU2;
+  } else {
+    r.Fail("channel", "expected u1 or u2, got '" + channel + "'");
+  }
+  r.Read("amplitude", &d.amplitude);
+  r.Read("frequency", &d.frequency);
+  r.Read("phase", &d.phase);
+  r.Finish();
+  return d;
+}
+
+Multisine ReadMultisine(MapReader r) {
+  Multisine m;
+  r.Read("amplitude", &m.amplitude);
+  if (r.Read("f_min", &m.f_min)) RequirePositive(r, "f_min", m.f_min);
+  if (r.Read("f_max", &m.f_max) && !(m.f_max >= m.f_min)) {
+    r.Fail("f_max", fmt::format("must be at least f_min ({} Hz), got {}", m.f_min, m.f_max));
+  }
+  if (r.Read("components", &m.components) && m.components < 1) {
+    r.Fail("components", fmt::format("must be >= 1, got {}", m.components));
+  }
+  r.Finish();
+  return m;
+}
+
+Excitation ReadExcitation(MapReader r) {
+  Excitation e;
+  if (r.Has("u1")) e.u1 = ReadMultisine(r.Map("u1"));
+  if (r.Has("u2")) e.u2 = ReadMultisine(r.Map("u2"));
+  r.Finish();
+  return e;
+}
+
+State ReadInitialState(MapReader r) {
+  State s = State::Zero();
+  for (int i = 0; i < kStateSize; ++i) r.Read(kStateNames[i], &s[i]);
+  r.Finish();
+  return s;
+}
+
+}  // namespace
+
+PlantParams ReadPlant(MapReader r, PlantParams p) {
+  for (int i = 0; i < kNumPlantParams; ++i) {
+    const std::string name = kPlantParamNames[i];
+    double* field = PlantParamByName(p, name);
+    if (!r.Read(name, field)) continue;
+    const bool must_be_positive = name == "D" || name == "L" || name == "R" || name == "m_p" || name == "m_w";
+    if (must_be_positive) {
+      RequirePositive(r, name, *field);
+    } else {
+      RequireNonNegative(r, name, *field);
+    }
+  }
+  r.Finish();
+  return p;
+}
+
+ControllerOptions ReadController(MapReader r, ControllerOptions c) {
+  c.type = ReadControllerType(r, c.type);
+  if (r.Read("Ts", &c.Ts)) RequirePositive(r, "Ts", c.Ts);
+  if (r.Read("substeps", &c.substeps) && c.substeps < 1) {
+    r.Fail("substeps", fmt::format("must be >= 1, got {}", c.substeps));
+  }
+  const char* exponents[4] = {"q1", "p1", "q2", "p2"};
+  int* fields[4] = {&c.q1, &c.p1, &c.q2, &c.p2};
+  for (int i = 0; i < 4; ++i) {
+    if (r.Read(exponents[i], fields[i])) RequireOddPositive(r, exponents[i], *fields[i]);
+  }
+  if (c.q1 >= c.p1) r.Fail(r.Has("q1") ? "q1" : "p1", fmt::format("needs q1 < p1, got q1 = {}, p1 = {}", c.q1, c.p1));
+  if (c.q2 >= c.p2) r.Fail(r.Has("q2") ? "q2" : "p2", fmt::format("needs q2 < p2, got q2 = {}, p2 = {}", c.q2, c.p2));
+  if (r.Read("eps", &c.eps)) RequirePositive(r, "eps", c.eps);
+  if (r.Read("boundary_layer", &c.boundary_layer)) RequireNonNegative(r, "boundary_layer", c.boundary_layer);
+  if (r.Read("torque_limit", &c.torque_limit) && c.torque_limit) RequirePositive(r, "torque_limit", *c.torque_limit);
+  r.Finish();
+  return c;
+}
+
+Gains ReadGains(MapReader r) {
+  std::array<double, kNumGains> a{};
+  for (int i = 0; i < kNumGains; ++i) {
+    if (!r.Read(kGainNames[i], &a[i])) r.FailMissing(kGainNames[i]);
+    RequireNonNegative(r, kGainNames[i], a[i]);
+  }
+  r.Finish();
+  return Gains::FromArray(a);
+}
+
+Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller) {
+  Scenario sc;
+  sc.plant = nominal;
+  sc.controller = controller;
+  if (!r.Read("name", &sc.name)) r.FailMissing("name");
+  if (sc.name.empty()) r.Fail("name", "must not be empty");
+  if (r.Has("controller")) sc.controller = ReadController(r.Map("controller"), controller);
+  if (r.Read("duration", &sc.duration) && !(sc.duration >= sc.controller.Ts)) {
+    r.Fail("duration", fmt::format("must be at least one sample period ({} s), got {}", sc.controller.Ts, sc.duration));
+  }
+  if (r.Has("initial")) sc.initial = ReadInitialState(r.Map("initial"));
+  if (r.Has("reference")) sc.reference = ReadReference(r.Map("reference"));
+  if (r.Has("disturbance")) sc.disturbance = ReadDisturbance(r.Map("disturbance"));
+  if (r.Has("excitation")) sc.excitation = ReadExcitation(r.Map("excitation"));
+  if (r.Has("plant")) sc.plant = ReadPlant(r.Map("plant"), nominal);
+  r.Finish();
+  return sc;
+}
+
+Job LoadJob(const std::string& path, const std::string& plant_file) {
+  Job job;
+  job.file = path;
+  MapReader root(LoadYamlFile(path), "", path);
+  if (root.Has("plant")) job.plant = ReadPlant(root.Map("plant"), job.plant);
+  // Before the scenarios: their plants are overrides of this one.
+  if (!plant_file.empty()) job.plant = LoadPlantFile(plant_file, job.plant);
+  if (root.Has("controller")) job.controller = ReadController(root.Map("controller"), job.controller);
+  if (root.Has("gains")) job.gains = ReadGains(root.Map("gains"));
+  if (!root.Has("scenarios")) root.FailMissing("scenarios");
+  const YAML::Node list = root.Node("scenarios");
+  if (!list.IsSequence() || list.size() == 0) root.Fail("scenarios", "expected a non-empty list of scenarios, got " + Describe(list));
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader r(list[i], fmt::format("scenarios[{}]", i), path);
+    Scenario sc = ReadScenario(r, job.plant, job.controller);
+    if (!names.insert(sc.name).second) r.Fail("name", "duplicate scenario name '" + sc.name + "'");
+    job.scenarios.push_back(std::move(sc));
+  }
+  if (root.Has("tuning")) job.tuning = ReadTuning(root.Map("tuning"), job);
+  if (root.Has("identify")) job.identify = ReadIdentify(root.Map("identify"), job.plant, path);
+  if (root.Has("log")) {
+    job.log = ReadLogSpec(root.Map("log"));
+    if (!job.log->scenario.empty() && !job.FindScenario(job.log->scenario)) {
+      MapReader(root.Node("log"), "log", path).Fail("scenario", "names no scenario of this job: '" + job.log->scenario + "'");
+    }
+  }
+  root.Finish();
+  return job;
+}
+
+Gains LoadGainsFile(const std::string& path) {
+  MapReader root(LoadYamlFile(path), "", path);
+  if (!root.Has("gains")) root.FailMissing("gains");
+  return ReadGains(root.Map("gains"));
+}
+
+}  // namespace twbmr

@@ -1,0 +1,33 @@
+// Reads job and gain files strictly: defaults <- file, unknown keys rejected,
+// every error an InputError with file:line:col and key path.
+#pragma once
+
+#include <string>
+
+#include "io/job.h"
+#include "io/yaml_reader.h"
+
+namespace twbmr {
+
+// plant_file, when given, is a file with a `plant:` mapping (an identification
+// result) that replaces the job's nominal plant.
+Job LoadJob(const std::string& path, const std::string& plant_file = "");
+
+// A gain set file (SPEC §8): a top-level `gains:` mapping of all 13 names;
+// other top-level keys are allowed beside it.
+Gains LoadGainsFile(const std::string& path);
+
+// Building blocks, reused by the tuning and identification sections.
+PlantParams ReadPlant(MapReader r, PlantParams base);
+ControllerOptions ReadController(MapReader r, ControllerOptions base);
+Gains ReadGains(MapReader r);
+Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller);
+// A cost: `scenarios: [names]`, `terms: {metric: weight}`,
+// `requirements: {metric: {max, weight}}`, `combine: sum|worst`, `weights`.
+CostSpec ReadCost(MapReader r, const Job& job);
+TuningSpec ReadTuning(MapReader r, const Job& job);
+
+// The job's scenarios named by a cost, in its order.
+std::vector<Scenario> ResolveScenarios(const Job& job, const CostSpec& cost);
+
+}  // namespace twbmr

@@ -1,0 +1,21 @@
+#include "io/run_csv.h"
+
+#include <iterator>
+
+#include <fmt/format.h>
+
+namespace twbmr {
+
+std::string FormatRunCsv(const std::vector<Sample>& rows) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "{}\n", kRunCsvHeader);
+  for (const Sample& r : rows) {
+    const ControlOutput& c = r.control;
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.t, r.s[kX], r.s[kY],
+                   r.s[kBeta], r.s[kAlpha], r.s[kV], r.s[kAlphaDot], r.s[kBetaDot], c.u1, c.u2, c.T_L, c.T_R, c.e_x,
+                   c.e_y, c.e_beta, r.ref.x_d, r.ref.y_d, r.ref.beta_d);
+  }
+  return fmt::to_string(out);
+}
+
+}  // namespace twbmr

@@ -1,0 +1,16 @@
+// The CSV of a run (SPEC §8).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/simulator.h"
+
+namespace twbmr {
+
+inline constexpr const char* kRunCsvHeader = "t,x,y,beta,alpha,v,alpha_dot,beta_dot,u1,u2,T_L,T_R,e_x,e_y,e_beta,x_d,y_d,beta_d";
+
+// The rows as CSV text, numbers printed shortest-round-trip (exact).
+std::string FormatRunCsv(const std::vector<Sample>& rows);
+
+}  // namespace twbmr

@@ -1,0 +1,176 @@
+// Reading of costs and of the `tuning:` section; see job_reader.h.
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "io/job_reader.h"
+
+namespace twbmr {
+namespace {
+
+std::vector<std::string> ReadNameList(MapReader& r, const std::string& key) {
+  const YAML::Node list = r.Node(key);
+  if (!list.IsSequence() || list.size() == 0) r.Fail(key, "expected a non-empty list of names, got " + Describe(list));
+  std::vector<std::string> names;
+  for (const YAML::Node& item : list) {
+    if (!item.IsScalar()) {
+      throw InputError(Where(r.file(), item) + ": " + r.KeyPath(key) + ": expected a name, got " + Describe(item));
+    }
+    names.push_back(item.Scalar());
+  }
+  return names;
+}
+
+void RequireMetric(MapReader& r, const std::string& key) {
+  if (!IsMetricName(key)) r.Fail(key, "unknown metric (known: settle_all, settle_alpha, itae_alpha, overshoot_alpha, peak_torque, ...)");
+  if (key == "t_end") r.Fail(key, "t_end is not a cost (it does not only grow with time)");
+}
+
+Requirement ReadRequirement(MapReader r, const std::string& metric) {
+  Requirement q;
+  q.metric = metric;
+  if (!r.Read("max", &q.max)) r.FailMissing("max");
+  RequirePositive(r, "max", q.max);
+  if (r.Read("weight", &q.weight)) RequireNonNegative(r, "weight", q.weight);
+  r.Finish();
+  return q;
+}
+
+GainBound ReadGainBound(MapReader r, int gain) {
+  GainBound b;
+  b.gain_index = gain;
+  if (!r.Read("lower", &b.lower)) r.FailMissing("lower");
+  if (!r.Read("upper", &b.upper)) r.FailMissing("upper");
+  RequireNonNegative(r, "lower", b.lower);
+  if (!(b.upper > b.lower)) r.Fail("upper", fmt::format("must exceed lower ({}), got {}", b.lower, b.upper));
+  std::string scale = "linear";
+  r.Read("scale", &scale);
+  if (scale != "linear" && scale != "log") r.Fail("scale", "expected linear or log, got '" + scale + "'");
+  b.log_scale = scale == "log";
+  if (b.log_scale && !(b.lower > 0)) r.Fail("lower", "must be > 0 on a log scale");
+  r.Finish();
+  return b;
+}
+
+OptimizerSpec ReadOptimizer(MapReader r) {
+  OptimizerSpec o;
+  if (!r.Read("algorithm", &o.algorithm)) r.FailMissing("algorithm");
+  o.where = r.Locate("algorithm");  // the tuner asks NLopt whether it takes it
+  if (r.Read("max_evals", &o.max_evals) && o.max_evals < 1) r.Fail("max_evals", fmt::format("must be >= 1, got {}", o.max_evals));
+  if (r.Read("max_time", &o.max_time)) RequireNonNegative(r, "max_time", o.max_time);
+  if (r.Read("xtol_rel", &o.xtol_rel)) RequireNonNegative(r, "xtol_rel", o.xtol_rel);
+  r.Finish();
+  return o;
+}
+
+StageSpec ReadStage(MapReader r, const Job& job) {
+  StageSpec s;
+  if (!r.Read("name", &s.name)) r.FailMissing("name");
+  if (!r.Has("free")) r.FailMissing("free");
+  MapReader free = r.Map("free");
+  for (const std::string& name : free.Keys()) {
+    const int g = GainIndex(name);
+    if (g < 0) free.Fail(name, "not a gain (the gains are kx kbeta c1 c2 c3 c4 c5 k1 k2 k3 k4 gamma zeta)");
+    s.free.push_back(ReadGainBound(free.Map(name), g));
+  }
+  if (s.free.empty()) r.Fail("free", "frees no gain");
+  free.Finish();
+  if (!r.Has("cost")) r.FailMissing("cost");
+  s.cost = ReadCost(r.Map("cost"), job);
+  if (!r.Has("optimizers")) r.FailMissing("optimizers");
+  const YAML::Node list = r.Node("optimizers");
+  if (!list.IsSequence() || list.size() == 0) r.Fail("optimizers", "expected a non-empty list, got " + Describe(list));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    s.optimizers.push_back(ReadOptimizer(MapReader(list[i], r.KeyPath(fmt::format("optimizers[{}]", i)), r.file())));
+  }
+  if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", fmt::format("must be >= 1, got {}", s.starts));
+  if (r.Read("start_spread", &s.start_spread) && !(s.start_spread > 0 && s.start_spread <= 1)) {
+    r.Fail("start_spread", fmt::format("must be in (0, 1], got {}", s.start_spread));
+  }
+  r.Finish();
+  return s;
+}
+
+}  // namespace
+
+CostSpec ReadCost(MapReader r, const Job& job) {
+  CostSpec c;
+  if (!r.Has("scenarios")) r.FailMissing("scenarios");
+  c.scenarios = ReadNameList(r, "scenarios");
+  for (const std::string& name : c.scenarios) {
+    if (!job.FindScenario(name)) r.Fail("scenarios", "no scenario named '" + name + "' in the job");
+  }
+  if (r.Has("weights")) {
+    const YAML::Node w = r.Node("weights");
+    if (!w.IsSequence() || w.size() != c.scenarios.size()) r.Fail("weights", "expected one weight per scenario");
+    for (const YAML::Node& x : w) {
+      double v = -1;
+      try {
+        v = x.as<double>();
+      } catch (const YAML::Exception&) {
+      }
+      if (!(v >= 0) || !std::isfinite(v)) {
+        throw InputError(Where(r.file(), x) + ": " + r.KeyPath("weights") + ": expected a weight >= 0, got " + Describe(x));
+      }
+      c.scenario_weights.push_back(v);
+    }
+  }
+  if (r.Has("terms")) {
+    MapReader t = r.Map("terms");
+    for (const std::string& metric : t.Keys()) {
+      RequireMetric(t, metric);
+      CostTerm term{metric, 1.0};
+      t.Read(metric, &term.weight);
+      RequireNonNegative(t, metric, term.weight);
+      c.terms.push_back(term);
+    }
+    t.Finish();
+  }
+  if (r.Has("requirements")) {
+    MapReader q = r.Map("requirements");
+    for (const std::string& metric : q.Keys()) {
+      RequireMetric(q, metric);
+      c.requirements.push_back(ReadRequirement(q.Map(metric), metric));
+    }
+    q.Finish();
+  }
+  if (c.terms.empty() && c.requirements.empty()) r.Fail("terms", "a cost needs at least one term or requirement");
+  std::string combine = "sum";
+  r.Read("combine", &combine);
+  if (combine != "sum" && combine != "worst") r.Fail("combine", "expected sum or worst, got '" + combine + "'");
+  c.combine = combine == "sum" ? Combine::kSum : Combine::kWorst;
+  if (r.Read("failure_penalty", &c.failure_penalty)) RequirePositive(r, "failure_penalty", c.failure_penalty);
+  if (r.Has("bands")) {
+    MapReader b = r.Map("bands");
+    if (b.Read("position", &c.bands.position)) RequirePositive(b, "position", c.bands.position);
+    if (b.Read("speed", &c.bands.speed)) RequirePositive(b, "speed", c.bands.speed);
+    if (b.Read("angle", &c.bands.angle)) RequirePositive(b, "angle", c.bands.angle);
+    b.Finish();
+  }
+  r.Finish();
+  return c;
+}
+
+TuningSpec ReadTuning(MapReader r, const Job& job) {
+  TuningSpec t;
+  int seed = 1;
+  if (r.Read("seed", &seed) && seed < 0) r.Fail("seed", fmt::format("must be >= 0, got {}", seed));
+  t.seed = static_cast<unsigned long>(seed);
+  if (!r.Has("stages")) r.FailMissing("stages");
+  const YAML::Node list = r.Node("stages");
+  if (!list.IsSequence() || list.size() == 0) r.Fail("stages", "expected a non-empty list of stages, got " + Describe(list));
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    t.stages.push_back(ReadStage(MapReader(list[i], r.KeyPath(fmt::format("stages[{}]", i)), r.file()), job));
+  }
+  r.Finish();
+  return t;
+}
+
+std::vector<Scenario> ResolveScenarios(const Job& job, const CostSpec& cost) {
+  std::vector<Scenario> out;
+  for (const std::string& name : cost.scenarios) out.push_back(*job.FindScenario(name));
+  return out;
+}
+
+}  // namespace twbmr

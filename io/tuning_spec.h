@@ -1,0 +1,45 @@
+// What `twbmr tune` searches (the job's `tuning:` section): stages run in
+// order, each freeing some gains (the others frozen at their current values)
+// and searching them with a global then a local NLopt algorithm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "objectives/cost.h"
+
+namespace twbmr {
+
+// Search interval of one free gain; log scale searches log(gain).
+struct GainBound {
+  int gain_index = 0;  // into kGainNames
+  double lower = 0;
+  double upper = 1;
+  bool log_scale = false;
+};
+
+struct OptimizerSpec {
+  std::string algorithm;   // NLopt's name without the prefix, e.g. GN_CRS2_LM, LN_SBPLX
+  int max_evals = 1000;    // per start
+  double max_time = 0;     // s per start; 0: no limit
+  double xtol_rel = 1e-6;  // local algorithms only (global ones ignore tolerances)
+  std::string where;       // "file:line:col: key.path" of the algorithm, for NLopt's refusals
+};
+
+struct StageSpec {
+  std::string name;
+  std::vector<GainBound> free;
+  CostSpec cost;
+  std::vector<OptimizerSpec> optimizers;  // run in sequence, each from the previous best
+  int starts = 4;  // independent multistarts: start 0 from the current gains, the others drawn at random
+  // Where starts 1.. are drawn: a box around the current gains of this
+  // fraction of each coordinate's range (1: the whole bounds).
+  double start_spread = 1.0;
+};
+
+struct TuningSpec {
+  unsigned long seed = 1;
+  std::vector<StageSpec> stages;
+};
+
+}  // namespace twbmr

@@ -1,0 +1,165 @@
+#include "io/yaml_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace twbmr {
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  if (s.find('\0') != std::string::npos) throw InputError(path + ":1:1: not a text file (it holds a NUL byte)");
+  try {
+    YAML::Node root = YAML::Load(s);
+    if (!root.IsDefined() || root.IsNull()) throw InputError(path + ":1:1: the file is empty");
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": YAML syntax error: " + e.msg);
+  }
+}
+
+std::string Where(const std::string& file, const YAML::Node& node) {
+  const YAML::Mark m = node.Mark();
+  if (m.is_null()) return file;
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::string Describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "null";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  return "a mapping";
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string path, std::string file)
+    : node_(node), path_(std::move(path)), file_(std::move(file)) {
+  if (!node_.IsMap()) {
+    throw InputError(Where(file_, node_) + ": " + (path_.empty() ? std::string("the document") : path_) +
+                     ": expected a mapping, got " + Describe(node_));
+  }
+  std::set<std::string> seen;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (!seen.insert(key).second) {
+      throw InputError(Where(file_, kv.first) + ": " + KeyPath(key) + ": duplicate key");
+    }
+  }
+}
+
+std::vector<std::string> MapReader::Keys() const {
+  std::vector<std::string> keys;
+  for (const auto& kv : node_) keys.push_back(kv.first.Scalar());
+  return keys;
+}
+
+bool MapReader::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+std::string MapReader::Locate(const std::string& key) const {
+  // Point at the key's value when it exists, else at the mapping.
+  for (const auto& kv : node_) {
+    if (kv.first.Scalar() == key) return Where(file_, kv.second) + ": " + KeyPath(key);
+  }
+  return Where(file_, node_) + ": " + KeyPath(key);
+}
+
+void MapReader::Fail(const std::string& key, const std::string& problem) const {
+  throw InputError(Locate(key) + ": " + problem);
+}
+
+void MapReader::FailMissing(const std::string& key) const { Fail(key, "missing required key"); }
+
+YAML::Node MapReader::Scalar(const std::string& key) {
+  used_.insert(key);
+  YAML::Node n = node_[key];
+  if (!n.IsScalar()) Fail(key, "expected a scalar, got " + Describe(n));
+  return n;
+}
+
+bool MapReader::Read(const std::string& key, double* out) {
+  if (!Has(key)) return false;
+  const YAML::Node n = Scalar(key);
+  double v = 0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    Fail(key, "expected a number, got " + Describe(n));
+  }
+  if (!std::isfinite(v)) Fail(key, "expected a finite number, got " + Describe(n));
+  *out = v;
+  return true;
+}
+
+bool MapReader::Read(const std::string& key, int* out) {
+  if (!Has(key)) return false;
+  const YAML::Node n = Scalar(key);
+  try {
+    *out = n.as<int>();
+  } catch (const YAML::Exception&) {
+    Fail(key, "expected an integer, got " + Describe(n));
+  }
+  return true;
+}
+
+bool MapReader::Read(const std::string& key, bool* out) {
+  if (!Has(key)) return false;
+  const YAML::Node n = Scalar(key);
+  try {
+    *out = n.as<bool>();
+  } catch (const YAML::Exception&) {
+    Fail(key, "expected true or false, got " + Describe(n));
+  }
+  return true;
+}
+
+bool MapReader::Read(const std::string& key, std::string* out) {
+  if (!Has(key)) return false;
+  *out = Scalar(key).Scalar();
+  return true;
+}
+
+bool MapReader::Read(const std::string& key, std::optional<double>* out) {
+  if (!Has(key)) return false;
+  if (node_[key].IsNull()) {
+    used_.insert(key);
+    out->reset();
+    return true;
+  }
+  double v = 0;
+  Read(key, &v);
+  *out = v;
+  return true;
+}
+
+MapReader MapReader::Map(const std::string& key) {
+  used_.insert(key);
+  return MapReader(node_[key], KeyPath(key), file_);
+}
+
+YAML::Node MapReader::Node(const std::string& key) {
+  used_.insert(key);
+  return node_[key];
+}
+
+void MapReader::Finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (!used_.count(key)) throw InputError(Where(file_, kv.first) + ": " + KeyPath(key) + ": unknown key");
+  }
+}
+
+void RequirePositive(MapReader& r, const std::string& key, double value) {
+  if (!(value > 0)) r.Fail(key, fmt::format("must be > 0, got {}", value));
+}
+
+void RequireNonNegative(MapReader& r, const std::string& key, double value) {
+  if (!(value >= 0)) r.Fail(key, fmt::format("must be >= 0, got {}", value));
+}
+
+}  // namespace twbmr

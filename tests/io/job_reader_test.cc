@@ -1,0 +1,128 @@
+#include "io/job_reader.h"
+
+#include <cstdio>
+#include <fstream>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+namespace twbmr {
+namespace {
+
+const char* kGood = R"(plant: {m_p: 27}
+controller: {Ts: 0.001}
+gains: {kx: 1, kbeta: 1, c1: 0.5, c2: 0.1, c3: 5, c4: 2, c5: 2, k1: 1, k2: 5, k3: 1, k4: 5, gamma: 0.2, zeta: 0.5}
+scenarios:
+  - name: balance
+    duration: 2
+    initial: {alpha: 1.0}
+    reference: {type: hold}
+)";
+
+std::string WriteTemp(const std::string& text) {
+  char name[] = "/tmp/twbmr_job_XXXXXX.yaml";
+  const int fd = mkstemps(name, 5);
+  std::ofstream(name) << text;
+  ::close(fd);
+  return name;
+}
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+// The error's text for a job, or "" when it loads.
+std::string LoadError(const std::string& text) {
+  const std::string path = WriteTemp(text);
+  try {
+    LoadJob(path);
+  } catch (const InputError& e) {
+    std::string msg = e.what();
+    std::remove(path.c_str());
+    return Replace(msg, path, "JOB");
+  }
+  std::remove(path.c_str());
+  return "";
+}
+
+TEST(JobReader, ReadsAGoodJobWithDefaults) {
+  const std::string path = WriteTemp(kGood);
+  const Job job = LoadJob(path);
+  EXPECT_DOUBLE_EQ(job.plant.m_p, 27);
+  EXPECT_DOUBLE_EQ(job.plant.c, 0.7);  // default
+  EXPECT_EQ(job.controller.q1, 5);
+  ASSERT_TRUE(job.gains);
+  EXPECT_DOUBLE_EQ(job.gains->zeta, 0.5);
+  ASSERT_EQ(job.scenarios.size(), 1u);
+  EXPECT_DOUBLE_EQ(job.scenarios[0].initial[kAlpha], 1.0);
+  EXPECT_DOUBLE_EQ(job.scenarios[0].duration, 2);
+  std::remove(path.c_str());
+}
+
+TEST(JobReader, ScenarioOverridesStackOnTheJob) {
+  std::string text = std::string(kGood) + "    plant: {m_p: 33}\n    controller: {type: hsmc}\n";
+  const std::string path = WriteTemp(text);
+  const Job job = LoadJob(path);
+  EXPECT_DOUBLE_EQ(job.scenarios[0].plant.m_p, 33);
+  EXPECT_DOUBLE_EQ(job.plant.m_p, 27);  // the nominal model stays
+  EXPECT_EQ(job.scenarios[0].controller.type, ControllerType::kHsmc);
+  EXPECT_DOUBLE_EQ(job.scenarios[0].controller.Ts, 0.001);
+  std::remove(path.c_str());
+}
+
+struct BadCase {
+  const char* what;
+  std::string text;
+  const char* expected;  // regex on the message, JOB standing for the path
+};
+
+class BadJob : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadJob, NamesFileLineAndKey) {
+  const std::string msg = LoadError(GetParam().text);
+  EXPECT_TRUE(std::regex_search(msg, std::regex(GetParam().expected))) << GetParam().what << ": " << msg;
+}
+
+std::string CaseName(const ::testing::TestParamInfo<BadCase>& info) {
+  std::string name = info.param.what;
+  for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadJob,
+    ::testing::Values(
+        BadCase{"unknown key", Replace(kGood, "m_p: 27", "m_p: 27, mass: 3"), "^JOB:1:18: plant.mass: unknown key$"},
+        BadCase{"negative mass", Replace(kGood, "m_p: 27", "m_p: -27"), "^JOB:1:14: plant.m_p: must be > 0, got -27$"},
+        BadCase{"even q", Replace(kGood, "Ts: 0.001", "q1: 4"), "^JOB:2:18: controller.q1: must be a positive odd"},
+        BadCase{"q >= p", Replace(kGood, "Ts: 0.001", "q2: 9"), "^JOB:2:18: controller.q2: needs q2 < p2"},
+        BadCase{"Ts <= 0", Replace(kGood, "Ts: 0.001", "Ts: 0"), "^JOB:2:18: controller.Ts: must be > 0, got 0$"},
+        BadCase{"missing gain", Replace(kGood, "kx: 1, ", ""), "^JOB:3:8: gains.kx: missing required key$"},
+        BadCase{"wrong type", Replace(kGood, "duration: 2", "duration: soon"),
+                "^JOB:6:15: scenarios\\[0\\].duration: expected a number, got 'soon'$"},
+        BadCase{"no scenarios", Replace(kGood, "scenarios:", "other:"), "scenarios: missing required key"},
+        BadCase{"unknown reference", Replace(kGood, "type: hold", "type: spiral"),
+                "^JOB:8:23: scenarios\\[0\\].reference.type: expected hold, line or circle"},
+        BadCase{"duplicate key", Replace(kGood, "m_p: 27", "m_p: 27, m_p: 28"), "^JOB:1:18: plant.m_p: duplicate key$"},
+        BadCase{"syntax", Replace(kGood, "plant: {m_p: 27}", "plant: {m_p: 27"), "^JOB:2:.*YAML syntax error"}),
+    CaseName);
+
+TEST(JobReader, MissingFileIsAnInputError) {
+  EXPECT_THROW(LoadJob("/nonexistent/job.yaml"), InputError);
+}
+
+TEST(GainsFile, NeedsAllThirteenGains) {
+  const std::string path = WriteTemp("cost: 3\ngains: {kx: 1}\n");
+  try {
+    LoadGainsFile(path);
+    FAIL() << "loaded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:8: gains.kbeta: missing required key"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace twbmr

@@ -1,0 +1,83 @@
+#include "tuner/tune_files.h"
+
+#include <iterator>
+#include <limits>
+
+#include <fmt/format.h>
+#include <nlopt.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "io/gain_file.h"
+#include "io/yaml_writer.h"
+
+namespace twbmr {
+namespace {
+
+void EmitStages(YAML::Emitter& out, const std::vector<StageResult>& stages) {
+  out << YAML::Key << "stages" << YAML::Value << YAML::BeginSeq;
+  for (const StageResult& s : stages) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << s.name;
+    EmitKeyFloat(out, "cost", s.cost);
+    out << YAML::Key << "evaluations" << YAML::Value << s.evaluations;
+    out << YAML::Key << "best_start" << YAML::Value << s.best_start;
+    out << YAML::Key << "termination" << YAML::Value << YAML::Flow << s.terminations << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+}
+
+void EmitMetrics(YAML::Emitter& out, const Job& job, const std::vector<RunMetrics>& metrics) {
+  out << YAML::Key << "metrics" << YAML::Value << YAML::BeginMap;
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    out << YAML::Key << job.scenarios[i].name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "outcome" << YAML::Value << OutcomeName(metrics[i].outcome);
+    for (const std::string& name : MetricNames()) EmitKeyFloat(out, name.c_str(), MetricByName(metrics[i], name));
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job& job,
+                            const std::vector<RunMetrics>& metrics) {
+  YAML::Emitter out;
+  out << YAML::Comment(fmt::format("Gain set tuned by twbmr tune{}.", r.interrupted ? " (INTERRUPTED: best so far)" : ""));
+  out << YAML::BeginMap;
+  out << YAML::Key << "gains" << YAML::Value;
+  EmitGains(out, r.best);
+  out << YAML::Key << "start_gains" << YAML::Value;
+  EmitGains(out, r.start);
+  EmitKeyFloat(out, "cost", r.final_cost);
+  out << YAML::Key << "interrupted" << YAML::Value << r.interrupted;
+  out << YAML::Key << "evaluations" << YAML::Value << r.evaluations;
+  out << YAML::Key << "seed" << YAML::Value << p.seed;
+  out << YAML::Key << "job" << YAML::Value << YAML::DoubleQuoted << p.job_file;
+  out << YAML::Key << "job_hash" << YAML::Value << p.job_hash;
+  out << YAML::Key << "versions" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "twbmr" << YAML::Value << YAML::DoubleQuoted << TWBMR_VERSION;
+  out << YAML::Key << "nlopt" << YAML::Value << YAML::DoubleQuoted
+      << fmt::format("{}.{}.{}", nlopt::version_major(), nlopt::version_minor(), nlopt::version_bugfix());
+  out << YAML::EndMap;
+  EmitStages(out, r.stages);
+  EmitMetrics(out, job, metrics);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string FormatHistoryCsv(const TuneResult& r) {
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "evaluation,stage,start,cost,best_so_far,outcome\n");
+  double best = std::numeric_limits<double>::infinity();
+  int last_stage = -1;
+  for (std::size_t i = 0; i < r.history.size(); ++i) {
+    const HistoryRow& h = r.history[i];
+    if (h.stage != last_stage) best = std::numeric_limits<double>::infinity();
+    last_stage = h.stage;
+    best = std::min(best, h.cost);
+    fmt::format_to(o, "{},{},{},{},{},{}\n", i, r.stages[h.stage].name, h.start, h.cost, best, h.outcome);
+  }
+  return fmt::to_string(out);
+}
+
+}  // namespace twbmr

@@ -1,0 +1,26 @@
+// The files a tuning run leaves: DIR/gains.yaml (a gain set of SPEC §8 with
+// its cost, metrics and provenance) and DIR/history.csv.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/job.h"
+#include "objectives/metrics.h"
+#include "tuner/tuner.h"
+
+namespace twbmr {
+
+struct Provenance {
+  std::string job_file;
+  std::string job_hash;  // FNV-1a 64 of the job file's bytes
+  unsigned long seed = 1;
+  int threads = 1;       // recorded, not part of the answer
+};
+
+std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job& job,
+                            const std::vector<RunMetrics>& metrics);
+
+std::string FormatHistoryCsv(const TuneResult& r);
+
+}  // namespace twbmr

@@ -5,10 +5,12 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/controller.h"
 #include "core/plant_model.h"
+#include "core/rk4.h"
 #include "core/scenario.h"
 
 namespace twbmr {
@@ -44,21 +46,16 @@ struct RunSummary {
 // Number of samples of a run of the given duration: round(T / Ts) + 1.
 inline int SampleCount(double duration, double Ts) { return static_cast<int>(std::lround(duration / Ts)) + 1; }
 
-// One RK4 step of the plant with the torques held and the disturbance
-// evaluated at the stage times.
-inline State Rk4Step(const PlantParams& p, const State& s, double t, double h, double u1, double u2,
-                     const Disturbance& d) {
-  const auto f = [&](const State& x, double tau) {
+// The torques a scenario's plant receives over a step: the held ones with the
+// disturbance, evaluated at the stage times, on its channel.
+struct DisturbedInputs {
+  double u1, u2;
+  const Disturbance& d;
+  std::pair<double, double> operator()(double tau) const {
     const double dist = d.At(tau);
-    return StateDerivative(p, x, d.channel == Channel::kU1 ? u1 + dist : u1,
-                           d.channel == Channel::kU2 ? u2 + dist : u2);
-  };
-  const State k1 = f(s, t);
-  const State k2 = f(s + (0.5 * h) * k1, t + 0.5 * h);
-  const State k3 = f(s + (0.5 * h) * k2, t + 0.5 * h);
-  const State k4 = f(s + h * k3, t + h);
-  return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-}
+    return {d.channel == Channel::kU1 ? u1 + dist : u1, d.channel == Channel::kU2 ? u2 + dist : u2};
+  }
+};
 
 // Runs the scenario; sink(const Sample&) is called on every row and returns
 // false to stop the run early. No allocation, no virtual call per step.
@@ -104,7 +101,7 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
     }
     if (k + 1 == n) break;
     for (int j = 0; j < opt.substeps; ++j) {
-      row.s = Rk4Step(sc.plant, row.s, row.t + j * h, h, row.control.u1, row.control.u2, sc.disturbance);
+      row.s = Rk4Step(sc.plant, row.s, row.t + j * h, h, DisturbedInputs{row.control.u1, row.control.u2, sc.disturbance});
     }
   }
   return summary;

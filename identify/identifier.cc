@@ -392,7 +392,7 @@ IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, co
 std::vector<Eigen::Vector4d> ResimulateInSegments(const PlantParams& plant, const LogData& log, double segment) {
   const int length = std::max(1, static_cast<int>(std::lround(segment / log.Ts)));
   std::vector<Eigen::Vector4d> out(log.size());
-  ShootingState<double> z;
+  State s = State::Zero();
   // Each segment starts from the smoothed logged state: the raw one carries
   // the sensor noise, which the unstable plant would amplify.
   const SavitzkyGolay sg(51, 3);
@@ -400,10 +400,12 @@ std::vector<Eigen::Vector4d> ResimulateInSegments(const PlantParams& plant, cons
   for (int k = 0; k < log.size(); ++k) {
     if (k % length == 0) {
       const bool inside = k >= sg.half() && k + sg.half() < log.size();
-      for (int c = 0; c < kShootSize; ++c) z[c] = inside ? sg.Smooth(*channel[c], k) : (*channel[c])[k];
+      for (int c = 0; c < kShootSize; ++c) {
+        s[kShootStateIndex[c]] = inside ? sg.Smooth(*channel[c], k) : (*channel[c])[k];
+      }
     }
-    out[k] = z;
-    if (k + 1 < log.size()) z = ShootingStep(plant, z, log.Ts, log.u1(k), log.u2(k));
+    for (int c = 0; c < kShootSize; ++c) out[k][c] = s[kShootStateIndex[c]];
+    if (k + 1 < log.size()) s = Rk4Step(plant, s, 0.0, log.Ts, HeldInputs<double>{log.u1(k), log.u2(k)});
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "core/plant_model.h"
+#include "core/rk4.h"
 #include "objectives/identify_spec.h"
 #include "objectives/log_data.h"
 
@@ -102,30 +103,16 @@ struct EquationErrorResidual {
 enum ShootingChannel : int { kShootV = 0, kShootAlpha, kShootAlphaDot, kShootBetaDot, kShootSize };
 inline constexpr const char* kShootingNames[kShootSize] = {"v", "alpha", "alpha_dot", "beta_dot"};
 
-template <typename T>
-using ShootingState = Eigen::Matrix<T, kShootSize, 1>;
+// Where each fitted channel sits in the plant's state.
+inline constexpr int kShootStateIndex[kShootSize] = {kV, kAlpha, kAlphaDot, kBetaDot};
 
+// The plant state of a segment's fitted channels; the pose (x, y, beta) is
+// left at 0, since the dynamics of these channels do not depend on it.
 template <typename T>
-ShootingState<T> ShootingDerivative(const PlantParamsT<T>& p, const ShootingState<T>& z, const T& u1, const T& u2) {
-  const AffineDynamics<T> a =
-      AffineFromMechanics(p, ComputeMechanics(p, z[kShootAlpha], z[kShootV], z[kShootAlphaDot], z[kShootBetaDot]));
-  ShootingState<T> dz;
-  dz[kShootV] = a.f2 + a.g2 * u1;
-  dz[kShootAlpha] = z[kShootAlphaDot];
-  dz[kShootAlphaDot] = a.f1 + a.g1 * u1;
-  dz[kShootBetaDot] = a.f3 + a.g3 * u2;
-  return dz;
-}
-
-// Classic RK4 over one sample with the logged torques held (SPEC §5).
-template <typename T>
-ShootingState<T> ShootingStep(const PlantParamsT<T>& p, const ShootingState<T>& z, double h, double u1, double u2) {
-  const T U1(u1), U2(u2);
-  const ShootingState<T> k1 = ShootingDerivative(p, z, U1, U2);
-  const ShootingState<T> k2 = ShootingDerivative(p, ShootingState<T>(z + T(0.5 * h) * k1), U1, U2);
-  const ShootingState<T> k3 = ShootingDerivative(p, ShootingState<T>(z + T(0.5 * h) * k2), U1, U2);
-  const ShootingState<T> k4 = ShootingDerivative(p, ShootingState<T>(z + T(h) * k3), U1, U2);
-  return z + T(h / 6.0) * (k1 + T(2) * k2 + T(2) * k3 + k4);
+StateT<T> ShootingState(const T* z) {
+  StateT<T> s = StateT<T>::Constant(T(0));
+  for (int c = 0; c < kShootSize; ++c) s[kShootStateIndex[c]] = z[c];
+  return s;
 }
 
 inline double LoggedShootingChannel(const LogData& log, int c, int k) {
@@ -153,15 +140,17 @@ struct SegmentResidual {
   template <typename T>
   bool operator()(const T* z0, const T* z1, const T* theta, T* r) const {
     const PlantParamsT<T> p = PlantFromArray(theta);
-    ShootingState<T> z(z0[0], z0[1], z0[2], z0[3]);
+    StateT<T> s = ShootingState(z0);
     for (int m = 0; m < length; ++m) {
       const int k = k0 + m;
       for (int c = 0; c < kShootSize; ++c) {
-        r[kShootSize * m + c] = loss((z[c] - T(LoggedShootingChannel(*log, c, k))) / T(sigma[c]));
+        r[kShootSize * m + c] = loss((s[kShootStateIndex[c]] - T(LoggedShootingChannel(*log, c, k))) / T(sigma[c]));
       }
-      z = ShootingStep(p, z, log->Ts, log->u1(k), log->u2(k));
+      s = Rk4Step(p, s, 0.0, log->Ts, HeldInputs<T>{T(log->u1(k)), T(log->u2(k))});
     }
-    for (int c = 0; c < kShootSize; ++c) r[kShootSize * length + c] = (z[c] - z1[c]) / T(continuity_sigma[c]);
+    for (int c = 0; c < kShootSize; ++c) {
+      r[kShootSize * length + c] = (s[kShootStateIndex[c]] - z1[c]) / T(continuity_sigma[c]);
+    }
     return true;
   }
 };

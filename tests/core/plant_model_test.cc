@@ -20,7 +20,7 @@ TEST(Plant, ConservesEnergyWithoutFrictionOrTorque) {
   const double h = 1e-4;
   double worst = 0;
   for (int k = 0; k < 20000; ++k) {  // 2 s
-    s = Rk4Step(p, s, k * h, h, 0.0, 0.0, Disturbance{});
+    s = Rk4Step(p, s, k * h, h, HeldInputs<double>{0.0, 0.0});
     worst = std::max(worst, std::abs(Energy(p, s) - e0) / std::abs(e0));
   }
   EXPECT_LT(worst, 1e-9);
@@ -32,7 +32,7 @@ TEST(Plant, FrictionDissipatesEnergy) {
   State s;
   s << 0, 0, 0, 0.2, 0.5, -0.8, 1.2;
   const double e0 = Energy(p, s);
-  for (int k = 0; k < 1000; ++k) s = Rk4Step(p, s, k * 1e-4, 1e-4, 0.0, 0.0, Disturbance{});
+  for (int k = 0; k < 1000; ++k) s = Rk4Step(p, s, k * 1e-4, 1e-4, HeldInputs<double>{0.0, 0.0});
   EXPECT_LT(Energy(p, s), e0 - 1e-3);
 }
 

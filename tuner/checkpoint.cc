@@ -1,6 +1,6 @@
 #include "tuner/checkpoint.h"
 
-#include <cstdlib>
+#include <array>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "io/csv_columns.h"
 
 namespace twbmr {
 namespace {
@@ -18,31 +19,18 @@ std::string Signature(const std::string& job_hash, unsigned long seed) {
   return fmt::format("# twbmr checkpoint: job_hash={} seed={}", job_hash, seed);
 }
 
-double ParseHex(const std::string& text, const std::string& where) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw InputError(where + ": expected a number, got '" + text + "'");
-  return v;
+constexpr std::array<const char*, 6> kColumns = {"stage", "start", "evaluation", "cost", "z", "outcome"};
+
+int CsvInt(const CsvRow<6>& row, int i, const std::string& path) {
+  return static_cast<int>(CsvNumber(row.cells[i], path, row.line, kColumns[i]));
 }
 
-HistoryRow ParseRow(const std::string& line, const std::string& where) {
-  std::vector<std::string> f;
-  std::size_t pos = 0;
-  for (int i = 0; i < 5; ++i) {
-    const std::size_t comma = line.find(',', pos);
-    if (comma == std::string::npos) throw InputError(where + ": expected " + kHeader);
-    f.push_back(line.substr(pos, comma - pos));
-    pos = comma + 1;
-  }
-  HistoryRow row;
-  row.stage = static_cast<int>(ParseHex(f[0], where));
-  row.start = static_cast<int>(ParseHex(f[1], where));
-  row.evaluation = static_cast<int>(ParseHex(f[2], where));
-  row.cost = ParseHex(f[3], where);
-  std::stringstream z(f[4]);
-  for (std::string item; std::getline(z, item, ';');) row.z.push_back(ParseHex(item, where));
-  row.outcome = line.substr(pos);
-  return row;
+// The point: its coordinates in hexadecimal floating point, ';'-separated.
+std::vector<double> ParsePoint(const CsvRow<6>& row, const std::string& path) {
+  std::vector<double> z;
+  std::stringstream cell(row.cells[4]);
+  for (std::string item; std::getline(cell, item, ';');) z.push_back(CsvNumber(item, path, row.line, "z"));
+  return z;
 }
 
 }  // namespace
@@ -60,16 +48,20 @@ std::string FormatCheckpointCsv(const TuneResult& r, const std::string& job_hash
 }
 
 std::vector<HistoryRow> ReadCheckpoint(const std::string& path, const std::string& job_hash, unsigned long seed) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open the checkpoint (is this the --out folder of an interrupted tune?)");
-  std::string line;
-  if (!std::getline(in, line) || line != Signature(job_hash, seed)) {
+  if (!std::ifstream(path)) {
+    throw InputError(path + ": cannot open the checkpoint (is this the --out folder of an interrupted tune?)");
+  }
+  std::vector<std::string> signature;
+  const std::vector<CsvRow<6>> rows = ReadCsvColumns(path, kColumns, 1, &signature);
+  if (signature.front() != Signature(job_hash, seed)) {
     throw InputError(path + ":1: the checkpoint is of another job or seed (expected '" + Signature(job_hash, seed) + "')");
   }
-  if (!std::getline(in, line) || line != kHeader) throw InputError(path + ":2: expected the header " + kHeader);
-  std::vector<HistoryRow> rows;
-  for (int n = 3; std::getline(in, line); ++n) rows.push_back(ParseRow(line, fmt::format("{}:{}", path, n)));
-  return rows;
+  std::vector<HistoryRow> history;
+  for (const CsvRow<6>& row : rows) {
+    history.push_back({CsvInt(row, 0, path), CsvInt(row, 1, path), CsvInt(row, 2, path),
+                       CsvNumber(row.cells[3], path, row.line, "cost"), row.cells[5], ParsePoint(row, path)});
+  }
+  return history;
 }
 
 }  // namespace twbmr

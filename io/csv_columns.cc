@@ -1,0 +1,84 @@
+#include "io/csv_columns.h"
+
+#include <cstdlib>
+#include <utility>
+
+#include <fmt/format.h>
+
+// Debian's fast-cpp-csv-parser: header mapping, column splitting, line numbers.
+#define CSV_IO_NO_THREAD
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-truncation"  // in the parser's error messages
+#endif
+#include <libfccp/csv.h>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+#include "base/input_error.h"
+
+namespace twbmr {
+namespace {
+
+template <std::size_t N>
+using Reader = io::CSVReader<N, io::trim_chars<' ', '\t', '\r'>, io::double_quote_escape<',', '"'>>;
+
+template <class CsvReader, std::size_t N, std::size_t... I>
+void ReadHeader(CsvReader& in, const std::array<const char*, N>& columns, std::index_sequence<I...>) {
+  in.read_header(io::ignore_extra_column, std::string(columns[I])...);
+}
+
+template <class CsvReader, std::size_t N, std::size_t... I>
+bool ReadRow(CsvReader& in, std::array<char*, N>& cells, std::index_sequence<I...>) {
+  return in.read_row(cells[I]...);
+}
+
+}  // namespace
+
+template <std::size_t N>
+std::vector<CsvRow<N>> ReadCsvColumns(const std::string& path, const std::array<const char*, N>& columns,
+                                      int skip_lines, std::vector<std::string>* skipped) {
+  std::vector<CsvRow<N>> rows;
+  try {
+    Reader<N> in(path);
+    for (int i = 0; i < skip_lines; ++i) {
+      const char* line = in.next_line();
+      if (line == nullptr) throw InputError(fmt::format("{}:{}: the file ends before its header", path, i + 1));
+      if (skipped) skipped->emplace_back(line);
+    }
+    ReadHeader(in, columns, std::make_index_sequence<N>());
+    std::array<char*, N> cells{};
+    while (ReadRow(in, cells, std::make_index_sequence<N>())) {
+      CsvRow<N> row;
+      row.line = in.get_file_line();
+      for (std::size_t i = 0; i < N; ++i) row.cells[i] = cells[i] ? cells[i] : "";
+      rows.push_back(std::move(row));
+    }
+  } catch (const io::error::can_not_open_file&) {
+    throw InputError(path + ": cannot open the file");
+  } catch (const io::error::missing_column_in_header& e) {
+    throw InputError(fmt::format("{}:{}: missing column '{}'", path, skip_lines + 1, e.column_name));
+  } catch (const io::error::base& e) {
+    throw InputError(fmt::format("{}: {}", path, e.what()));  // the parser's messages name the line
+  }
+  return rows;
+}
+
+template std::vector<CsvRow<5>> ReadCsvColumns<5>(const std::string&, const std::array<const char*, 5>&, int,
+                                                  std::vector<std::string>*);
+template std::vector<CsvRow<6>> ReadCsvColumns<6>(const std::string&, const std::array<const char*, 6>&, int,
+                                                  std::vector<std::string>*);
+template std::vector<CsvRow<3>> ReadCsvColumns<3>(const std::string&, const std::array<const char*, 3>&, int,
+                                                  std::vector<std::string>*);
+
+double CsvNumber(const std::string& cell, const std::string& path, unsigned line, const char* column) {
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0') {
+    throw InputError(fmt::format("{}:{}: column {}: expected a number, got '{}'", path, line, column, cell));
+  }
+  return v;
+}
+
+}  // namespace twbmr

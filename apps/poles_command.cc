@@ -78,9 +78,9 @@ void Simulate(const Job& job, const ScaledCase& c, Design* d) {
   Gains g = d->gains;
   g.k1 *= c.scale;
   const RunMetrics m = EvaluateScenario(job.plant, g, c.scenario, c.bands);
-  d->up = !m.failed();
+  d->up = !Failed(m.outcome);
   if (!d->up) return;
-  d->settle = std::max({m.signal[kSigEx].settle, m.signal[kSigV].settle, m.signal[kSigAlpha].settle});
+  d->settle = BalanceSettle(m);
   d->overshoot = m.overshoot_alpha / c.scale;
   d->peak = m.peak_torque;
 }

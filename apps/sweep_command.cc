@@ -96,7 +96,7 @@ Point Evaluate(const Job& job, const TuneResult& r, double value, const std::str
   p.gains = r.best;
   for (const std::string& name : job.tuning->stages[0].cost.scenarios) {
     const RunMetrics m = EvaluateScenario(job.plant, r.best, *job.FindScenario(name));
-    p.up = p.up && !m.failed();
+    p.up = p.up && !Failed(m.outcome);
     p.settle = std::max(p.settle, m.settle_all);
     p.overshoot = std::max(p.overshoot, m.overshoot_alpha);
     p.peak = std::max(p.peak, m.peak_torque);

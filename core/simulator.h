@@ -26,6 +26,9 @@ enum class Outcome : std::uint8_t {
 
 const char* OutcomeName(Outcome o);
 
+// The robot fell or the run broke down; a stopped run has not failed.
+inline bool Failed(Outcome o) { return o == Outcome::kFell || o == Outcome::kNonFinite || o == Outcome::kSingular; }
+
 // Row k of a run (SPEC §5, §8): the state at t_k, the controls computed there
 // and the errors.
 struct Sample {
@@ -40,7 +43,6 @@ struct RunSummary {
   Outcome outcome = Outcome::kCompleted;
   int rows = 0;       // rows emitted
   double t_end = 0;   // time of the last row
-  bool failed() const { return outcome == Outcome::kFell || outcome == Outcome::kNonFinite || outcome == Outcome::kSingular; }
 };
 
 // Number of samples of a run of the given duration: round(T / Ts) + 1.

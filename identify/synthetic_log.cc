@@ -20,7 +20,7 @@ double LoggedValue(const State& s, int c) {
 LogData MakeSyntheticLog(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const LogSpec& spec) {
   RunSummary summary;
   const std::vector<Sample> rows = RecordRun(nominal, gains, sc, &summary);
-  if (summary.failed()) {
+  if (Failed(summary.outcome)) {
     throw InputError(fmt::format("scenario {}: the run ended ({}) at t = {} s; a log needs a run that stays up",
                                  sc.name, OutcomeName(summary.outcome), summary.t_end));
   }

@@ -8,7 +8,7 @@
 namespace twbmr {
 
 double ScenarioCost(const CostSpec& spec, const RunMetrics& m) {
-  if (m.failed()) {
+  if (Failed(m.outcome)) {
     const double T = m.duration > 0 ? m.duration : 1.0;
     return spec.failure_penalty * (2.0 - std::clamp(m.t_end / T, 0.0, 1.0));
   }

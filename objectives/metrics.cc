@@ -106,7 +106,7 @@ RunMetrics MetricsAccumulator::Current(const RunSummary* summary) const {
   const double T = duration_ > 0 ? duration_ : 1.0;
   m.chatter_u1 = chatter1_sum_ / T;
   m.chatter_u2 = chatter2_sum_ / T;
-  if (m.failed()) {
+  if (Failed(m.outcome)) {
     // A run that fell never settled.
     for (SignalMetrics& s : m.signal) s.settle = duration_;
     m.settle_all = duration_;

@@ -2,6 +2,7 @@
 // gives lower bounds of its final values (pruning in the tuner relies on it).
 #pragma once
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -41,8 +42,13 @@ struct RunMetrics {
   double chatter_u1 = 0;    // N m/s, sum |u1[k] - u1[k-1]| / T
   double chatter_u2 = 0;
 
-  bool failed() const { return outcome == Outcome::kFell || outcome == Outcome::kNonFinite || outcome == Outcome::kSingular; }
 };
+
+// The paper's balancing criterion: x error, v and alpha all in their bands
+// by this time (the latest of their settling times).
+inline double BalanceSettle(const RunMetrics& m) {
+  return std::max({m.signal[kSigEx].settle, m.signal[kSigV].settle, m.signal[kSigAlpha].settle});
+}
 
 // Names and values of the scalar metrics, for cost terms, tables and files.
 std::vector<std::string> MetricNames();

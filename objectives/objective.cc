@@ -42,7 +42,7 @@ Evaluation Objective::Evaluate(const Gains& gains, double bound) const {
       return ev;
     }
     const RunMetrics m = acc.Current(&summary);
-    if (m.failed() && ev.worst == Outcome::kCompleted) {
+    if (Failed(m.outcome) && ev.worst == Outcome::kCompleted) {
       ev.worst = m.outcome;
       ev.failed_scenario = sc.name;
       ev.t_fail = m.t_end;

@@ -6,23 +6,50 @@
 #include <fmt/format.h>
 
 namespace twbmr {
+namespace {
 
-std::string FormatMetricsTable(const std::vector<std::string>& titles, const std::vector<RunMetrics>& runs) {
-  fmt::memory_buffer out;
-  auto line = std::back_inserter(out);
-  std::size_t width = 14;
-  for (const std::string& t : titles) width = std::max(width, t.size() + 2);
-  fmt::format_to(line, "{:<18}", "metric");
-  for (const std::string& t : titles) fmt::format_to(line, "{:>{}}", t, width);
-  fmt::format_to(line, "\n{:<18}", "outcome");
-  for (const RunMetrics& m : runs) fmt::format_to(line, "{:>{}}", OutcomeName(m.outcome), width);
-  fmt::format_to(line, "\n");
+// The cells, header row first: what both styles draw.
+std::vector<std::vector<std::string>> Cells(const std::vector<std::string>& titles, const std::vector<RunMetrics>& runs) {
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"metric"});
+  rows.back().insert(rows.back().end(), titles.begin(), titles.end());
+  rows.push_back({"outcome"});
+  for (const RunMetrics& m : runs) rows.back().push_back(OutcomeName(m.outcome));
   for (const std::string& name : MetricNames()) {
-    fmt::format_to(line, "{:<18}", name);
-    for (const RunMetrics& m : runs) fmt::format_to(line, "{:>{}.6g}", MetricByName(m, name), width);
-    fmt::format_to(line, "\n");
+    rows.push_back({name});
+    for (const RunMetrics& m : runs) rows.back().push_back(fmt::format("{:.6g}", MetricByName(m, name)));
+  }
+  return rows;
+}
+
+std::string Terminal(const std::vector<std::vector<std::string>>& rows) {
+  std::size_t width = 14;
+  for (std::size_t i = 1; i < rows.front().size(); ++i) width = std::max(width, rows.front()[i].size() + 2);
+  fmt::memory_buffer out;
+  for (const auto& row : rows) {
+    fmt::format_to(std::back_inserter(out), "{:<18}", row.front());
+    for (std::size_t i = 1; i < row.size(); ++i) fmt::format_to(std::back_inserter(out), "{:>{}}", row[i], width);
+    fmt::format_to(std::back_inserter(out), "\n");
   }
   return fmt::to_string(out);
+}
+
+std::string Markdown(const std::vector<std::vector<std::string>>& rows) {
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    fmt::format_to(o, "| {} |\n", fmt::join(rows[r], " | "));
+    if (r == 0) fmt::format_to(o, "|---|{}\n", fmt::join(std::vector<std::string>(rows[r].size() - 1, "---:|"), ""));
+  }
+  return fmt::to_string(out);
+}
+
+}  // namespace
+
+std::string FormatMetricsTable(const std::vector<std::string>& titles, const std::vector<RunMetrics>& runs,
+                               TableStyle style) {
+  const auto rows = Cells(titles, runs);
+  return style == TableStyle::kMarkdown ? Markdown(rows) : Terminal(rows);
 }
 
 }  // namespace twbmr

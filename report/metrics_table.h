@@ -1,4 +1,5 @@
-// Human-readable tables of run metrics for the terminal.
+// The one table of run metrics: a row per metric, a column per run, drawn
+// for the terminal (simulate, tune) or as Markdown (reports).
 #pragma once
 
 #include <string>
@@ -8,7 +9,11 @@
 
 namespace twbmr {
 
-// One column per run, one row per metric.
-std::string FormatMetricsTable(const std::vector<std::string>& titles, const std::vector<RunMetrics>& runs);
+enum class TableStyle { kTerminal, kMarkdown };
+
+// titles: one per run. The outcome row comes first, then every metric of
+// MetricNames().
+std::string FormatMetricsTable(const std::vector<std::string>& titles, const std::vector<RunMetrics>& runs,
+                               TableStyle style = TableStyle::kTerminal);
 
 }  // namespace twbmr

@@ -114,15 +114,15 @@ TEST(SlidingLinearisation, TheSmallTiltOptimumDegradesWithTheTiltAndFallsFromOne
   EXPECT_NEAR(SingularRho(p, 1.0), 1.56, 0.01);
 
   const RunMetrics small = FromTilt(p, g, 0.01);
-  ASSERT_FALSE(small.failed());
+  ASSERT_FALSE(Failed(small.outcome));
   EXPECT_NEAR(small.overshoot_alpha / 0.01, 0.4, 0.03);
   EXPECT_LT(small.settle_all, 2.0);  // the linear model's limit: well inside the paper's 3 s
 
   const RunMetrics half = FromTilt(p, g, 0.5);
-  ASSERT_FALSE(half.failed());
+  ASSERT_FALSE(Failed(half.outcome));
   EXPECT_GT(half.overshoot_alpha / 0.5, 0.6) << "the nonlinearity nearly doubles the relative overshoot";
 
-  EXPECT_TRUE(FromTilt(p, g, 1.0).failed());
+  EXPECT_TRUE(Failed(FromTilt(p, g, 1.0).outcome));
 }
 
 }  // namespace

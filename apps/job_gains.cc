@@ -11,7 +11,14 @@ Gains ResolveGains(const Job& job, const std::string& gains_file) {
   return *job.gains;
 }
 
+void RequireScenarios(const Job& job) {
+  if (job.scenarios.empty()) {
+    throw InputError(job.file + ": scenarios: missing required key (only identify runs a job without scenarios)");
+  }
+}
+
 const Scenario& SelectScenario(const Job& job, const std::string& name) {
+  RequireScenarios(job);
   if (name.empty()) return job.scenarios.front();
   if (const Scenario* sc = job.FindScenario(name)) return *sc;
   std::string have;

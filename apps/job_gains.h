@@ -10,6 +10,9 @@ namespace twbmr {
 // The gains of --gains FILE when given, else the job's; InputError if neither.
 Gains ResolveGains(const Job& job, const std::string& gains_file);
 
+// InputError unless the job has scenarios (a job for identify may have none).
+void RequireScenarios(const Job& job);
+
 // The named scenario, or the first when name is empty; InputError if unknown.
 const Scenario& SelectScenario(const Job& job, const std::string& name);
 

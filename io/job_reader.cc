@@ -170,9 +170,12 @@ Job LoadJob(const std::string& path, const std::string& plant_file) {
   if (!plant_file.empty()) job.plant = LoadPlantFile(plant_file, job.plant);
   if (root.Has("controller")) job.controller = ReadController(root.Map("controller"), job.controller);
   if (root.Has("gains")) job.gains = ReadGains(root.Map("gains"));
-  if (!root.Has("scenarios")) root.FailMissing("scenarios");
-  const YAML::Node list = root.Node("scenarios");
-  if (!list.IsSequence() || list.size() == 0) root.Fail("scenarios", "expected a non-empty list of scenarios, got " + Describe(list));
+  // Identifying a robot from its log needs its plant and `identify:` only.
+  if (!root.Has("scenarios") && !root.Has("identify")) root.FailMissing("scenarios");
+  const YAML::Node list = root.Has("scenarios") ? root.Node("scenarios") : YAML::Node(YAML::NodeType::Sequence);
+  if (!list.IsSequence() || (list.size() == 0 && !root.Has("identify"))) {
+    root.Fail("scenarios", "expected a non-empty list of scenarios, got " + Describe(list));
+  }
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     MapReader r(list[i], fmt::format("scenarios[{}]", i), path);

@@ -212,7 +212,30 @@ TEST(Cli, ShippedRegressionRecordsHold) {
   EXPECT_EQ(r.status, 0) << r.output;
 }
 
-TEST(Cli, ReportWritesMarkdownWithEveryPaperFigure) {
+// Width and height of a PNG image from its IHDR chunk; 0 x 0 when the file
+// is not a PNG.
+std::pair<unsigned, unsigned> PngSize(const std::string& path) {
+  const std::string bytes = ReadAll(path);
+  if (bytes.size() < 24 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0 || bytes.compare(12, 4, "IHDR") != 0) {
+    return {0, 0};
+  }
+  const auto be32 = [&](std::size_t at) {
+    unsigned v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  return {be32(16), be32(20)};
+}
+
+// The number in the "twbmr" column of the claims row that starts with `claim`.
+double ClaimValue(const std::string& md, const std::string& claim) {
+  const auto row = md.find("| " + claim + " |");
+  if (row == std::string::npos) return std::nan("");
+  const auto paper_end = md.find(" | ", row + claim.size() + 3);
+  return std::stod(md.substr(paper_end + 3));
+}
+
+TEST(Cli, ReportDrawsEveryPaperFigureAndItsClaimsMatchItsOwnRuns) {
   const std::string out = FreshDir("report_case");
   const Result r = RunTwbmr("report " + kSource + "/configs/paper.yaml --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
@@ -220,11 +243,26 @@ TEST(Cli, ReportWritesMarkdownWithEveryPaperFigure) {
   for (const char* fig : {"fig3_balance.png", "fig4_track.png", "fig5_disturbance.png", "fig6_payload.png",
                           "fig7_compare.png", "torques.png"}) {
     EXPECT_NE(md.find(std::string("](") + fig + ")"), std::string::npos) << fig;
-    // Drawn, or named as missing: never silently absent.
-    EXPECT_TRUE(std::filesystem::exists(out + "/" + fig) || md.find("figures are missing") != std::string::npos) << fig;
+    const auto [w, h] = PngSize(out + "/" + fig);  // gnuplot is installed with the project
+    EXPECT_GE(w, 400u) << fig;
+    EXPECT_GE(h, 300u) << fig;
   }
-  EXPECT_NE(md.find("| balance | completed |"), std::string::npos);
-  EXPECT_NE(md.find("FTSMC settles alpha faster than HSMC"), std::string::npos);
+  // The claims, recomputed here from the report's own balance CSV by SPEC §7:
+  // settling is the last time outside the band, overshoot max(0, -min alpha).
+  std::ifstream csv(out + "/data/balance.csv");
+  std::string line;
+  std::getline(csv, line);
+  double settle = 0, min_alpha = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    const double t = v[0], alpha = v[4], speed = v[5], e_x = v[12];
+    if (std::abs(e_x) > 0.05 || std::abs(speed) > 0.05 || std::abs(alpha) > 0.02) settle = t;
+    min_alpha = std::min(min_alpha, alpha);
+  }
+  EXPECT_NEAR(ClaimValue(md, "balance: x, v, alpha in their bands by"), settle, 5e-4);
+  EXPECT_NEAR(ClaimValue(md, "balance: alpha overshoot"), -min_alpha, 5e-4);
 }
 
 TEST(Cli, PolesFromASmallTiltReachesTheLinearLimitThatOneRadianMisses) {

@@ -29,6 +29,26 @@ TEST(IdentifyCli, TheShippedLogIsReproducedByTwbmrLog) {
   EXPECT_TRUE(sa.str() == sb.str());
 }
 
+TEST(IdentifyCli, AJobOfOnlyPlantAndIdentifyEstimatesTheRobotThatMadeTheLog) {
+  // configs/identify_from_log.yaml has no scenarios and no gains; its log
+  // comes from a robot with m_p 30 kg, c 0.9 and J 0.03 (configs/identify.yaml).
+  const std::string out = testing::TempDir() + "identified_from_log.yaml";
+  const Result r = RunTwbmr("identify configs/identify_from_log.yaml --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const YAML::Node p = YAML::LoadFile(out)["parameters"];
+  const std::pair<const char*, double> truth[] = {{"m_p", 30}, {"c", 0.9}, {"J", 0.03}};
+  for (const auto& [name, value] : truth) {
+    const double estimate = p[name]["value"].as<double>(), std = p[name]["std"].as<double>();
+    EXPECT_LT(std::abs(estimate - value), 3 * std) << name;
+    EXPECT_LT(std::abs(estimate - value), 0.005 * value) << name;
+  }
+  // Other commands still need scenarios, and say so.
+  const Result sim = RunTwbmr("report configs/identify_from_log.yaml --gains reports/paper/gains.yaml --out " +
+                              FreshDir("no_scenarios_report"));
+  EXPECT_EQ(sim.status, 2);
+  EXPECT_NE(sim.output.find("identify_from_log.yaml: scenarios: missing required key"), std::string::npos) << sim.output;
+}
+
 TEST(IdentifyCli, WritesEstimatesWithUncertaintiesAndAPlantOthersCanRead) {
   const std::string out = testing::TempDir() + "identified.yaml";
   const std::string report = testing::TempDir() + "identify_report";

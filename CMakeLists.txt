@@ -7,6 +7,7 @@ endif()
 
 option(TWBMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TWBMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TWBMR_TSAN "Build with ThreadSanitizer" OFF)
 option(TWBMR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -28,6 +29,11 @@ if(TWBMR_FUZZ)
   # Everything instrumented for coverage; the targets link libFuzzer's main.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(TWBMR_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(TWBMR_SANITIZE)

@@ -1,12 +1,41 @@
 // twbmr: tune and identify the hybrid backstepping + FTSMC controller of a
 // two-wheeled balancing robot.
+#include <functional>
 #include <iostream>
+#include <new>
 
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/exceptions.h>
 
 #include "apps/command.h"
 #include "base/input_error.h"
+
+namespace {
+
+// Every exception ends here with a message and an exit status; nothing
+// aborts. Bad input is 2; anything else is a failure of the run, 1.
+int RunReportingErrors(const std::function<int()>& run) {
+  try {
+    return run();
+  } catch (const twbmr::InputError& e) {
+    std::cerr << "twbmr: error: " << e.what() << "\n";
+    return 2;
+  } catch (const YAML::Exception& e) {
+    std::cerr << "twbmr: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "twbmr: error: out of memory (the job asks for more than this machine has)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "twbmr: error: " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "twbmr: error: an unknown error stopped the run\n";
+    return 1;
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"twbmr: simulate, tune, identify and check the hybrid backstepping + FTSMC controller "
@@ -39,12 +68,7 @@ int main(int argc, char** argv) {
   const std::vector<CLI::App*> subcommands = app.get_subcommands({});
   for (std::size_t i = 0; i < subcommands.size(); ++i) {
     if (subcommands[i]->parsed()) {
-      try {
-        return runners[i]();
-      } catch (const twbmr::InputError& e) {
-        std::cerr << "twbmr: error: " << e.what() << "\n";
-        return 2;
-      }
+      return RunReportingErrors(runners[i]);
     }
   }
   return 2;

@@ -3,9 +3,11 @@
 // key or column, leaves earlier results untouched, and dies of no signal.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -77,6 +79,19 @@ TEST_P(BadInput, ExitsTwoWithOneMessageAndLeavesEarlierResults) {
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, testing::ValuesIn(LoadCases()),
                          [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
 
-TEST(BadInputCorpus, CoversTheCasesTheIssueLists) { EXPECT_GE(LoadCases().size(), 30u); }
+// Every input file of the corpus is exercised by a case, and no two cases
+// share a name (their results would overwrite each other).
+TEST(BadInputCorpus, EveryFileOfTheCorpusIsExercisedByACase) {
+  const std::vector<Case> cases = LoadCases();
+  std::set<std::string> names;
+  for (const Case& c : cases) EXPECT_TRUE(names.insert(c.name).second) << "duplicate case " << c.name;
+  for (const auto& e : fs::directory_iterator(kSource + "/tests/bad_inputs")) {
+    const std::string file = e.path().filename().string();
+    if (file == "cases.txt") continue;
+    const bool used = std::any_of(cases.begin(), cases.end(),
+                                  [&](const Case& c) { return c.args.find("tests/bad_inputs/" + file) != std::string::npos; });
+    EXPECT_TRUE(used) << file << " is in the corpus but no case runs it";
+  }
+}
 
 }  // namespace

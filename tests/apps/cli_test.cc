@@ -62,19 +62,39 @@ TEST(Cli, UsageErrorsExitTwoAndHelpExitsZero) {
   EXPECT_EQ(RunTwbmr("simulate --help").status, 0);
 }
 
-TEST(Cli, BenchPrintsStepsPerSecond) {
-  const Result r = RunTwbmr("bench " + kSource + "/configs/paper.yaml --repeat 3");
-  ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("steps_per_second: "), std::string::npos);
-  EXPECT_NE(r.output.find("peak_memory_mib: "), std::string::npos);
+// The number on the line "key: number" of twbmr's output; nan when absent.
+double Figure(const std::string& output, const std::string& key) {
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(key + ": ", 0) == 0) return std::stod(line.substr(key.size() + 2));
+  }
+  return std::nan("");
 }
 
-TEST(Cli, BenchTimesBothIdentificationMethods) {
+TEST(Cli, BenchCountsTheStepsItTimes) {
+  const Result r = RunTwbmr("bench " + kSource + "/configs/paper.yaml --repeat 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // balance runs 10 s at Ts = 1 ms: 10001 rows, three times.
+  EXPECT_EQ(Figure(r.output, "samples"), 3 * 10001);
+  const double seconds = Figure(r.output, "seconds");
+  EXPECT_GT(seconds, 0);
+  EXPECT_NEAR(Figure(r.output, "steps_per_second"), 3 * 10001 / seconds, 0.02 * 3 * 10001 / seconds);
+  EXPECT_NEAR(Figure(r.output, "ms_per_run"), 1000 * seconds / 3, 0.02 * 1000 * seconds / 3);
+  const double mib = Figure(r.output, "peak_memory_mib");
+  EXPECT_GT(mib, 1);     // the process itself
+  EXPECT_LT(mib, 1024);  // and no run kept in memory
+}
+
+TEST(Cli, BenchTimesBothIdentificationMethodsOnTheWholeLog) {
   const Result r = RunTwbmr("bench configs/identify.yaml --identify");
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("equation_error_seconds: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("multiple_shooting_seconds: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("samples: 10001"), std::string::npos) << r.output;
+  EXPECT_EQ(Figure(r.output, "samples"), 10001);  // configs/logs/excited.csv: 10 s at 1 kHz
+  for (const char* method : {"equation_error", "multiple_shooting"}) {
+    EXPECT_GT(Figure(r.output, std::string(method) + "_seconds"), 0) << method;
+    const double iterations = Figure(r.output, std::string(method) + "_iterations");
+    EXPECT_GE(iterations, 1) << method;
+    EXPECT_LE(iterations, 100) << method;  // identify.max_iterations
+  }
 }
 
 TEST(Cli, TuneWritesIdenticalGainsWithOneAndTwoThreads) {

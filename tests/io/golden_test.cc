@@ -62,7 +62,7 @@ TEST_P(GoldenCase, AgreesWithTheReferenceToRoundOff) {
   RecordProperty("worst_scaled_difference", std::to_string(worst));
 }
 
-INSTANTIATE_TEST_SUITE_P(Public, GoldenCase, ::testing::Values("balance_golden", "line_golden"));
+INSTANTIATE_TEST_SUITE_P(Public, GoldenCase, ::testing::Values("balance_golden", "line_golden", "sgn_golden"));
 
 TEST(PaperJob, StartingGainsBalanceFromOneRadian) {
   const Job job = LoadJob(kSource + "/configs/paper.yaml");

@@ -1,5 +1,7 @@
 #include "tuner/tuner.h"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "objectives/objective.h"
@@ -41,12 +43,30 @@ TEST(Tuner, SameSeedGivesIdenticalGainsWithOneAndTwoThreads) {
   for (std::size_t i = 0; i < one.history.size(); ++i) ASSERT_EQ(one.history[i].cost, two.history[i].cost) << i;
 }
 
-TEST(Tuner, AnotherSeedSearchesElsewhere) {
+// The first point each start evaluates, by start.
+std::map<int, std::vector<double>> FirstPoints(const TuneResult& r) {
+  std::map<int, std::vector<double>> first;
+  for (const HistoryRow& h : r.history) {
+    if (h.stage == 0 && h.evaluation == 0) first[h.start] = h.z;
+  }
+  return first;
+}
+
+TEST(Tuner, TheSeedPlacesTheStartsAndTheSameSeedRepeatsThem) {
   Job job = SmallJob();
   const TuneResult a = TuneWith(job, 2);
+  const TuneResult again = TuneWith(job, 1);
   job.tuning->seed = 4;
   const TuneResult b = TuneWith(job, 2);
-  EXPECT_NE(a.history.back().cost, b.history.back().cost);
+  const auto pa = FirstPoints(a), pb = FirstPoints(b);
+  ASSERT_EQ(pa.size(), static_cast<std::size_t>(job.tuning->stages[0].starts));
+  EXPECT_EQ(pa.at(0), pb.at(0));  // start 0 is the job's gains, whatever the seed
+  for (const auto& [start, z] : pa) {
+    if (start == 0) continue;
+    for (std::size_t i = 0; i < z.size(); ++i) EXPECT_NE(z[i], pb.at(start)[i]) << "start " << start;
+  }
+  EXPECT_EQ(pa, FirstPoints(again));
+  EXPECT_EQ(a.best.ToArray(), again.best.ToArray());
 }
 
 TEST(Tuner, RespectsBoundsAndKeepsFrozenGains) {

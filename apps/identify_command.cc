@@ -28,7 +28,7 @@ struct IdentifyOptions {
 
 void Print(const IdentifyResult& r, const std::string& out) {
   for (const ParameterEstimate& e : r.estimates) {
-    std::cout << fmt::format("{:>4} = {:<12.6g} +- {:.3g} ({})\n", kPlantParamNames[e.param], e.value, e.std, e.RelativeStd());
+    std::cout << fmt::format("{:>4} = {:<12.6g} +- {:.3g} ({})\n", kPlantParamNames[e.param], e.value, e.std_dev, e.RelativeStd());
   }
   std::cout << fmt::format("{} iterations ({}), {:.2f} s; condition {:.3g}; written to {}\n", r.iterations, r.termination,
                            r.seconds, r.condition, out);

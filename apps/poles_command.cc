@@ -74,7 +74,7 @@ Gains Placed(const Job& job, Gains g, double r, double sg, double w) {
 // Settling and overshoot (relative to the scale) of the design on the case.
 // The switching gain k1 scales too: it is a torque, and unscaled it would
 // chatter across bands scaled far below it.
-void Simulate(const Job& job, const ScaledCase& c, Design* d) {
+void MeasureDesign(const Job& job, const ScaledCase& c, Design* d) {
   Gains g = d->gains;
   g.k1 *= c.scale;
   const RunMetrics m = EvaluateScenario(job.plant, g, c.scenario, c.bands);
@@ -85,19 +85,19 @@ void Simulate(const Job& job, const ScaledCase& c, Design* d) {
   d->peak = m.peak_torque;
 }
 
-Design Simulated(const Job& job, const Gains& base, const ScaledCase& c, double r, double sg, double w) {
+Design PlacedDesign(const Job& job, const Gains& base, const ScaledCase& c, double r, double sg, double w) {
   Design d;
   d.real = r;
   d.sigma = sg;
   d.omega = w;
   d.gains = Placed(job, base, r, sg, w);
   if (!(d.gains.c3 > 0 && d.gains.kx > 0 && d.gains.gamma > 0)) return d;
-  Simulate(job, c, &d);
+  MeasureDesign(job, c, &d);
   return d;
 }
 
 // The grid's fastest design with the overshoot bound met; not up if none is.
-Design Fastest(const Job& job, const Gains& base, const ScaledCase& c, const PolesOptions& o, int* simulated) {
+Design FastestDesign(const Job& job, const Gains& base, const ScaledCase& c, const PolesOptions& o, int* simulated) {
   std::vector<double> grid;
   for (double v = o.step; v <= o.max_rate + 1e-9; v += o.step) grid.push_back(v);
   const int n = static_cast<int>(grid.size());
@@ -106,7 +106,7 @@ Design Fastest(const Job& job, const Gains& base, const ScaledCase& c, const Pol
 #pragma omp parallel for schedule(dynamic, 16)
   for (int i = 0; i < total; ++i) {
     const int a = i / (n * (n + 1)), b = (i / (n + 1)) % n, k = i % (n + 1);
-    designs[i] = Simulated(job, base, c, grid[a], grid[b], k == 0 ? 0.0 : grid[k - 1]);
+    designs[i] = PlacedDesign(job, base, c, grid[a], grid[b], k == 0 ? 0.0 : grid[k - 1]);
   }
   // Reduced in grid order: the answer does not depend on the threads.
   Design best;
@@ -125,7 +125,7 @@ std::string Describe(const Design& d, const char* unit) {
 
 int RunSingle(const Job& job, const Gains& base, const Scenario& sc, const PolesOptions& o) {
   int total = 0;
-  const Design best = Fastest(job, base, Scaled(sc, 1), o, &total);
+  const Design best = FastestDesign(job, base, Scaled(sc, 1), o, &total);
   std::cout << fmt::format("{} designs simulated on {}\n", total, sc.name);
   if (!best.up) {
     std::cout << fmt::format("no design of the grid keeps the overshoot within {} rad\n", o.max_overshoot);
@@ -144,7 +144,7 @@ struct TiltRow {
 };
 
 // A result of the design, or NaN (written "nan") where it has none.
-double IfUp(const Design& d, double value) { return d.up ? value : std::numeric_limits<double>::quiet_NaN(); }
+double ValueIfUp(const Design& d, double value) { return d.up ? value : std::numeric_limits<double>::quiet_NaN(); }
 
 std::string TiltCsv(const std::vector<TiltRow>& rows, const PlantParams& p) {
   std::string s = "tilt,fastest_settle,fastest_overshoot_ratio,fastest_peak_torque,fastest_rho,"
@@ -152,9 +152,9 @@ std::string TiltCsv(const std::vector<TiltRow>& rows, const PlantParams& p) {
   for (const TiltRow& r : rows) {
     const Design& f = r.fastest;
     const Design& l = r.linear_optimum;
-    s += fmt::format("{},{},{},{},{},{},{},{},{},\"{}\"\n", r.tilt, IfUp(f, f.settle), IfUp(f, f.overshoot), IfUp(f, f.peak),
-                     IfUp(f, f.gains.gamma / f.gains.zeta), SingularRho(p, r.tilt), l.up ? 1 : 0, IfUp(l, l.settle),
-                     IfUp(l, l.overshoot), f.up ? FormatGainsFlow(f.gains) : "");
+    s += fmt::format("{},{},{},{},{},{},{},{},{},\"{}\"\n", r.tilt, ValueIfUp(f, f.settle), ValueIfUp(f, f.overshoot), ValueIfUp(f, f.peak),
+                     ValueIfUp(f, f.gains.gamma / f.gains.zeta), SingularRho(p, r.tilt), l.up ? 1 : 0, ValueIfUp(l, l.settle),
+                     ValueIfUp(l, l.overshoot), f.up ? FormatGainsFlow(f.gains) : "");
   }
   return s;
 }
@@ -186,12 +186,12 @@ int RunTilts(const Job& job, const Gains& base, const Scenario& sc, const PolesO
     TiltRow row;
     row.tilt = tilt;
     int total = 0;
-    row.fastest = Fastest(job, base, c, o, &total);
+    row.fastest = FastestDesign(job, base, c, o, &total);
     if (rows.empty()) {
       row.linear_optimum = row.fastest;
     } else {
       row.linear_optimum.gains = rows.front().fastest.gains;
-      Simulate(job, c, &row.linear_optimum);
+      MeasureDesign(job, c, &row.linear_optimum);
     }
     rows.push_back(row);
     const Design& f = row.fastest;

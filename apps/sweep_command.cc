@@ -89,7 +89,7 @@ Job Variant(const Job& base, const StageSpec& stage, const SweepOptions& o, doub
   return job;
 }
 
-Point Evaluate(const Job& job, const TuneResult& r, double value, const std::string& swept) {
+Point MeasurePoint(const Job& job, const TuneResult& r, double value, const std::string& swept) {
   Point p;
   p.value = value;
   p.cost = r.final_cost;
@@ -162,7 +162,7 @@ int RunSweep(const SweepOptions& o) {
     t.progress = !o.quiet;
     const TuneResult r = Tune(job, *job.tuning, t);
     if (r.interrupted) break;  // keep the points done so far
-    points.push_back(Evaluate(job, r, value, torque ? "" : o.requirement));
+    points.push_back(MeasurePoint(job, r, value, torque ? "" : o.requirement));
     const Point& p = points.back();
     std::cout << fmt::format("{} {:>8.4g}: settle {:.3f} s, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
                              torque ? "torque limit" : o.requirement, value, p.settle, p.overshoot, p.peak,

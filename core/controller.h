@@ -59,7 +59,6 @@ class Controller {
   // controller state by forward Euler after the torques are computed.
   ControlOutput Step(const State& s, const ReferenceSample& ref, ControllerState* state) const;
 
-  const ControllerOptions& options() const { return options_; }
 
  private:
   double Switch(double s) const;  // sgn(s), or its boundary-layer saturation

@@ -33,7 +33,7 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(const IdentifySpec& spec) {
 }
 
 // Everything a built problem needs to stay alive.
-struct Built {
+struct IdentifyProblem {
   ceres::Problem::Options options;
   std::unique_ptr<ceres::Problem> problem;
   std::unique_ptr<ceres::LossFunction> loss;
@@ -46,7 +46,7 @@ struct Built {
   int correlation_lags = 20;
 };
 
-void InitProblem(Built* b, const PlantParams& nominal, const IdentifySpec& spec) {
+void InitProblem(IdentifyProblem* b, const PlantParams& nominal, const IdentifySpec& spec) {
   b->options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   b->problem = std::make_unique<ceres::Problem>(b->options);
   b->loss = MakeLoss(spec);
@@ -55,7 +55,7 @@ void InitProblem(Built* b, const PlantParams& nominal, const IdentifySpec& spec)
   for (int i = 0; i < kNumPlantParams; ++i) b->theta[i] = PlantParamAt(p, i);
 }
 
-void FreeTheta(Built* b, const IdentifySpec& spec) {
+void FreeTheta(IdentifyProblem* b, const IdentifySpec& spec) {
   std::vector<int> constant;
   for (int i = 0; i < kNumPlantParams; ++i) {
     bool free = false;
@@ -69,7 +69,7 @@ void FreeTheta(Built* b, const IdentifySpec& spec) {
   }
 }
 
-void BuildEquationError(Built* b, const IdentifySpec& spec, const LogData& log) {
+void BuildEquationError(IdentifyProblem* b, const IdentifySpec& spec, const LogData& log) {
   const SavitzkyGolay sg(spec.window, spec.order);
   const int h = sg.half();
   if (log.size() < 2 * h + 2 + kMinLogSamples / 2) {
@@ -97,7 +97,7 @@ void BuildEquationError(Built* b, const IdentifySpec& spec, const LogData& log) 
   }
 }
 
-void BuildMultipleShooting(Built* b, const IdentifySpec& spec, const LogData& log) {
+void BuildMultipleShooting(IdentifyProblem* b, const IdentifySpec& spec, const LogData& log) {
   const int length = std::max(2, static_cast<int>(std::lround(spec.segment / log.Ts)));
   const int segments = (log.size() - 1) / length;
   if (segments < 1) throw InputError(fmt::format("{}: shorter than one segment of {} s", log.file, spec.segment));
@@ -142,7 +142,7 @@ class InterruptCallback : public ceres::IterationCallback {
   }
 };
 
-ceres::Solver::Summary Solve(Built* b, const IdentifySpec& spec, bool* interrupted) {
+ceres::Solver::Summary Solve(IdentifyProblem* b, const IdentifySpec& spec, bool* interrupted) {
   ceres::Solver::Options o;
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -167,14 +167,14 @@ ceres::Solver::Summary Solve(Built* b, const IdentifySpec& spec, bool* interrupt
 // What the Jacobian at the solution says about the free plant parameters.
 struct Information {
   Eigen::MatrixXd H;     // J'J reduced onto the free parameters (segment states eliminated)
-  Eigen::MatrixXd meat;  // HAC estimate of the score covariance (equation error), else empty
+  Eigen::MatrixXd score_covariance;  // HAC estimate of the score covariance (equation error), else empty
   std::vector<double> residuals;
 };
 
 // Newey-West estimate of cov(sum_k g_k), g_k = J_k' r_k the score of residual
 // block k: the smoothing filter correlates neighbouring samples' residuals, so
 // the plain J'J underestimates the spread of the estimates.
-Eigen::MatrixXd HacMeat(const ceres::CRSMatrix& J, const std::vector<double>& r, int rows_per_block, int n_free, int lags) {
+Eigen::MatrixXd NeweyWestScoreCovariance(const ceres::CRSMatrix& J, const std::vector<double>& r, int rows_per_block, int n_free, int lags) {
   const int blocks = J.num_rows / rows_per_block;
   std::vector<Eigen::VectorXd> g(blocks, Eigen::VectorXd::Zero(n_free));
   for (int row = 0; row < J.num_rows; ++row) {
@@ -182,20 +182,20 @@ Eigen::MatrixXd HacMeat(const ceres::CRSMatrix& J, const std::vector<double>& r,
       if (J.cols[i] < n_free) g[row / rows_per_block][J.cols[i]] += J.values[i] * r[row];
     }
   }
-  Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(n_free, n_free);
+  Eigen::MatrixXd score_covariance = Eigen::MatrixXd::Zero(n_free, n_free);
   for (int lag = 0; lag <= lags; ++lag) {
     Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(n_free, n_free);
     for (int k = lag; k < blocks; ++k) acc += g[k] * g[k - lag].transpose();
     const double w = 1.0 - static_cast<double>(lag) / (lags + 1);
-    meat += lag == 0 ? acc : w * (acc + acc.transpose());
+    score_covariance += lag == 0 ? acc : w * (acc + acc.transpose());
   }
-  return meat;
+  return score_covariance;
 }
 
 // J'J of the whitened problem over all parameter blocks (tangent space,
 // theta's free entries first), reduced onto the free plant parameters by
 // eliminating the segment states (a Schur complement).
-Information EvaluateInformation(Built* b, const IdentifySpec& spec) {
+Information EvaluateInformation(IdentifyProblem* b, const IdentifySpec& spec) {
   const int n_free = static_cast<int>(spec.free.size());
   ceres::Problem::EvaluateOptions eo;
   eo.parameter_blocks.assign(b->blocks.begin(), b->blocks.end());
@@ -212,7 +212,7 @@ Information EvaluateInformation(Built* b, const IdentifySpec& spec) {
     }
   }
   if (spec.method == IdentifyMethod::kEquationError) {
-    info.meat = HacMeat(J, info.residuals, static_cast<int>(b->channels.size()), n_free, b->correlation_lags);
+    info.score_covariance = NeweyWestScoreCovariance(J, info.residuals, static_cast<int>(b->channels.size()), n_free, b->correlation_lags);
   }
   const int n_other = J.num_cols - n_free;
   if (n_other == 0) {
@@ -285,7 +285,7 @@ double CheckIdentifiable(const IdentifySpec& spec, const Eigen::MatrixXd& H, con
   return condition;
 }
 
-void ComputeCovariance(Built* b, const IdentifySpec& spec, const Information& info, IdentifyResult* res) {
+void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Information& info, IdentifyResult* res) {
   ceres::Covariance::Options co;
   co.num_threads = 1;
   co.algorithm_type = ceres::SPARSE_QR;
@@ -307,15 +307,15 @@ void ComputeCovariance(Built* b, const IdentifySpec& spec, const Information& in
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) c(i, j) = full[spec.free[i].param * kNumPlantParams + spec.free[j].param];
   }
-  if (info.meat.size() > 0) {
-    c = c * info.meat * c;  // sandwich: (J'J)^-1 cov(score) (J'J)^-1
+  if (info.score_covariance.size() > 0) {
+    c = c * info.score_covariance * c;  // sandwich: (J'J)^-1 cov(score) (J'J)^-1
     res->covariance += "+newey_west";
   } else {
     c *= res->std_scale * res->std_scale;
   }
   res->correlation.resize(n, n);
   for (int i = 0; i < n; ++i) {
-    res->estimates[i].std = std::sqrt(std::max(0.0, c(i, i)));
+    res->estimates[i].std_dev = std::sqrt(std::max(0.0, c(i, i)));
     for (int j = 0; j < n; ++j) {
       const double d = std::sqrt(c(i, i) * c(j, j));
       res->correlation(i, j) = d > 0 ? c(i, j) / d : (i == j ? 1.0 : 0.0);
@@ -323,7 +323,7 @@ void ComputeCovariance(Built* b, const IdentifySpec& spec, const Information& in
   }
 }
 
-void Summarise(const Built& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res) {
+void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res) {
   const int channels = static_cast<int>(b.channels.size());
   res->channels = b.channels;
   res->rms.assign(channels, 0.0);
@@ -337,9 +337,9 @@ void Summarise(const Built& b, const IdentifySpec& spec, const std::vector<doubl
     const FreeParameter& f = *std::find_if(spec.free.begin(), spec.free.end(), [&](const FreeParameter& x) { return x.param == e.param; });
     e.at_bound = e.value <= f.lower + 1e-9 * (f.upper - f.lower) || e.value >= f.upper - 1e-9 * (f.upper - f.lower);
     if (e.at_bound) res->warnings.push_back(fmt::format("{} ended at a bound ({}): its std means little; widen the bounds", name, e.value));
-    const double rel = e.std / std::max(std::abs(e.value), 1e-300);
+    const double rel = e.std_dev / std::max(std::abs(e.value), 1e-300);
     if (rel > kPoorlyDetermined) {
-      res->warnings.push_back(fmt::format("{} is poorly determined: {:.4g} +- {:.2g} ({})", name, e.value, e.std, e.RelativeStd()));
+      res->warnings.push_back(fmt::format("{} is poorly determined: {:.4g} +- {:.2g} ({})", name, e.value, e.std_dev, e.RelativeStd()));
     }
   }
 }
@@ -347,15 +347,15 @@ void Summarise(const Built& b, const IdentifySpec& spec, const std::vector<doubl
 }  // namespace
 
 std::string ParameterEstimate::RelativeStd() const {
-  if (!(std < std::abs(value))) return "> 100 %";
-  return fmt::format("{:.2g} %", 100 * std / std::abs(value));
+  if (!(std_dev < std::abs(value))) return "> 100 %";
+  return fmt::format("{:.2g} %", 100 * std_dev / std::abs(value));
 }
 
 IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log) {
   static std::once_flag glog_ready;  // Ceres logs through glog, which wants one initialisation
   std::call_once(glog_ready, [] { google::InitGoogleLogging("twbmr"); });
   const auto t0 = std::chrono::steady_clock::now();
-  Built b;
+  IdentifyProblem b;
   InitProblem(&b, nominal, spec);
   if (spec.method == IdentifyMethod::kEquationError) {
     BuildEquationError(&b, spec, log);

@@ -17,7 +17,7 @@ namespace twbmr {
 
 struct ParameterEstimate {
   int param = 0;  // index in kPlantParamNames
-  double initial = 0, value = 0, std = 0;
+  double initial = 0, value = 0, std_dev = 0;  // std_dev: standard deviation
   bool at_bound = false;
 
   // "0.25 %", or "> 100 %" once the std exceeds the value (a 0 estimate included).

@@ -22,7 +22,7 @@ void EmitEstimates(YAML::Emitter& out, const IdentifyResult& r) {
   for (const ParameterEstimate& e : r.estimates) {
     out << YAML::Key << EstimateName(e) << YAML::Value << YAML::Flow << YAML::BeginMap;
     EmitKeyFloat(out, "value", e.value);
-    EmitKeyFloat(out, "std", e.std);
+    EmitKeyFloat(out, "std", e.std_dev);
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
@@ -92,7 +92,7 @@ std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance
 std::string FormatEstimatesTable(const IdentifyResult& r) {
   std::string s = "| parameter | initial | estimate | std | relative std |\n|---|---:|---:|---:|---:|\n";
   for (const ParameterEstimate& e : r.estimates) {
-    s += fmt::format("| {} | {:.6g} | {:.6g} | {:.3g} | {} |\n", kPlantParamNames[e.param], e.initial, e.value, e.std,
+    s += fmt::format("| {} | {:.6g} | {:.6g} | {:.3g} | {} |\n", kPlantParamNames[e.param], e.initial, e.value, e.std_dev,
                      e.RelativeStd());
   }
   return s;

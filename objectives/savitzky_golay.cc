@@ -66,12 +66,6 @@ double SavitzkyGolay::IntervalAverageGain() const {
   return std::sqrt(s);
 }
 
-double SavitzkyGolay::SmoothGain() const {
-  double s = 0;
-  for (double w : smooth_) s += w * w;
-  return std::sqrt(s);
-}
-
 double SavitzkyGolay::DerivativeGain(double Ts) const {
   double s = 0;
   for (double w : derivative_) s += w * w;

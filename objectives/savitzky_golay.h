@@ -33,8 +33,7 @@ class SavitzkyGolay {
   double IntervalAverage(const std::vector<double>& x, int k) const;
   double IntervalAverageGain() const;
 
-  // Noise gains: std of the output for unit white noise on the input.
-  double SmoothGain() const;
+  // Noise gain: std of the derivative for unit white noise on the input.
   double DerivativeGain(double Ts) const;
 
  private:

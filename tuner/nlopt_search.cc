@@ -33,7 +33,7 @@ const HistoryRow* Replayed(const CallbackContext& ctx, unsigned n, const double*
   return &row;
 }
 
-double Evaluate(unsigned n, const double* z, double* /*grad: derivative-free only*/, void* data) {
+double NloptObjective(unsigned n, const double* z, double* /*grad: derivative-free only*/, void* data) {
   auto* ctx = static_cast<CallbackContext*>(data);
   try {
     if (Interrupted()) {
@@ -123,7 +123,7 @@ StartResult RunStart(const Objective& objective, const SearchSpace& space, const
   for (std::size_t i = 0; i < optimizers.size() && !result.interrupted; ++i) {
     const OptimizerSpec& spec = optimizers[i];
     nlopt::opt opt = Configure(spec, space);
-    opt.set_min_objective(Evaluate, &ctx);
+    opt.set_min_objective(NloptObjective, &ctx);
     // NLopt's generator is thread-local: seeding it here makes this start
     // reproducible on whichever thread runs it.
     nlopt::srand(seed * 7919 + i);

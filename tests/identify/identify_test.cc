@@ -59,7 +59,7 @@ void ExpectAccurate(const Example& ex, const IdentifyResult& r) {
 // (estimate - truth) / std of every free parameter.
 std::vector<double> ZScores(const Example& ex, const IdentifyResult& r) {
   std::vector<double> z;
-  for (const ParameterEstimate& e : r.estimates) z.push_back((e.value - ex.True(e.param)) / e.std);
+  for (const ParameterEstimate& e : r.estimates) z.push_back((e.value - ex.True(e.param)) / e.std_dev);
   return z;
 }
 
@@ -145,7 +145,7 @@ TEST(Identify, SaysThatTheSmallPitchInertiaIsPoorlyDetermined) {
   const Example ex;
   const IdentifyResult r = Identify(ex.job.plant, ex.Spec(IdentifyMethod::kEquationError), ex.Log(13));
   const ParameterEstimate& ib = Estimate(r, "I_B");
-  EXPECT_GT(ib.std / ib.value, 0.1);  // I_B = 0.005 next to m_p L^2 = 7.5
+  EXPECT_GT(ib.std_dev / ib.value, 0.1);  // I_B = 0.005 next to m_p L^2 = 7.5
   bool warned = false;
   for (const std::string& w : r.warnings) warned = warned || w.find("I_B is poorly determined") != std::string::npos;
   EXPECT_TRUE(warned);
@@ -166,7 +166,7 @@ TEST(Identify, APitchInertiaLargeEnoughToMatterIsRecoveredWithinFivePercent) {
     const ParameterEstimate& ib = Estimate(r, "I_B");
     EXPECT_NEAR(ib.value, 2.0, 0.05 * 2.0);
     // (Coverage of +-2 sigma is checked over seeds by the recovery tests.)
-    EXPECT_LT(ib.std / ib.value, 0.05);
+    EXPECT_LT(ib.std_dev / ib.value, 0.05);
   }
 }
 
@@ -180,7 +180,7 @@ TEST(Identify, SaysWhenALogWithoutExcitationIsTooPoor) {
   EXPECT_TRUE(weak);
   EXPECT_GT(r.condition, 1e4);
   const ParameterEstimate& ib = Estimate(r, "I_B");
-  EXPECT_GT(ib.std, std::abs(ib.value) * 0.5);  // no precision claimed
+  EXPECT_GT(ib.std_dev, std::abs(ib.value) * 0.5);  // no precision claimed
 }
 
 TEST(Identify, RelativeStdSaysWhenTheStdExceedsTheValue) {
@@ -218,7 +218,7 @@ TEST(Identify, RobustLossResistsOutliers) {
   const IdentifyResult rp = Identify(ex.job.plant, plain, log);
   const IdentifyResult rh = Identify(ex.job.plant, huber, log);
   ExpectAccurate(ex, rh);
-  EXPECT_LT(Estimate(rh, "m_p").std, 0.7 * Estimate(rp, "m_p").std);
+  EXPECT_LT(Estimate(rh, "m_p").std_dev, 0.7 * Estimate(rp, "m_p").std_dev);
   for (double v : ZScores(ex, rh)) EXPECT_LE(std::abs(v), 2.5);
 }
 

@@ -9,7 +9,7 @@ records:
         balance.settle_all: 4.687
         balance.overshoot_alpha: 0.642488439720445
         track.settle_all: 3.741
-    tolerance: {rel: 1e-09, abs: 1e-12}
+    tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: tuned_paper
     job: paper.yaml
     gains: ../reports/paper/gains.yaml
@@ -22,7 +22,7 @@ records:
         balance.peak_torque: 183.2801285964359
         track.settle_all: 2.835
         robust_payload.settle_all: 2.82
-    tolerance: {rel: 1e-09, abs: 1e-12}
+    tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: tuned_hsmc_compare
     job: paper.yaml
     gains: ../reports/paper/gains.yaml
@@ -34,4 +34,4 @@ records:
         compare_hsmc.settle_alpha: 3.871
         compare.overshoot_alpha: 0.7618087504599288
         compare_hsmc.overshoot_alpha: 0.9229035944838405
-    tolerance: {rel: 1e-09, abs: 1e-12}
+    tolerance: {rel: 1.0e-09, abs: 1.0e-12}

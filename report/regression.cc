@@ -105,7 +105,9 @@ std::string FormatRegressionFile(const RegressionFile& file, const std::vector<C
   out << YAML::Comment("Regression records for `twbmr check`; rewritten by `twbmr check --update`.");
   out << YAML::BeginMap << YAML::Key << "records" << YAML::Value << YAML::BeginSeq;
   for (const RegressionRecord& rec : file.records) {
-    out << YAML::BeginMap;
+    // Block said each time: after a Node emitted in flow, yaml-cpp 0.7 keeps
+    // flow for the groups that follow.
+    out << YAML::Block << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << rec.name;
     out << YAML::Key << "job" << YAML::Value << rec.job;
     if (!rec.gains.empty()) out << YAML::Key << "gains" << YAML::Value << rec.gains;

@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libnlopt-cxx-dev libceres-dev libyaml-cpp-dev
   libgtest-dev libcli11-dev libfmt-dev libfccp-dev
+  python3 python3-yaml
   gnuplot-nox
 )
 # Extra packages some scripts need (e.g. clang for scripts/fuzz.sh).

@@ -25,11 +25,13 @@ twbmr_test(simulator_test twbmr::core core/simulator_test.cc)
 twbmr_test(sliding_linearisation_test twbmr::objectives core/sliding_linearisation_test.cc)
 twbmr_test(golden_test twbmr::io io/golden_test.cc)
 twbmr_test(job_reader_test twbmr::io io/job_reader_test.cc)
+twbmr_test(yaml_writer_test twbmr::io io/yaml_writer_test.cc)
 # Under the sanitizer build GCC 12 warns -Wmaybe-uninitialized inside
 # libstdc++'s <regex> (std::function moves in its NFA), a false positive of
 # that compiler; the test's own code is not involved.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(job_reader_test PRIVATE -Wno-maybe-uninitialized)
+  target_compile_options(yaml_writer_test PRIVATE -Wno-maybe-uninitialized)
 endif()
 twbmr_test(tuner_test twbmr::tuner tuner/tuner_test.cc)
 twbmr_test(identify_test twbmr::identify identify/identify_test.cc)
@@ -39,3 +41,9 @@ target_link_libraries(identify_residuals_test PRIVATE Ceres::ceres)
 twbmr_cli_test(cli_test apps/cli_test.cc)
 twbmr_cli_test(bad_inputs_test apps/bad_inputs_test.cc)
 twbmr_cli_test(identify_cli_test apps/identify_cli_test.cc)
+
+# Every YAML file twbmr writes, read by PyYAML (Debian's python3-yaml).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME PyYaml.ReadsEveryFileTwbmrWritesWithNumbersAsNumbers
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/yaml_files_test.py
+                 $<TARGET_FILE:twbmr> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pyyaml_work)

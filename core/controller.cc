@@ -28,6 +28,14 @@ double WrapAngle(double a) {
   return w;
 }
 
+TrackingErrors ComputeTrackingErrors(const State& s, const ReferenceSample& ref) {
+  const double beta = s[kBeta];
+  const double dx = ref.x_d - s[kX];
+  const double dy = ref.y_d - s[kY];
+  return {std::cos(beta) * dx + std::sin(beta) * dy, -std::sin(beta) * dx + std::cos(beta) * dy,
+          WrapAngle(ref.beta_d - beta)};
+}
+
 Controller::Controller(const PlantParams& nominal, const Gains& gains, const ControllerOptions& options)
     : nominal_(nominal),
       gains_(gains),
@@ -46,17 +54,14 @@ double Controller::Switch(double s) const {
 ControlOutput Controller::Step(const State& s, const ReferenceSample& ref, ControllerState* state) const {
   const Gains& k = gains_;
   const double Ts = options_.Ts;
-  const double beta = s[kBeta];
   const double v = s[kV];
   const double beta_dot = s[kBetaDot];
   ControlOutput out;
 
-  // Tracking errors in the robot frame (eq. 31).
-  const double dx = ref.x_d - s[kX];
-  const double dy = ref.y_d - s[kY];
-  out.e_x = std::cos(beta) * dx + std::sin(beta) * dy;
-  out.e_y = -std::sin(beta) * dx + std::cos(beta) * dy;
-  out.e_beta = WrapAngle(ref.beta_d - beta);
+  const TrackingErrors e = ComputeTrackingErrors(s, ref);
+  out.e_x = e.e_x;
+  out.e_y = e.e_y;
+  out.e_beta = e.e_beta;
 
   // Backstepping kinematic law (eq. 40, corrected).
   const double Vd = ref.V_d;

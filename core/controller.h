@@ -48,6 +48,12 @@ struct ControlOutput {
 // stores what the plant receives in out (u1, u2, T_L, T_R).
 void ApplyTorques(double u1, double u2, const std::optional<double>& torque_limit, ControlOutput* out);
 
+// Tracking errors in the robot frame (eq. 31), e_beta wrapped to (-pi, pi].
+struct TrackingErrors {
+  double e_x, e_y, e_beta;
+};
+TrackingErrors ComputeTrackingErrors(const State& s, const ReferenceSample& ref);
+
 // Wraps an angle to (-pi, pi].
 double WrapAngle(double a);
 

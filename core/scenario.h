@@ -9,6 +9,7 @@
 #include "core/excitation.h"
 #include "core/plant_params.h"
 #include "core/reference.h"
+#include "core/sensors.h"
 #include "core/state.h"
 
 namespace twbmr {
@@ -22,6 +23,7 @@ struct Scenario {
   Excitation excitation;                     // known torques added to the controller's (identification runs)
   PlantParams plant;                         // the true plant (the nominal one unless overridden)
   ControllerOptions controller;              // the job's options with this scenario's overrides
+  SensorModel sensors;                       // what the controller sees (SPEC §10); absent: the true state
 };
 
 }  // namespace twbmr

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -60,7 +61,8 @@ struct DisturbedInputs {
 };
 
 // Runs the scenario; sink(const Sample&) is called on every row and returns
-// false to stop the run early. No allocation, no virtual call per step.
+// false to stop the run early. No allocation per step (the sensors' delay
+// line is allocated once per run), no virtual call.
 template <class Sink>
 RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenario& sc, Sink&& sink) {
   const ControllerOptions& opt = sc.controller;
@@ -71,11 +73,22 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
   RunSummary summary;
   Sample row;
   row.s = sc.initial;
+  std::optional<Sensors> sensors;
+  if (sc.sensors.present) sensors.emplace(sc.sensors);
   for (int k = 0; k < n; ++k) {
     row.k = k;
     row.t = k * opt.Ts;
     row.ref = sc.reference.Evaluate(row.t);
-    row.control = controller.Step(row.s, row.ref, &cstate);
+    if (sensors) {
+      row.control = controller.Step(sensors->Measure(k, row.s), row.ref, &cstate);
+      // The row's errors are the robot's true ones; the controller's were of what it saw.
+      const TrackingErrors e = ComputeTrackingErrors(row.s, row.ref);
+      row.control.e_x = e.e_x;
+      row.control.e_y = e.e_y;
+      row.control.e_beta = e.e_beta;
+    } else {
+      row.control = controller.Step(row.s, row.ref, &cstate);
+    }
     if (sc.excitation.active()) {
       ApplyTorques(row.control.u1 + sc.excitation.u1.At(row.t), row.control.u2 + sc.excitation.u2.At(row.t),
                    opt.torque_limit, &row.control);

@@ -1,5 +1,6 @@
 #include "io/job_reader.h"
 
+#include <array>
 #include <set>
 
 #include <fmt/format.h>
@@ -94,7 +95,29 @@ State ReadInitialState(MapReader r) {
   return s;
 }
 
+// Per-channel values by state name (x, y, beta, alpha, v, alpha_dot,
+// beta_dot); channels not named stay 0.
+std::array<double, kStateSize> ReadChannels(MapReader r, bool non_negative) {
+  std::array<double, kStateSize> a{};
+  for (int i = 0; i < kStateSize; ++i) {
+    if (r.Read(kStateNames[i], &a[i]) && non_negative) RequireNonNegative(r, kStateNames[i], a[i]);
+  }
+  r.Finish();
+  return a;
+}
+
 }  // namespace
+
+SensorModel ReadSensors(MapReader r) {
+  SensorModel m;
+  m.present = true;
+  if (r.Has("noise")) m.noise = ReadChannels(r.Map("noise"), true);
+  if (r.Has("bias")) m.bias = ReadChannels(r.Map("bias"), false);
+  if (r.Read("delay", &m.delay) && m.delay < 0) r.Fail("delay", fmt::format("must be >= 0 samples, got {}", m.delay));
+  r.Read("seed", &m.seed);
+  r.Finish();
+  return m;
+}
 
 PlantParams ReadPlant(MapReader r, PlantParams p) {
   for (int i = 0; i < kNumPlantParams; ++i) {
@@ -142,10 +165,12 @@ Gains ReadGains(MapReader r) {
   return Gains::FromArray(a);
 }
 
-Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller) {
+Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller,
+                      const SensorModel& sensors) {
   Scenario sc;
   sc.plant = nominal;
   sc.controller = controller;
+  sc.sensors = sensors;
   if (!r.Read("name", &sc.name)) r.FailMissing("name");
   if (sc.name.empty()) r.Fail("name", "must not be empty");
   if (r.Has("controller")) sc.controller = ReadController(r.Map("controller"), controller);
@@ -157,6 +182,7 @@ Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerO
   if (r.Has("disturbance")) sc.disturbance = ReadDisturbance(r.Map("disturbance"));
   if (r.Has("excitation")) sc.excitation = ReadExcitation(r.Map("excitation"));
   if (r.Has("plant")) sc.plant = ReadPlant(r.Map("plant"), nominal);
+  if (r.Has("sensors")) sc.sensors = ReadSensors(r.Map("sensors"));
   r.Finish();
   return sc;
 }
@@ -170,6 +196,8 @@ Job LoadJob(const std::string& path, const std::string& plant_file) {
   if (!plant_file.empty()) job.plant = LoadPlantFile(plant_file, job.plant);
   if (root.Has("controller")) job.controller = ReadController(root.Map("controller"), job.controller);
   if (root.Has("gains")) job.gains = ReadGains(root.Map("gains"));
+  // The default of every scenario that has no `sensors:` of its own.
+  if (root.Has("sensors")) job.sensors = ReadSensors(root.Map("sensors"));
   // Identifying a robot from its log needs its plant and `identify:` only.
   if (!root.Has("scenarios") && !root.Has("identify")) root.FailMissing("scenarios");
   const YAML::Node list = root.Has("scenarios") ? root.Node("scenarios") : YAML::Node(YAML::NodeType::Sequence);
@@ -179,7 +207,7 @@ Job LoadJob(const std::string& path, const std::string& plant_file) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     MapReader r(list[i], fmt::format("scenarios[{}]", i), path);
-    Scenario sc = ReadScenario(r, job.plant, job.controller);
+    Scenario sc = ReadScenario(r, job.plant, job.controller, job.sensors);
     if (!names.insert(sc.name).second) r.Fail("name", "duplicate scenario name '" + sc.name + "'");
     job.scenarios.push_back(std::move(sc));
   }

@@ -21,7 +21,9 @@ Gains LoadGainsFile(const std::string& path);
 PlantParams ReadPlant(MapReader r, PlantParams base);
 ControllerOptions ReadController(MapReader r, ControllerOptions base);
 Gains ReadGains(MapReader r);
-Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller);
+Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller,
+                      const SensorModel& sensors);
+SensorModel ReadSensors(MapReader r);
 // A cost: `scenarios: [names]`, `terms: {metric: weight}`,
 // `requirements: {metric: {max, weight}}`, `combine: sum|worst`, `weights`.
 CostSpec ReadCost(MapReader r, const Job& job);

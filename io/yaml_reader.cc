@@ -1,6 +1,9 @@
 #include "io/yaml_reader.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -104,6 +107,22 @@ bool MapReader::Read(const std::string& key, int* out) {
   } catch (const YAML::Exception&) {
     Fail(key, "expected an integer, got " + Describe(n));
   }
+  return true;
+}
+
+bool MapReader::Read(const std::string& key, std::uint64_t* out) {
+  if (!Has(key)) return false;
+  const YAML::Node n = Scalar(key);
+  const std::string& text = n.Scalar();
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long v = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
+  if (!digits || errno == ERANGE || *end != '\0') {
+    Fail(key, "expected a whole number from 0 to 18446744073709551615, got " + Describe(n));
+  }
+  *out = static_cast<std::uint64_t>(v);
   return true;
 }
 

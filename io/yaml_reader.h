@@ -3,6 +3,7 @@
 // and the dotted key path.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -30,6 +31,8 @@ class MapReader {
   // whether it was present.
   bool Read(const std::string& key, double* out);
   bool Read(const std::string& key, int* out);
+  // The whole range 0 .. 2^64 - 1, exactly (seeds).
+  bool Read(const std::string& key, std::uint64_t* out);
   bool Read(const std::string& key, bool* out);
   bool Read(const std::string& key, std::string* out);
   // null or absent leaves it empty.

@@ -94,5 +94,69 @@ TEST(Simulator, DisturbanceMovesTheTrajectory) {
   EXPECT_GT(std::abs(a[500].s[kAlpha] - b[500].s[kAlpha]), 1e-6);
 }
 
+// SPEC §10 with no noise, no bias and no delay hands the controller the
+// true state: the run is the ideal loop's, bit for bit.
+TEST(Sensors, PerfectSensorsGiveTheIdealLoop) {
+  Scenario ideal = Tilted(0.5);
+  Scenario sensed = ideal;
+  sensed.sensors.present = true;
+  sensed.sensors.seed = 9;
+  const auto a = RecordRun(PlantParams{}, GoldenGains(), ideal);
+  const auto b = RecordRun(PlantParams{}, GoldenGains(), sensed);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].s, b[k].s) << k;
+    ASSERT_EQ(a[k].control.u1, b[k].control.u1) << k;
+  }
+}
+
+// A delay of d samples with no noise: the controller at sample k acts on the
+// true state of sample k - d, and on that of sample 0 while k < d.
+TEST(Sensors, ADelayedControllerActsOnTheStateOfDSamplesBefore) {
+  Scenario sc = Tilted(0.5);
+  sc.sensors.present = true;
+  sc.sensors.delay = 3;
+  const auto rows = RecordRun(PlantParams{}, GoldenGains(), sc);
+  // The same controller stepped by hand on the states it should have seen.
+  const Controller controller(PlantParams{}, GoldenGains(), sc.controller);
+  ControllerState state;
+  for (int k = 0; k < 8; ++k) {
+    const State& seen = rows[std::max(0, k - 3)].s;
+    const ControlOutput out = controller.Step(seen, rows[k].ref, &state);
+    EXPECT_EQ(rows[k].control.u1, out.u1) << k;
+    EXPECT_EQ(rows[k].control.u2, out.u2) << k;
+  }
+  EXPECT_NE(rows[1].s, rows[0].s);  // the robot moved meanwhile
+}
+
+// A constant bias on alpha: the controller balances what it sees, but the
+// robot can only stay put upright, so the true tilt goes to 0 (and the
+// controller's reading to the bias). The rows record the truth.
+TEST(Sensors, AnAlphaBiasLeavesTheRobotUprightAndTheRowsTrue) {
+  Scenario sc = Tilted(0.3);
+  sc.duration = 30;
+  sc.sensors.present = true;
+  sc.sensors.bias[kAlpha] = 0.01;
+  RunSummary s;
+  const auto rows = RecordRun(PlantParams{}, GoldenGains(), sc, &s);
+  ASSERT_EQ(s.outcome, Outcome::kCompleted);
+  EXPECT_NEAR(rows.back().s[kAlpha], 0.0, 1e-4);
+  EXPECT_NEAR(rows.back().s[kX], 0.0, 1e-4);
+  EXPECT_EQ(rows.front().s[kAlpha], 0.3);  // the true initial state, not the reading
+}
+
+TEST(Sensors, TheNoiseStreamFollowsTheSeed) {
+  Scenario sc = Tilted(0.5);
+  sc.sensors.present = true;
+  sc.sensors.noise[kAlpha] = 0.002;
+  sc.sensors.seed = 5;
+  const auto a = RecordRun(PlantParams{}, GoldenGains(), sc);
+  const auto again = RecordRun(PlantParams{}, GoldenGains(), sc);
+  sc.sensors.seed = 6;
+  const auto other = RecordRun(PlantParams{}, GoldenGains(), sc);
+  EXPECT_EQ(a.back().s, again.back().s);
+  EXPECT_NE(a.back().s, other.back().s);
+}
+
 }  // namespace
 }  // namespace twbmr

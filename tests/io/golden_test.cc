@@ -59,10 +59,12 @@ TEST_P(GoldenCase, AgreesWithTheReferenceToRoundOff) {
       ASSERT_LE(d, 1e-9) << "row " << k << " column " << name;
     }
   }
-  RecordProperty("worst_scaled_difference", std::to_string(worst));
+  std::ostringstream shown;
+  shown << std::scientific << worst;
+  RecordProperty("worst_scaled_difference", shown.str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Public, GoldenCase, ::testing::Values("balance_golden", "line_golden", "sgn_golden"));
+INSTANTIATE_TEST_SUITE_P(Public, GoldenCase, ::testing::Values("balance_golden", "line_golden", "sgn_golden", "sensors_golden"));
 
 TEST(PaperJob, StartingGainsBalanceFromOneRadian) {
   const Job job = LoadJob(kSource + "/configs/paper.yaml");

@@ -21,5 +21,6 @@ std::function<int()> AddLogCommand(CLI::App& app);
 std::function<int()> AddIdentifyCommand(CLI::App& app);
 std::function<int()> AddSweepCommand(CLI::App& app);
 std::function<int()> AddPolesCommand(CLI::App& app);
+std::function<int()> AddRobustnessCommand(CLI::App& app);
 
 }  // namespace twbmr

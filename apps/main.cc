@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
       twbmr::AddIdentifyCommand,
       twbmr::AddSweepCommand,
       twbmr::AddPolesCommand,
+      twbmr::AddRobustnessCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));

@@ -1,4 +1,4 @@
-add_library(twbmr_core controller.cc simulator.cc)
+add_library(twbmr_core controller.cc simulator.cc uncertainty.cc)
 add_library(twbmr::core ALIAS twbmr_core)
 target_include_directories(twbmr_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twbmr_core PUBLIC Eigen3::Eigen)

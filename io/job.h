@@ -10,6 +10,7 @@
 #include "core/gains.h"
 #include "core/plant_params.h"
 #include "core/scenario.h"
+#include "core/uncertainty.h"
 #include "objectives/identify_spec.h"
 #include "io/tuning_spec.h"
 
@@ -25,6 +26,8 @@ struct Job {
   std::optional<TuningSpec> tuning; // the `tuning:` section, when present
   std::optional<IdentifySpec> identify;  // the `identify:` section
   std::optional<LogSpec> log;            // the `log:` section (synthetic logs)
+  std::optional<Uncertainty> uncertainty;  // the `uncertainty:` section (SPEC §11)
+  std::optional<CostSpec> robustness;      // what `twbmr robustness` checks (scenarios, requirements)
 
   // The scenario of that name, or nullptr.
   const Scenario* FindScenario(const std::string& name) const {

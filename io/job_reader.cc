@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "io/identify_reader.h"
+#include "io/uncertainty_reader.h"
 
 namespace twbmr {
 namespace {
@@ -187,13 +188,20 @@ Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerO
   return sc;
 }
 
-Job LoadJob(const std::string& path, const std::string& plant_file) {
+Job LoadJob(const std::string& path, const std::string& plant_file, const std::string& identified_file) {
   Job job;
   job.file = path;
   MapReader root(LoadYamlFile(path), "", path);
   if (root.Has("plant")) job.plant = ReadPlant(root.Map("plant"), job.plant);
   // Before the scenarios: their plants are overrides of this one.
   if (!plant_file.empty()) job.plant = LoadPlantFile(plant_file, job.plant);
+  if (!identified_file.empty()) job.plant = LoadPlantFile(identified_file, job.plant);
+  if (root.Has("uncertainty")) {
+    job.uncertainty = ReadUncertainty(root.Map("uncertainty"), job.plant, path, identified_file);
+  } else if (!identified_file.empty()) {
+    job.uncertainty = Uncertainty{};
+    job.uncertainty->identified.push_back(LoadIdentifiedDistribution(identified_file, 1.0));
+  }
   if (root.Has("controller")) job.controller = ReadController(root.Map("controller"), job.controller);
   if (root.Has("gains")) job.gains = ReadGains(root.Map("gains"));
   // The default of every scenario that has no `sensors:` of its own.
@@ -212,6 +220,11 @@ Job LoadJob(const std::string& path, const std::string& plant_file) {
     job.scenarios.push_back(std::move(sc));
   }
   if (root.Has("tuning")) job.tuning = ReadTuning(root.Map("tuning"), job);
+  if (root.Has("robustness")) {
+    MapReader checked = root.Map("robustness");
+    if (checked.Has("terms")) checked.Fail("terms", "robustness checks requirements; cost terms belong to tuning stages");
+    job.robustness = ReadCost(checked, job);
+  }
   if (root.Has("identify")) job.identify = ReadIdentify(root.Map("identify"), job.plant, path);
   if (root.Has("log")) {
     job.log = ReadLogSpec(root.Map("log"));

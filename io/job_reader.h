@@ -11,7 +11,7 @@ namespace twbmr {
 
 // plant_file, when given, is a file with a `plant:` mapping (an identification
 // result) that replaces the job's nominal plant.
-Job LoadJob(const std::string& path, const std::string& plant_file = "");
+Job LoadJob(const std::string& path, const std::string& plant_file = "", const std::string& identified_file = "");
 
 // A gain set file (SPEC §8): a top-level `gains:` mapping of all 13 names;
 // other top-level keys are allowed beside it.

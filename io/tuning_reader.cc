@@ -33,6 +33,9 @@ Requirement ReadRequirement(MapReader r, const std::string& metric) {
   if (!r.Read("max", &q.max)) r.FailMissing("max");
   RequirePositive(r, "max", q.max);
   if (r.Read("weight", &q.weight)) RequireNonNegative(r, "weight", q.weight);
+  if (r.Read("probability", &q.probability) && !(q.probability > 0 && q.probability <= 1)) {
+    r.Fail("probability", fmt::format("must be in (0, 1], got {}", q.probability));
+  }
   r.Finish();
   return q;
 }

@@ -24,6 +24,9 @@ struct Requirement {
   std::string metric;
   double max = 1;
   double weight = 100;
+  // Over uncertain plants (SPEC §11): met when at least this fraction of the
+  // samples meet it; a run that falls meets no requirement.
+  double probability = 1;
 };
 
 enum class Combine { kSum, kWorst };

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -283,6 +284,48 @@ TEST(Cli, ReportDrawsEveryPaperFigureAndItsClaimsMatchItsOwnRuns) {
   }
   EXPECT_NEAR(ClaimValue(md, "balance: x, v, alpha in their bands by"), settle, 5e-4);
   EXPECT_NEAR(ClaimValue(md, "balance: alpha overshoot"), -min_alpha, 5e-4);
+}
+
+TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
+  const std::string a = FreshDir("robust_t1"), b = FreshDir("robust_t2");
+  const std::string job = "tests/data/robust_small.yaml";
+  const Result r1 = RunTwbmr("robustness " + job + " --quiet --threads 1 --out " + a);
+  ASSERT_EQ(r1.status, 0) << r1.output;
+  const Result r2 = RunTwbmr("robustness " + job + " --quiet --threads 2 --out " + b);
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  const std::string samples = ReadAll(a + "/samples.csv");
+  EXPECT_EQ(samples, ReadAll(b + "/samples.csv"));
+  const auto summary = [](const std::string& out) { return out.substr(out.find("###"), out.find("\nwrote") - out.find("###")); };
+  EXPECT_EQ(summary(r1.output), summary(r2.output));
+  // Count, from samples.csv, the balance samples that fell and those that
+  // settled by 5.9 s, and find the same fraction in the summary.
+  std::istringstream in(samples);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto col = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
+  int n = 0, met = 0, seeds_ok = 0;
+  for (std::string row; std::getline(in, row);) {
+    std::vector<std::string> cells;
+    for (std::stringstream s(row); std::getline(s, line, ',');) cells.push_back(line);
+    if (cells[col("scenario")] != "balance") continue;
+    ++n;
+    met += cells[col("outcome")] == "completed" && std::stod(cells[col("settle_all")]) <= 5.9;
+    seeds_ok += std::stoi(cells[col("noise_seed")]) == 1 + std::stoi(cells[col("sample")]);  // sensors.seed 1 + j
+  }
+  EXPECT_EQ(n, 40);
+  EXPECT_EQ(seeds_ok, 40);
+  std::ostringstream fraction;
+  fraction << "| settle_all <= 5.9 | " << static_cast<double>(met) / n << " |";
+  EXPECT_GT(met, 0);
+  EXPECT_LT(met, n);
+  EXPECT_NE(r1.output.find(fraction.str()), std::string::npos) << fraction.str() << "\n" << r1.output;
+  // A column per drawn parameter: the four identified, I_A, I_C.
+  for (const char* p : {"m_p", "J", "I_B", "c", "I_A", "I_C"}) EXPECT_LT(col(p), static_cast<long>(header.size())) << p;
+  for (const char* fig : {"envelope_balance.png", "envelope_track.png", "settling_histogram.png", "settling_vs_parameters.png"}) {
+    EXPECT_GE(PngSize(a + "/" + fig).first, 400u) << fig;
+  }
 }
 
 TEST(Cli, PolesFromASmallTiltReachesTheLinearLimitThatOneRadianMisses) {

@@ -1,0 +1,88 @@
+// twbmr robustness JOB --gains G [--samples N] [--seed S] [--threads T] [--out DIR]:
+// Monte-Carlo verification of a gain set over the job's uncertain plants.
+#include <cerrno>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "apps/command.h"
+#include "apps/job_gains.h"
+#include "base/input_error.h"
+#include "base/interrupt.h"
+#include "io/job_reader.h"
+#include "io/uncertainty_reader.h"
+#include "report/robustness.h"
+
+namespace twbmr {
+namespace {
+
+// Verification draws plants the tuning never saw: the tuning's samples are
+// 0 .. n-1 of the job's seed, these are of the seed this far above it.
+constexpr std::uint64_t kVerificationSeedOffset = 1000000;
+
+struct RobustnessCommandOptions {
+  std::string job, gains, out;
+  int samples = 0;
+  std::string seed;
+  int threads = 0;
+  bool quiet = false;
+};
+
+std::uint64_t ParseSeed(const std::string& text) {
+  const bool digits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long v = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE) throw InputError("--seed: expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
+  return v;
+}
+
+int RunRobustnessCommand(const RobustnessCommandOptions& o) {
+  const Job job = LoadJob(o.job);
+  RequireScenarios(job);
+  if (!job.uncertainty) throw InputError(o.job + ": uncertainty: missing; robustness draws the plants it describes");
+  if (o.samples < 0) throw InputError("--samples: must be >= 1");
+  if (o.threads < 0) throw InputError("--threads: must be >= 1");
+  const Gains gains = ResolveGains(job, o.gains);
+  RobustnessOptions options;
+  options.samples = o.samples > 0 ? o.samples : job.uncertainty->samples;
+  options.seed = o.seed.empty() ? job.uncertainty->seed + kVerificationSeedOffset : ParseSeed(o.seed);
+  options.threads = o.threads;
+  options.out_dir = o.out;
+  options.gains_file = o.gains.empty() ? "(the job's)" : o.gains;
+  options.progress = !o.quiet;
+  Uncertainty u = *job.uncertainty;
+  u.seed = options.seed;
+  CheckDraws(u, job.plant, options.samples, o.job + ": uncertainty");
+  const CostSpec criteria = RobustnessCriteria(job);
+  InstallInterruptHandlers();
+  const auto results = RunRobustness(job, gains, criteria, options);
+  if (Interrupted()) {
+    std::cerr << "twbmr: robustness interrupted; nothing written\n";
+    return InterruptExitStatus();
+  }
+  std::cout << fmt::format("{} samples per scenario, plant seed {}\n", options.samples, options.seed)
+            << SummariseRobustness(job, u, criteria, results, options);
+  if (!o.out.empty()) std::cout << "\nwrote " << o.out << "/samples.csv and " << o.out << "/report.md\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> AddRobustnessCommand(CLI::App& app) {
+  auto o = std::make_shared<RobustnessCommandOptions>();
+  CLI::App* sub = app.add_subcommand("robustness", "Monte-Carlo verification of a gain set over the job's uncertain plants");
+  sub->add_option("JOB", o->job, "Job file (YAML) with an uncertainty: section")->required();
+  sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
+  sub->add_option("--samples", o->samples, "Plant samples per scenario; default: uncertainty.samples");
+  sub->add_option("--seed", o->seed,
+                  "Plant seed (0 to 2^64-1); default: uncertainty.seed + 1000000, so that verification draws plants "
+                  "the tuning did not see");
+  sub->add_option("--threads", o->threads, "Threads; default: OpenMP's (the result does not depend on it)");
+  sub->add_option("--out", o->out, "Write samples.csv, report.md and its figures here");
+  sub->add_flag("--quiet", o->quiet, "No progress line");
+  return [o] { return RunRobustnessCommand(*o); };
+}
+
+}  // namespace twbmr

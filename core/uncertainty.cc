@@ -1,0 +1,74 @@
+#include "core/uncertainty.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "core/random.h"
+
+namespace twbmr {
+namespace {
+
+// Masses, lengths, the radius and the inertias must be positive; the
+// friction c and the wheel inertia K about a diameter must not be negative.
+bool Possible(int param, double value) {
+  const std::string name = kPlantParamNames[param];
+  if (name == "c" || name == "K") return value >= 0;
+  if (name == "g") return true;
+  return value > 0;
+}
+
+std::vector<std::pair<int, double>> DrawOnce(const Uncertainty& u, const PlantParams& nominal, SplitMix64* rng) {
+  std::vector<std::pair<int, double>> drawn;
+  for (const IdentifiedDistribution& id : u.identified) {
+    Eigen::VectorXd z(id.value.size());
+    for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = rng->Normal();
+    const Eigen::VectorXd theta = id.value + id.scale * (id.cholesky * z);
+    for (std::size_t i = 0; i < id.params.size(); ++i) drawn.emplace_back(id.params[i], theta[static_cast<Eigen::Index>(i)]);
+  }
+  for (const ParameterDistribution& d : u.parameters) {
+    double v = 0;
+    switch (d.kind) {
+      case ParameterDistribution::Kind::kNormal: v = d.mean + d.std_dev * rng->Normal(); break;
+      case ParameterDistribution::Kind::kUniform: v = d.lower + (d.upper - d.lower) * rng->Uniform(); break;
+      case ParameterDistribution::Kind::kRelative: v = PlantParamAt(nominal, d.param) * (1 + d.std_dev * rng->Normal()); break;
+    }
+    drawn.emplace_back(d.param, v);
+  }
+  return drawn;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, double>> DrawParameters(const Uncertainty& u, const PlantParams& nominal, int j) {
+  SplitMix64 rng(u.seed + static_cast<std::uint64_t>(j));
+  for (int attempt = 0; attempt <= kMaxRedraws; ++attempt) {
+    std::vector<std::pair<int, double>> drawn = DrawOnce(u, nominal, &rng);
+    const bool possible = std::all_of(drawn.begin(), drawn.end(), [](const auto& d) { return Possible(d.first, d.second); });
+    if (possible) return drawn;
+  }
+  throw std::runtime_error("plant sample " + std::to_string(j) + " was impossible (a non-positive mass, " +
+                           "length or inertia, or a negative c or K) in " + std::to_string(kMaxRedraws + 1) +
+                           " draws; narrow the distributions");
+}
+
+Scenario SampleScenario(const Scenario& sc, const std::vector<std::pair<int, double>>& drawn, int j) {
+  Scenario s = sc;
+  for (const auto& [param, value] : drawn) PlantParamAt(s.plant, param) = value;
+  s.sensors.seed = sc.sensors.seed + static_cast<std::uint64_t>(j);
+  return s;
+}
+
+std::vector<int> DrawnParameterList(const Uncertainty& u) {
+  std::vector<int> list;
+  const auto add = [&](int p) {
+    if (std::find(list.begin(), list.end(), p) == list.end()) list.push_back(p);
+  };
+  for (const IdentifiedDistribution& id : u.identified) {
+    for (int p : id.params) add(p);
+  }
+  for (const ParameterDistribution& d : u.parameters) add(d.param);
+  return list;
+}
+
+}  // namespace twbmr

@@ -1,0 +1,149 @@
+#include "io/uncertainty_reader.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <fmt/format.h>
+
+namespace twbmr {
+namespace {
+
+std::string RelativeToJob(const std::string& job_file, const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.is_relative() ? (std::filesystem::path(job_file).parent_path() / p).string() : path;
+}
+
+int ParameterIndex(MapReader& r, const std::string& key) {
+  const int i = PlantParamIndex(key);
+  if (i < 0) r.Fail(key, "unknown plant parameter (D L R m_p m_w J K I_A I_B I_C g c)");
+  return i;
+}
+
+ParameterDistribution ReadDistribution(MapReader r, int param) {
+  ParameterDistribution d;
+  d.param = param;
+  const std::vector<std::string> keys = r.Keys();
+  if (keys.size() != 1) r.Fail(keys.empty() ? "normal" : keys.back(), "give exactly one of normal, uniform or relative");
+  if (r.Has("normal")) {
+    MapReader n = r.Map("normal");
+    if (!n.Read("mean", &d.mean)) n.FailMissing("mean");
+    if (!n.Read("std", &d.std_dev)) n.FailMissing("std");
+    RequirePositive(n, "std", d.std_dev);
+    n.Finish();
+  } else if (r.Has("uniform")) {
+    d.kind = ParameterDistribution::Kind::kUniform;
+    MapReader n = r.Map("uniform");
+    if (!n.Read("lower", &d.lower)) n.FailMissing("lower");
+    if (!n.Read("upper", &d.upper)) n.FailMissing("upper");
+    if (!(d.upper > d.lower)) n.Fail("upper", fmt::format("must be above lower ({}), got {}", d.lower, d.upper));
+    n.Finish();
+  } else if (r.Has("relative")) {
+    d.kind = ParameterDistribution::Kind::kRelative;
+    MapReader n = r.Map("relative");
+    if (!n.Read("std", &d.std_dev)) n.FailMissing("std");
+    RequirePositive(n, "std", d.std_dev);
+    n.Finish();
+  }
+  r.Finish();
+  return d;
+}
+
+// The correlation's rows and columns in the order of `names`.
+Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& names) {
+  const YAML::Node listed = c.Node("names");
+  const YAML::Node matrix = c.Node("matrix");
+  const int n = static_cast<int>(names.size());
+  if (!listed.IsSequence() || static_cast<int>(listed.size()) != n) c.Fail("names", "must list the parameters' names");
+  std::vector<int> at(n, -1);  // position in the matrix of names[i]
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) {
+      if (listed[k].Scalar() == names[i]) at[i] = k;
+    }
+    if (at[i] < 0) c.Fail("names", "does not list parameter '" + names[i] + "'");
+  }
+  if (!matrix.IsSequence() || static_cast<int>(matrix.size()) != n) c.Fail("matrix", fmt::format("must have {} rows", n));
+  Eigen::MatrixXd R(n, n);
+  for (int i = 0; i < n; ++i) {
+    const YAML::Node row = matrix[at[i]];
+    if (!row.IsSequence() || static_cast<int>(row.size()) != n) c.Fail("matrix", fmt::format("row {} must have {} entries", at[i], n));
+    for (int k = 0; k < n; ++k) {
+      try {
+        R(i, k) = row[at[k]].as<double>();
+      } catch (const YAML::Exception&) {
+        c.Fail("matrix", "expected numbers, got " + Describe(row[at[k]]));
+      }
+    }
+  }
+  return R;
+}
+
+}  // namespace
+
+IdentifiedDistribution LoadIdentifiedDistribution(const std::string& path, double scale) {
+  MapReader root(LoadYamlFile(path), "", path);
+  if (!root.Has("parameters")) root.FailMissing("parameters");
+  MapReader params = root.Map("parameters");
+  IdentifiedDistribution id;
+  id.file = path;
+  id.scale = scale;
+  std::vector<std::string> names = params.Keys();
+  const int n = static_cast<int>(names.size());
+  if (n == 0) root.Fail("parameters", "lists no parameter");
+  id.value.resize(n);
+  Eigen::VectorXd std_dev(n);
+  for (int i = 0; i < n; ++i) {
+    id.params.push_back(ParameterIndex(params, names[i]));
+    MapReader e = params.Map(names[i]);
+    if (!e.Read("value", &id.value[i])) e.FailMissing("value");
+    if (!e.Read("std", &std_dev[i])) e.FailMissing("std");
+    RequirePositive(e, "std", std_dev[i]);
+  }
+  const Eigen::MatrixXd R = root.Has("correlation") ? ReadCorrelation(root.Map("correlation"), names)
+                                                    : Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd cov = std_dev.asDiagonal() * R * std_dev.asDiagonal();
+  const Eigen::LLT<Eigen::MatrixXd> llt(cov);
+  if (llt.info() != Eigen::Success) {
+    root.Fail(root.Has("correlation") ? "correlation" : "parameters", "the covariance is not positive definite");
+  }
+  id.cholesky = llt.matrixL();
+  return id;
+}
+
+void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const std::string& where) {
+  for (int j = 0; j < n; ++j) {
+    try {
+      DrawParameters(u, nominal, j);
+    } catch (const std::runtime_error& e) {
+      throw InputError(where + ": " + e.what());
+    }
+  }
+}
+
+Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::string& job_file,
+                            const std::string& identified_override) {
+  Uncertainty u;
+  if (r.Read("samples", &u.samples) && u.samples < 1) r.Fail("samples", fmt::format("must be >= 1, got {}", u.samples));
+  r.Read("seed", &u.seed);
+  double scale = 1;
+  std::string file;
+  if (r.Has("identified")) {
+    MapReader id = r.Map("identified");
+    if (!id.Read("file", &file)) id.FailMissing("file");
+    if (id.Read("scale", &scale)) RequirePositive(id, "scale", scale);
+    id.Finish();
+    file = RelativeToJob(job_file, file);
+  }
+  if (!identified_override.empty()) file = identified_override;
+  if (!file.empty()) u.identified.push_back(LoadIdentifiedDistribution(file, scale));
+  if (r.Has("parameters")) {
+    MapReader p = r.Map("parameters");
+    for (const std::string& name : p.Keys()) u.parameters.push_back(ReadDistribution(p.Map(name), ParameterIndex(p, name)));
+    p.Finish();
+  }
+  CheckDraws(u, nominal, u.samples, Where(r.file(), r.node()) + ": " + r.path());
+  r.Finish();
+  return u;
+}
+
+}  // namespace twbmr

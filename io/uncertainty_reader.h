@@ -1,0 +1,26 @@
+// The job's `uncertainty:` section (SPEC §11) and the identification result
+// it may draw from.
+#pragma once
+
+#include <string>
+
+#include "core/uncertainty.h"
+#include "io/yaml_reader.h"
+
+namespace twbmr {
+
+// identified_override: a result file given on the command line
+// (tune --identified) in place of `identified.file`. Every sample up to
+// `samples` is drawn once here, so that an impossible distribution is an
+// InputError naming the key before anything runs.
+Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::string& job_file,
+                            const std::string& identified_override);
+
+// The multivariate normal of an identification result (SPEC §8): its
+// parameters in file order, their std and the correlation where it has one.
+IdentifiedDistribution LoadIdentifiedDistribution(const std::string& path, double scale);
+
+// Draws samples 0 .. n-1 of u; an InputError naming `where` when one cannot be drawn.
+void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const std::string& where);
+
+}  // namespace twbmr

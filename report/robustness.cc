@@ -1,0 +1,278 @@
+#include "report/robustness.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <iterator>
+#include <mutex>
+
+#include <fmt/format.h>
+
+#include "base/interrupt.h"
+#include "core/simulator.h"
+#include "io/atomic_file.h"
+#include "report/gnuplot.h"
+
+namespace twbmr {
+namespace {
+
+// Rows kept for the envelopes: one in kTraceStride.
+constexpr int kTraceStride = 10;
+
+// The metrics of one run, and its alpha and e_x every kTraceStride-th row.
+RunMetrics TraceRun(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const Bands& bands,
+                    std::vector<float>* alpha, std::vector<float>* e_x, std::vector<float>* t = nullptr) {
+  MetricsAccumulator acc(sc.duration, sc.controller.Ts, bands);
+  const RunSummary summary = Simulate(nominal, gains, sc, [&](const Sample& row) {
+    acc.Observe(row);
+    if (row.k % kTraceStride == 0) {
+      alpha->push_back(static_cast<float>(row.s[kAlpha]));
+      e_x->push_back(static_cast<float>(row.control.e_x));
+      if (t) t->push_back(static_cast<float>(row.t));
+    }
+    return !Interrupted();
+  });
+  return acc.Current(&summary);
+}
+
+// Quantile q of values (linear between order statistics); nan when empty.
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return std::nan("");
+  std::sort(values.begin(), values.end());
+  const double at = q * static_cast<double>(values.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(at));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (at - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+bool Meets(const RunMetrics& m, const Requirement& q) {
+  return !Failed(m.outcome) && MetricByName(m, q.metric) <= q.max;
+}
+
+// The metrics the summary quotes, beside those the requirements name.
+std::vector<std::string> QuotedMetrics(const CostSpec& criteria) {
+  std::vector<std::string> names = {"settle_all", "overshoot_alpha", "max_abs_alpha", "peak_torque", "chatter_u1"};
+  for (const Requirement& q : criteria.requirements) {
+    if (std::find(names.begin(), names.end(), q.metric) == names.end()) names.push_back(q.metric);
+  }
+  return names;
+}
+
+std::string SamplesCsv(const std::vector<ScenarioRobustness>& results, const std::vector<int>& params) {
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "sample,scenario");
+  for (int p : params) fmt::format_to(o, ",{}", kPlantParamNames[p]);
+  fmt::format_to(o, ",noise_seed,outcome");
+  for (const std::string& m : MetricNames()) fmt::format_to(o, ",{}", m);
+  fmt::format_to(o, "\n");
+  for (const ScenarioRobustness& r : results) {
+    for (const SampleRun& s : r.runs) {
+      fmt::format_to(o, "{},{}", s.sample, r.scenario);
+      for (int p : params) {
+        const auto at = std::find_if(s.drawn.rbegin(), s.drawn.rend(), [&](const auto& d) { return d.first == p; });
+        fmt::format_to(o, ",{}", at->second);
+      }
+      fmt::format_to(o, ",{},{}", s.noise_seed, OutcomeName(s.metrics.outcome));
+      for (const std::string& m : MetricNames()) fmt::format_to(o, ",{}", MetricByName(s.metrics, m));
+      fmt::format_to(o, "\n");
+    }
+  }
+  return fmt::to_string(out);
+}
+
+// t, the nominal run, and the 5, 50 and 95 % quantiles over the samples
+// still up at t, for alpha and e_x.
+std::string EnvelopeCsv(const ScenarioRobustness& r) {
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "t,alpha_nominal,alpha_p5,alpha_p50,alpha_p95,e_x_nominal,e_x_p5,e_x_p50,e_x_p95\n");
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    std::vector<double> a, e;
+    for (const SampleRun& s : r.runs) {
+      if (i < s.alpha.size()) a.push_back(s.alpha[i]), e.push_back(s.e_x[i]);
+    }
+    fmt::format_to(o, "{},{},{},{},{},{},{},{},{}\n", r.t[i], r.nominal_alpha[i], Quantile(a, 0.05), Quantile(a, 0.5),
+                   Quantile(a, 0.95), r.nominal_e_x[i], Quantile(e, 0.05), Quantile(e, 0.5), Quantile(e, 0.95));
+  }
+  return fmt::to_string(out);
+}
+
+std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const std::vector<int>& params) {
+  std::string s = GnuplotPreamble();
+  for (const ScenarioRobustness& r : results) {
+    const std::string env = "'envelope_" + r.scenario + ".csv'";
+    s += fmt::format(
+        "set output 'envelope_{0}.png'\nset multiplot layout 2,1 title '{0}: 5-95 % of the samples and the nominal run'\n"
+        "set ylabel 'alpha (rad)'\nplot {1} using 1:3:5 with filledcurves fc rgb '#c6dbef' title '5-95 %', "
+        "{1} using 1:4 with lines lw 2 lc rgb '#2171b5' title 'median', {1} using 1:2 with lines lw 2 lc rgb 'black' title 'nominal'\n"
+        "set ylabel 'e_x (m)'\nplot {1} using 1:7:9 with filledcurves fc rgb '#fdd0a2' title '5-95 %', "
+        "{1} using 1:8 with lines lw 2 lc rgb '#d94801' title 'median', {1} using 1:6 with lines lw 2 lc rgb 'black' title 'nominal'\n"
+        "unset multiplot\n",
+        r.scenario, env);
+  }
+  // settle_all is the column after the parameters, noise_seed, outcome and the metrics before it.
+  const auto metric_names = MetricNames();
+  const int settle_col = 2 + static_cast<int>(params.size()) + 2 +
+                         static_cast<int>(std::find(metric_names.begin(), metric_names.end(), "settle_all") - metric_names.begin()) + 1;
+  s += "set output 'settling_histogram.png'\nset xlabel 'settle_all (s)'\nset ylabel 'samples'\nset style fill solid 0.6\n"
+       "set boxwidth 0.09\nplot ";
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    s += fmt::format("{}'samples.csv' using (strcol(2) eq '{}' && strcol({}) eq 'completed' ? 0.1*floor(${}/0.1)+0.05 : 1/0):(1) "
+                     "smooth frequency with boxes title '{}'",
+                     i ? ", " : "", results[i].scenario, 3 + params.size() + 1, settle_col, results[i].scenario);
+  }
+  s += "\nset xlabel 't (s)'\n";
+  if (!params.empty()) {
+    const int cols = std::min<int>(3, static_cast<int>(params.size()));
+    const int rows = (static_cast<int>(params.size()) + cols - 1) / cols;
+    s += fmt::format("set output 'settling_vs_parameters.png'\nset multiplot layout {},{} title 'settle_all against each drawn parameter'\n"
+                     "set ylabel 'settle_all (s)'\nset format x '%.3g'\nset xtics rotate by 30 right\nset key off\n",
+                     rows, cols);
+    for (std::size_t p = 0; p < params.size(); ++p) {
+      s += fmt::format("set xlabel '{}'\nplot ", kPlantParamNames[params[p]]);
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        s += fmt::format("{}'samples.csv' using (strcol(2) eq '{}' ? ${} : 1/0):{} with points pt 7 ps 0.4 title '{}'", i ? ", " : "",
+                         results[i].scenario, 3 + p, settle_col, results[i].scenario);
+      }
+      s += "\n";
+    }
+    s += "unset multiplot\n";
+  }
+  return s;
+}
+
+}  // namespace
+
+CostSpec RobustnessCriteria(const Job& job) {
+  if (job.robustness) return *job.robustness;
+  if (job.tuning && !job.tuning->stages.empty()) return job.tuning->stages.back().cost;
+  CostSpec all;
+  for (const Scenario& sc : job.scenarios) all.scenarios.push_back(sc.name);
+  return all;
+}
+
+std::pair<double, double> WilsonInterval(int k, int n) {
+  const double z = 1.959963984540054, p = static_cast<double>(k) / n, z2n = z * z / n;
+  const double centre = (p + z2n / 2) / (1 + z2n);
+  const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4 * n)) / (1 + z2n);
+  // At k = 0 or k = n the interval reaches 0 or 1 exactly; round-off would not say so.
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
+}
+
+std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains, const CostSpec& criteria,
+                                              const RobustnessOptions& options) {
+  Uncertainty u = *job.uncertainty;
+  u.seed = options.seed;
+  const int n = options.samples > 0 ? options.samples : u.samples;
+  std::vector<std::vector<std::pair<int, double>>> drawn(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) drawn[j] = DrawParameters(u, job.plant, j);  // cheap; checked by the caller
+
+  std::vector<ScenarioRobustness> results;
+  for (const std::string& name : criteria.scenarios) {
+    ScenarioRobustness r;
+    r.scenario = name;
+    r.runs.resize(static_cast<std::size_t>(n));
+    TraceRun(job.plant, gains, *job.FindScenario(name), criteria.bands, &r.nominal_alpha, &r.nominal_e_x, &r.t);
+    results.push_back(std::move(r));
+  }
+  const int total = n * static_cast<int>(results.size());
+  std::atomic<int> done{0};
+  std::mutex print;
+  const auto t0 = std::chrono::steady_clock::now();
+  double last_print = -1;
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
+  for (int i = 0; i < total; ++i) {
+    ScenarioRobustness& r = results[static_cast<std::size_t>(i / n)];
+    const int j = i % n;
+    const Scenario sc = SampleScenario(*job.FindScenario(r.scenario), drawn[j], j);
+    SampleRun& run = r.runs[static_cast<std::size_t>(j)];
+    run.sample = j;
+    run.drawn = drawn[j];
+    run.noise_seed = sc.sensors.seed;
+    run.metrics = TraceRun(job.plant, gains, sc, criteria.bands, &run.alpha, &run.e_x);
+    const int now = ++done;
+    if (options.progress) {
+      const std::unique_lock<std::mutex> lock(print, std::try_to_lock);
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (lock.owns_lock() && (t - last_print >= 0.5 || now == total)) {
+        last_print = t;
+        std::cerr << fmt::format("\rrobustness: {}/{} runs, {:.1f} s elapsed, ETA {:.0f} s   ", now, total, t,
+                                 std::max(0.0, t * (static_cast<double>(total) / now - 1)))
+                  << std::flush;
+      }
+    }
+  }
+  if (options.progress) std::cerr << "\n";
+  return results;
+}
+
+std::string SummariseRobustness(const Job& job, const Uncertainty& u, const CostSpec& criteria,
+                                const std::vector<ScenarioRobustness>& results, const RobustnessOptions& options) {
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  const std::vector<std::string> quoted = QuotedMetrics(criteria);
+  for (const ScenarioRobustness& r : results) {
+    const int n = static_cast<int>(r.runs.size());
+    const int falls = static_cast<int>(std::count_if(r.runs.begin(), r.runs.end(), [](const SampleRun& s) {
+      return Failed(s.metrics.outcome);
+    }));
+    const auto [fl, fh] = WilsonInterval(falls, n);
+    fmt::format_to(o, "\n### {}\n\nfall rate: {}/{} = {:.4g} (95 % interval {:.4g} to {:.4g})\n\n", r.scenario, falls, n,
+                   static_cast<double>(falls) / n, fl, fh);
+    if (!criteria.requirements.empty()) {
+      fmt::format_to(o, "| requirement | met by | 95 % interval | asked | verdict |\n|---|---:|---:|---:|---|\n");
+      for (const Requirement& q : criteria.requirements) {
+        const int met = static_cast<int>(std::count_if(r.runs.begin(), r.runs.end(), [&](const SampleRun& s) { return Meets(s.metrics, q); }));
+        const auto [lo, hi] = WilsonInterval(met, n);
+        const double fraction = static_cast<double>(met) / n;
+        fmt::format_to(o, "| {} <= {} | {:.4g} | {:.4g} to {:.4g} | {} | {} |\n", q.metric, q.max, fraction, lo, hi,
+                       q.probability, fraction >= q.probability ? "met" : "NOT met");
+      }
+      fmt::format_to(o, "\n");
+    }
+    fmt::format_to(o, "| metric (samples that stayed up) | 5 % | 50 % | 95 % |\n|---|---:|---:|---:|\n");
+    for (const std::string& m : quoted) {
+      std::vector<double> v;
+      for (const SampleRun& s : r.runs) {
+        if (!Failed(s.metrics.outcome)) v.push_back(MetricByName(s.metrics, m));
+      }
+      fmt::format_to(o, "| {} | {:.4g} | {:.4g} | {:.4g} |\n", m, Quantile(v, 0.05), Quantile(v, 0.5), Quantile(v, 0.95));
+    }
+  }
+  const std::string summary = fmt::to_string(out);
+  if (options.out_dir.empty()) return summary;
+
+  const std::vector<int> params = DrawnParameterList(u);
+  MakeDirectories(options.out_dir, "output");
+  WriteFileAtomically(options.out_dir + "/samples.csv", SamplesCsv(results, params));
+  for (const ScenarioRobustness& r : results) WriteFileAtomically(options.out_dir + "/envelope_" + r.scenario + ".csv", EnvelopeCsv(r));
+  const bool drawn = RunGnuplot(options.out_dir, FiguresScript(results, params));
+  fmt::memory_buffer md;
+  auto m = std::back_inserter(md);
+  fmt::format_to(m, "# twbmr robustness: {}\n\nGains `{}`; {} plant samples per scenario, plant seed {}.\n", job.file,
+                 options.gains_file, results.empty() ? 0 : results.front().runs.size(), options.seed);
+  fmt::format_to(m, "Drawn: {}. One row per sample and scenario in `samples.csv`.\n",
+                 params.empty() ? std::string("nothing (sensor noise only)")
+                                : fmt::format("{}", fmt::join([&] {
+                                    std::vector<std::string> names;
+                                    for (int p : params) names.push_back(kPlantParamNames[p]);
+                                    return names;
+                                  }(), ", ")));
+  fmt::format_to(m, "{}\n## Figures\n\n", summary);
+  if (!drawn) fmt::format_to(m, "gnuplot was not found or failed: the figures are missing; run `gnuplot figures.gp` here.\n\n");
+  for (const ScenarioRobustness& r : results) {
+    fmt::format_to(m, "### {}: alpha and e_x over the samples\n\n![envelope {}](envelope_{}.png)\n\n", r.scenario, r.scenario, r.scenario);
+  }
+  fmt::format_to(m, "### Settling times\n\n![settling histogram](settling_histogram.png)\n\n");
+  if (!params.empty()) fmt::format_to(m, "### Settling against each drawn parameter\n\n![settling vs parameters](settling_vs_parameters.png)\n");
+  WriteFileAtomically(options.out_dir + "/report.md", fmt::to_string(md));
+  return summary;
+}
+
+}  // namespace twbmr

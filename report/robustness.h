@@ -1,0 +1,56 @@
+// Monte-Carlo verification of a gain set (`twbmr robustness`): every
+// scenario run on plant samples 0 .. n-1 of the job's uncertainty (SPEC §11),
+// then fall rates, requirement fractions with Wilson intervals, metric
+// quantiles, DIR/samples.csv and DIR/report.md with its figures.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/uncertainty.h"
+#include "io/job.h"
+#include "objectives/cost.h"
+
+namespace twbmr {
+
+struct RobustnessOptions {
+  int samples = 0;     // 0: the job's uncertainty.samples
+  std::uint64_t seed;  // the plant stream
+  int threads = 0;     // 0: OpenMP's default
+  std::string out_dir;
+  std::string gains_file;  // shown in the report
+  bool progress = true;
+};
+
+// One sample's run of one scenario.
+struct SampleRun {
+  int sample = 0;
+  std::vector<std::pair<int, double>> drawn;  // plant parameters of the sample
+  std::uint64_t noise_seed = 0;
+  RunMetrics metrics;
+  std::vector<float> alpha, e_x;  // every kTraceStride-th row, for the envelopes
+};
+
+struct ScenarioRobustness {
+  std::string scenario;
+  std::vector<SampleRun> runs;  // by sample index
+  std::vector<float> t;        // times of the kept rows
+  std::vector<float> nominal_alpha, nominal_e_x;
+};
+
+// What `robustness:` (else the last tuning stage's cost) asks: its scenarios
+// and requirements.
+CostSpec RobustnessCriteria(const Job& job);
+
+std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains, const CostSpec& criteria,
+                                              const RobustnessOptions& options);
+
+// Wilson score interval of k successes in n trials at 95 %.
+std::pair<double, double> WilsonInterval(int k, int n);
+
+// The printed summary; writes samples.csv and report.md (with figures) into
+// options.out_dir when it is not empty.
+std::string SummariseRobustness(const Job& job, const Uncertainty& u, const CostSpec& criteria,
+                                const std::vector<ScenarioRobustness>& results, const RobustnessOptions& options);
+
+}  // namespace twbmr

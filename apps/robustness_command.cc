@@ -23,7 +23,7 @@ namespace {
 constexpr std::uint64_t kVerificationSeedOffset = 1000000;
 
 struct RobustnessCommandOptions {
-  std::string job, gains, out;
+  std::string job, gains, out, identified;
   int samples = 0;
   std::string seed;
   int threads = 0;
@@ -39,7 +39,7 @@ std::uint64_t ParseSeed(const std::string& text) {
 }
 
 int RunRobustnessCommand(const RobustnessCommandOptions& o) {
-  const Job job = LoadJob(o.job);
+  const Job job = LoadJob(o.job, "", o.identified);
   RequireScenarios(job);
   if (!job.uncertainty) throw InputError(o.job + ": uncertainty: missing; robustness draws the plants it describes");
   if (o.samples < 0) throw InputError("--samples: must be >= 1");
@@ -75,6 +75,9 @@ std::function<int()> AddRobustnessCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("robustness", "Monte-Carlo verification of a gain set over the job's uncertain plants");
   sub->add_option("JOB", o->job, "Job file (YAML) with an uncertainty: section")->required();
   sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
+  sub->add_option("--identified", o->identified,
+                  "An identification result: its plant becomes the nominal one and its estimates the "
+                  "uncertainty.identified distribution");
   sub->add_option("--samples", o->samples, "Plant samples per scenario; default: uncertainty.samples");
   sub->add_option("--seed", o->seed,
                   "Plant seed (0 to 2^64-1); default: uncertainty.seed + 1000000, so that verification draws plants "

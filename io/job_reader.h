@@ -10,7 +10,9 @@
 namespace twbmr {
 
 // plant_file, when given, is a file with a `plant:` mapping (an identification
-// result) that replaces the job's nominal plant.
+// result) that replaces the job's nominal plant. identified_file does that
+// too and becomes the job's `uncertainty.identified` distribution (with the
+// job's scale, else 1).
 Job LoadJob(const std::string& path, const std::string& plant_file = "", const std::string& identified_file = "");
 
 // A gain set file (SPEC §8): a top-level `gains:` mapping of all 13 names;

@@ -5,18 +5,9 @@
 
 #include <fmt/format.h>
 
-// Debian's fast-cpp-csv-parser: header mapping, column splitting, line numbers.
-#define CSV_IO_NO_THREAD
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"  // in the parser's error messages
-#endif
-#include <libfccp/csv.h>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 #include "base/input_error.h"
+#include "io/fccp.h"
 
 namespace twbmr {
 namespace {

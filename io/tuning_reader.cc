@@ -95,6 +95,30 @@ StageSpec ReadStage(MapReader r, const Job& job) {
   return s;
 }
 
+// samples, aggregate and cvar_alpha of a robust cost (SPEC §11).
+void ReadRobustness(MapReader& r, const Job& job, CostSpec* c) {
+  if (r.Read("samples", &c->samples)) {
+    if (!job.uncertainty) r.Fail("samples", "the job has no uncertainty: section to draw plants from");
+    if (c->samples < 1 || c->samples > job.uncertainty->samples) {
+      r.Fail("samples", fmt::format("must be from 1 to uncertainty.samples ({}), got {}", job.uncertainty->samples, c->samples));
+    }
+  }
+  std::string aggregate = "mean";
+  if (r.Read("aggregate", &aggregate) && c->samples == 0) r.Fail("aggregate", "aggregates plant samples: give samples too");
+  if (aggregate == "mean") {
+    c->aggregate = Aggregate::kMean;
+  } else if (aggregate == "worst") {
+    c->aggregate = Aggregate::kWorst;
+  } else if (aggregate == "cvar") {
+    c->aggregate = Aggregate::kCvar;
+  } else {
+    r.Fail("aggregate", "expected mean, worst or cvar, got '" + aggregate + "'");
+  }
+  if (r.Read("cvar_alpha", &c->cvar_alpha) && !(c->cvar_alpha > 0 && c->cvar_alpha <= 1)) {
+    r.Fail("cvar_alpha", fmt::format("must be in (0, 1], got {}", c->cvar_alpha));
+  }
+}
+
 }  // namespace
 
 CostSpec ReadCost(MapReader r, const Job& job) {
@@ -144,6 +168,7 @@ CostSpec ReadCost(MapReader r, const Job& job) {
   if (combine != "sum" && combine != "worst") r.Fail("combine", "expected sum or worst, got '" + combine + "'");
   c.combine = combine == "sum" ? Combine::kSum : Combine::kWorst;
   if (r.Read("failure_penalty", &c.failure_penalty)) RequirePositive(r, "failure_penalty", c.failure_penalty);
+  ReadRobustness(r, job, &c);
   if (r.Has("bands")) {
     MapReader b = r.Map("bands");
     if (b.Read("position", &c.bands.position)) RequirePositive(b, "position", c.bands.position);
@@ -172,7 +197,13 @@ TuningSpec ReadTuning(MapReader r, const Job& job) {
 
 std::vector<Scenario> ResolveScenarios(const Job& job, const CostSpec& cost) {
   std::vector<Scenario> out;
-  for (const std::string& name : cost.scenarios) out.push_back(*job.FindScenario(name));
+  std::vector<std::vector<std::pair<int, double>>> drawn;
+  for (int j = 0; j < cost.samples; ++j) drawn.push_back(DrawParameters(*job.uncertainty, job.plant, j));
+  for (const std::string& name : cost.scenarios) {
+    const Scenario& sc = *job.FindScenario(name);
+    if (cost.samples == 0) out.push_back(sc);
+    for (int j = 0; j < cost.samples; ++j) out.push_back(SampleScenario(sc, drawn[j], j));
+  }
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <fmt/format.h>
 
@@ -16,9 +17,37 @@ double ScenarioCost(const CostSpec& spec, const RunMetrics& m) {
   for (const CostTerm& t : spec.terms) cost += t.weight * MetricByName(m, t.metric);
   const std::vector<double> ratios = RequirementRatios(spec, m);
   for (std::size_t i = 0; i < ratios.size(); ++i) {
+    if (spec.samples > 0 && spec.requirements[i].probability < 1) continue;
     cost += spec.requirements[i].weight * std::max(0.0, ratios[i] - 1.0);
   }
   return cost;
+}
+
+double AggregateCosts(const CostSpec& spec, std::vector<double> costs) {
+  if (spec.aggregate == Aggregate::kWorst) return *std::max_element(costs.begin(), costs.end());
+  std::size_t count = costs.size();
+  if (spec.aggregate == Aggregate::kCvar) {
+    count = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(spec.cvar_alpha * static_cast<double>(costs.size()))));
+    std::partial_sort(costs.begin(), costs.begin() + static_cast<std::ptrdiff_t>(count), costs.end(), std::greater<double>());
+  }
+  double sum = 0;
+  for (std::size_t i = 0; i < count; ++i) sum += costs[i];  // in index order: the same sum on every machine
+  return sum / static_cast<double>(count);
+}
+
+double ProbabilisticPenalty(const CostSpec& spec, const std::vector<RunMetrics>& samples) {
+  double penalty = 0;
+  for (const Requirement& q : spec.requirements) {
+    if (q.probability >= 1) continue;
+    std::vector<double> ratios;
+    for (const RunMetrics& m : samples) {
+      ratios.push_back(Failed(m.outcome) ? kFallenRequirementRatio : MetricByName(m, q.metric) / q.max);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const std::size_t k = static_cast<std::size_t>(std::ceil(q.probability * static_cast<double>(ratios.size())));
+    penalty += q.weight * std::max(0.0, ratios[std::max<std::size_t>(k, 1) - 1] - 1.0);
+  }
+  return penalty;
 }
 
 std::vector<double> RequirementRatios(const CostSpec& spec, const RunMetrics& m) {

@@ -31,6 +31,9 @@ struct Requirement {
 
 enum class Combine { kSum, kWorst };
 
+// How a scenario's costs over plant samples become one (SPEC §11).
+enum class Aggregate { kMean, kWorst, kCvar };
+
 struct CostSpec {
   std::vector<std::string> scenarios;  // names in the job
   std::vector<double> scenario_weights;  // one per scenario (sum); default 1
@@ -42,9 +45,30 @@ struct CostSpec {
   // run that stays up (keep the penalty above what terms can reach), lower
   // the longer the robot stayed up.
   double failure_penalty = 1e5;
+  // Robust costs (SPEC §11): each scenario run on plant samples 0 .. samples-1
+  // of the job's uncertainty (0: the scenario's own plant, once), its sample
+  // costs aggregated before scenarios are combined.
+  int samples = 0;
+  Aggregate aggregate = Aggregate::kMean;
+  double cvar_alpha = 0.2;  // cvar: the mean of the worst ceil(cvar_alpha * samples)
 };
 
+// A fallen sample's ratio for a requirement with a probability: far past any
+// bound, but finite, so that the p-quantile still ranks gain sets (the fall
+// itself is priced by the failure penalty).
+inline constexpr double kFallenRequirementRatio = 10;
+
+// The costs of one scenario's samples as one: mean, worst or CVaR.
+double AggregateCosts(const CostSpec& spec, std::vector<double> costs);
+
+// The penalty of the requirements with a probability p < 1 over one
+// scenario's samples: weight * (q_p - 1) where q_p, the ratio that at least
+// the fraction p of the samples meet, exceeds 1.
+double ProbabilisticPenalty(const CostSpec& spec, const std::vector<RunMetrics>& samples);
+
 // Cost of one scenario's metrics (a partial run's metrics give a lower bound).
+// Requirements with a probability below 1 are left to ProbabilisticPenalty
+// when the cost has samples.
 double ScenarioCost(const CostSpec& spec, const RunMetrics& m);
 
 // Ratio metric / max of each requirement.

@@ -12,7 +12,8 @@ constexpr int kPruneEvery = 100;
 
 Objective::Objective(const PlantParams& nominal, CostSpec spec, std::vector<Scenario> scenarios)
     : nominal_(nominal), spec_(std::move(spec)), scenarios_(std::move(scenarios)) {
-  spec_.scenario_weights.resize(scenarios_.size(), 1.0);
+  const std::size_t per_scenario = spec_.samples > 0 ? static_cast<std::size_t>(spec_.samples) : 1;
+  spec_.scenario_weights.resize(scenarios_.size() / per_scenario, 1.0);
 }
 
 double Objective::Combine(double total, double part, std::size_t i) const {
@@ -20,7 +21,35 @@ double Objective::Combine(double total, double part, std::size_t i) const {
   return total + spec_.scenario_weights[i] * part;
 }
 
+Evaluation Objective::EvaluateOverSamples(const Gains& gains) const {
+  Evaluation ev;
+  const std::size_t n = static_cast<std::size_t>(spec_.samples);
+  double total = 0;
+  for (std::size_t i = 0; i * n < scenarios_.size(); ++i) {
+    std::vector<RunMetrics> runs;
+    std::vector<double> costs;
+    for (std::size_t j = 0; j < n; ++j) {
+      const Scenario& sc = scenarios_[i * n + j];
+      const RunMetrics m = EvaluateScenario(nominal_, gains, sc, spec_.bands);
+      if (Failed(m.outcome) && ev.worst == Outcome::kCompleted) {
+        ev.worst = m.outcome;
+        ev.failed_scenario = sc.name;
+        ev.t_fail = m.t_end;
+      }
+      costs.push_back(ScenarioCost(spec_, m));
+      runs.push_back(m);
+    }
+    total = Combine(total, AggregateCosts(spec_, costs) + ProbabilisticPenalty(spec_, runs), i);
+    ev.metrics.push_back(runs.front());  // plant sample 0 stands for the scenario
+  }
+  ev.cost = total;
+  return ev;
+}
+
 Evaluation Objective::Evaluate(const Gains& gains, double bound) const {
+  // Over plant samples the cost is not a sum that only grows along one run:
+  // no pruning there.
+  if (spec_.samples > 0) return EvaluateOverSamples(gains);
   Evaluation ev;
   ev.metrics.reserve(scenarios_.size());
   double total = 0;

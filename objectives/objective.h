@@ -11,7 +11,8 @@ namespace twbmr {
 
 class Objective {
  public:
-  // scenarios: the spec's scenarios resolved, in spec order.
+  // scenarios: the spec's scenarios resolved, in spec order; with
+  // spec.samples = n > 0, n runs each (ResolveScenarios), scenario by scenario.
   Objective(const PlantParams& nominal, CostSpec spec, std::vector<Scenario> scenarios);
 
   // bound: prune once the cost is known to exceed it (infinity: never).
@@ -22,6 +23,7 @@ class Objective {
 
  private:
   double Combine(double total, double part, std::size_t i) const;
+  Evaluation EvaluateOverSamples(const Gains& gains) const;
 
   PlantParams nominal_;
   CostSpec spec_;

@@ -79,10 +79,10 @@ int RunTuneBench(const Job& job) {
 }
 
 int RunBench(const BenchOptions& o) {
-  const Job job = LoadJob(o.job);
+  Job job = LoadJob(o.job);
   if (o.tune) return RunTuneBench(job);
   if (o.identify) return RunIdentifyBench(job);
-  const Gains gains = ResolveGains(job, o.gains);
+  const Gains gains = ResolveGains(&job, o.gains);
   const Scenario& sc = SelectScenario(job, o.scenario);
   long long samples = 0;
   double checksum = 0;  // keeps the work observable to the optimiser

@@ -5,10 +5,10 @@
 
 namespace twbmr {
 
-Gains ResolveGains(const Job& job, const std::string& gains_file) {
-  if (!gains_file.empty()) return LoadGainsFile(gains_file);
-  if (!job.gains) throw InputError(job.file + ": gains: missing; give them in the job or with --gains FILE");
-  return *job.gains;
+Gains ResolveGains(Job* job, const std::string& gains_file) {
+  if (!gains_file.empty()) return LoadGainsFile(gains_file, job);
+  if (!job->gains) throw InputError(job->file + ": gains: missing; give them in the job or with --gains FILE");
+  return *job->gains;
 }
 
 void RequireScenarios(const Job& job) {

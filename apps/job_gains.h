@@ -7,8 +7,9 @@
 
 namespace twbmr {
 
-// The gains of --gains FILE when given, else the job's; InputError if neither.
-Gains ResolveGains(const Job& job, const std::string& gains_file);
+// The gains of --gains FILE when given (its controller: options applied to
+// the job), else the job's; InputError if neither.
+Gains ResolveGains(Job* job, const std::string& gains_file);
 
 // InputError unless the job has scenarios (a job for identify may have none).
 void RequireScenarios(const Job& job);

@@ -22,11 +22,11 @@ struct LogOptions {
 };
 
 int RunLog(const LogOptions& o) {
-  const Job job = LoadJob(o.job);
+  Job job = LoadJob(o.job);
   LogSpec spec = job.log.value_or(LogSpec{});
   if (!o.scenario.empty()) spec.scenario = o.scenario;
   if (o.seed >= 0) spec.seed = static_cast<unsigned long>(o.seed);
-  const Gains gains = ResolveGains(job, o.gains);
+  const Gains gains = ResolveGains(&job, o.gains);
   const Scenario& sc = SelectScenario(job, spec.scenario);
   const LogData log = MakeSyntheticLog(job.plant, gains, sc, spec);
   WriteFileAtomically(o.out, FormatLogCsv(log));

@@ -209,8 +209,8 @@ int RunTilts(const Job& job, const Gains& base, const Scenario& sc, const PolesO
 }
 
 int RunPoles(const PolesOptions& o) {
-  const Job job = LoadJob(o.job);
-  Gains base = ResolveGains(job, o.gains);
+  Job job = LoadJob(o.job);
+  Gains base = ResolveGains(&job, o.gains);
   base.k1 = o.k1;
   base.k2 = o.k2;
   const Scenario& sc = SelectScenario(job, o.scenario);

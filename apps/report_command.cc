@@ -15,9 +15,9 @@ struct ReportCommandOptions {
 };
 
 int RunReport(const ReportCommandOptions& o) {
-  const Job job = LoadJob(o.job);
+  Job job = LoadJob(o.job);
   RequireScenarios(job);
-  const Gains gains = ResolveGains(job, o.gains);
+  const Gains gains = ResolveGains(&job, o.gains);
   const std::vector<std::string> missing = WriteReport(job, gains, {o.out, o.gains, o.history});
   std::cout << "wrote " << o.out << "/report.md" << (missing.empty() ? "" : " (figures missing: gnuplot not found)") << "\n";
   return 0;

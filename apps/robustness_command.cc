@@ -39,12 +39,12 @@ std::uint64_t ParseSeed(const std::string& text) {
 }
 
 int RunRobustnessCommand(const RobustnessCommandOptions& o) {
-  const Job job = LoadJob(o.job, "", o.identified);
+  Job job = LoadJob(o.job, "", o.identified);
   RequireScenarios(job);
   if (!job.uncertainty) throw InputError(o.job + ": uncertainty: missing; robustness draws the plants it describes");
   if (o.samples < 0) throw InputError("--samples: must be >= 1");
   if (o.threads < 0) throw InputError("--threads: must be >= 1");
-  const Gains gains = ResolveGains(job, o.gains);
+  const Gains gains = ResolveGains(&job, o.gains);
   RobustnessOptions options;
   options.samples = o.samples > 0 ? o.samples : job.uncertainty->samples;
   options.seed = o.seed.empty() ? job.uncertainty->seed + kVerificationSeedOffset : ParseSeed(o.seed);

@@ -21,8 +21,8 @@ struct SimulateOptions {
 };
 
 int RunSimulate(const SimulateOptions& o) {
-  const Job job = LoadJob(o.job, o.plant);
-  const Gains gains = ResolveGains(job, o.gains);
+  Job job = LoadJob(o.job, o.plant);
+  const Gains gains = ResolveGains(&job, o.gains);
   const Scenario& sc = SelectScenario(job, o.scenario);
   RunSummary summary;
   const std::vector<Sample> rows = RecordRun(job.plant, gains, sc, &summary);

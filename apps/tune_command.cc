@@ -21,6 +21,7 @@ namespace {
 struct TuneCommandOptions {
   std::string job;
   std::string plant;
+  std::string identified;  // an identification result: nominal plant and uncertainty.identified
   std::string out = "tune_out";
   int threads = 0;
   long seed = -1;
@@ -31,7 +32,7 @@ struct TuneCommandOptions {
 };
 
 int RunTune(const TuneCommandOptions& o) {
-  const Job job = LoadJob(o.job, o.plant);
+  const Job job = LoadJob(o.job, o.plant, o.identified);
   if (!job.tuning) throw InputError(o.job + ": tuning: missing; the job has nothing to tune");
   if (!job.gains) throw InputError(o.job + ": gains: missing; tuning starts from the job's gains");
   const std::string out = o.resume.empty() ? o.out : o.resume;
@@ -76,6 +77,9 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("tune", "Tune the gains as the job's tuning: stages describe");
   sub->add_option("JOB", o->job, "Job file (YAML) with a tuning: section")->required();
   sub->add_option("--plant", o->plant, "Nominal plant from this file's plant: mapping (e.g. twbmr identify's result)");
+  sub->add_option("--identified", o->identified,
+                  "An identification result: its plant becomes the nominal one and its estimates the "
+                  "uncertainty.identified distribution (robust costs draw from it)");
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   sub->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", o->seed, "Seed (default: the job's tuning.seed)")->check(CLI::NonNegativeNumber);

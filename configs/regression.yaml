@@ -35,3 +35,13 @@ records:
         compare.overshoot_alpha: 0.7618087504599288
         compare_hsmc.overshoot_alpha: 0.9229035944838405
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
+  - name: robot_set_robust
+    job: robot.yaml
+    gains: ../reports/robot/gains.yaml
+    cost: {scenarios: [balance, track, disturbed], samples: 8, aggregate: mean, terms: {settle_all: 1, itae_alpha: 0.5, overshoot_alpha: 1}, requirements: {settle_all: {max: 3.0, weight: 20, probability: 0.95}}}
+    recorded:
+      cost: 13.47878197770702
+      metrics:
+        balance.settle_all: 2.148
+        track.settle_all: 3.472
+    tolerance: {rel: 1.0e-09, abs: 1.0e-12}

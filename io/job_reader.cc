@@ -236,9 +236,21 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
   return job;
 }
 
-Gains LoadGainsFile(const std::string& path) {
+Gains LoadGainsFile(const std::string& path, Job* job) {
   MapReader root(LoadYamlFile(path), "", path);
   if (!root.Has("gains")) root.FailMissing("gains");
+  if (job && root.Has("controller")) {
+    // The options the set was tuned with go with it (SPEC §8's controller:).
+    MapReader c = root.Map("controller");
+    ControllerOptions& options = job->controller;
+    if (c.Read("boundary_layer", &options.boundary_layer)) RequireNonNegative(c, "boundary_layer", options.boundary_layer);
+    if (c.Read("eps", &options.eps)) RequirePositive(c, "eps", options.eps);
+    c.Finish();
+    for (Scenario& sc : job->scenarios) {
+      sc.controller.boundary_layer = options.boundary_layer;
+      sc.controller.eps = options.eps;
+    }
+  }
   return ReadGains(root.Map("gains"));
 }
 

@@ -17,7 +17,9 @@ Job LoadJob(const std::string& path, const std::string& plant_file = "", const s
 
 // A gain set file (SPEC §8): a top-level `gains:` mapping of all 13 names;
 // other top-level keys are allowed beside it.
-Gains LoadGainsFile(const std::string& path);
+// With job, the file's `controller:` options (boundary_layer, eps: those
+// the set was tuned with) replace the job's and every scenario's.
+Gains LoadGainsFile(const std::string& path, Job* job = nullptr);
 
 // Building blocks, reused by the tuning and identification sections.
 PlantParams ReadPlant(MapReader r, PlantParams base);

@@ -25,7 +25,7 @@ RegressionRecord ReadRecord(MapReader r, const std::string& file) {
   r.Read("gains", &rec.gains);
   rec.loaded_job = LoadJob(RelativeTo(file, rec.job));
   if (!rec.gains.empty()) {
-    rec.loaded_gains = LoadGainsFile(RelativeTo(file, rec.gains));
+    rec.loaded_gains = LoadGainsFile(RelativeTo(file, rec.gains), &rec.loaded_job);
   } else if (rec.loaded_job.gains) {
     rec.loaded_gains = *rec.loaded_job.gains;
   } else {

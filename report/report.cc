@@ -36,15 +36,30 @@ std::string Line(const std::string& sc, int col, const std::string& title) {
   return fmt::format("{} using {}:{} with lines lw 2 title '{}'", Csv(sc), static_cast<int>(cT), col, title);
 }
 
-std::vector<Figure> PaperFigures(bool have_history) {
+// "Balancing from alpha(0) = 0.5 rad", "Tracking a 1 m/s line from (-1, -1)":
+// the titles say what the job's scenario of that name does.
+std::string BalanceTitle(const Job& job) {
+  const Scenario* sc = job.FindScenario("balance");
+  return sc ? fmt::format("Balancing from alpha(0) = {} rad", sc->initial[kAlpha]) : "";
+}
+
+std::string TrackTitle(const Job& job) {
+  const Scenario* sc = job.FindScenario("track");
+  return sc ? fmt::format("Tracking a {} m/s line from ({}, {})", sc->reference.Evaluate(0).V_d, sc->initial[kX],
+                          sc->initial[kY])
+            : "";
+}
+
+std::vector<Figure> PaperFigures(const Job& job, bool have_history) {
   std::vector<Figure> f;
-  f.push_back({"fig3_balance.png", "Fig. 3: balancing from alpha(0) = 1 rad",
-               "set multiplot layout 2,1 title 'Balancing from alpha(0) = 1 rad'\n"
+  const std::string balance = BalanceTitle(job), track = TrackTitle(job);
+  f.push_back({"fig3_balance.png", "Fig. 3: " + balance,
+               "set multiplot layout 2,1 title '" + balance + "'\n"
                "set ylabel 'position error (m)'\nplot " + Line("balance", cEx, "e_x") + ", " + Line("balance", cEy, "e_y") + "\n"
                "set ylabel 'v (m/s), alpha (rad)'\nplot " + Line("balance", cV, "v (m/s)") + ", " + Line("balance", cAlpha, "alpha (rad)") + "\n"
                "unset multiplot\n", {"balance"}});
-  f.push_back({"fig4_track.png", "Fig. 4: tracking a 1 m/s line from (-1, -1)",
-               "set multiplot layout 2,2 title 'Tracking a 1 m/s line from (-1, -1)'\n"
+  f.push_back({"fig4_track.png", "Fig. 4: " + track,
+               "set multiplot layout 2,2 title '" + track + "'\n"
                "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset title 'path'\nplot " + Csv("track") + " using 2:3 with lines lw 2 title 'robot', " +
                    Csv("track") + " using 16:17 with lines lw 2 dt 2 title 'reference'\n"
                "set xlabel 't (s)'\nset ylabel 'error (m, rad)'\nset title 'errors'\nplot " + Line("track", cEx, "e_x (m)") + ", " + Line("track", cEy, "e_y (m)") + ", " + Line("track", cEbeta, "e_beta (rad)") + "\n"
@@ -98,6 +113,16 @@ const char* YesNo(bool met) { return met ? "yes" : "no"; }
 
 // Stays up and inside every band before the run ends.
 bool StaysUpAndSettles(const RunMetrics& r) { return !Failed(r.outcome) && r.settle_all < r.t_end; }
+
+// The paper's claims hold for the paper's cases: a job whose `balance`
+// starts from rest at alpha(0) = 1 rad (SPEC §6). Other jobs get no verdicts.
+bool HasThePapersCases(const Job& job) {
+  const Scenario* b = job.FindScenario("balance");
+  if (!b) return false;
+  State start = State::Zero();
+  start[kAlpha] = 1;
+  return b->initial == start;
+}
 
 std::string Verdicts(const Job& job, const Gains& g, const std::vector<RunMetrics>& m) {
   fmt::memory_buffer out;
@@ -168,6 +193,47 @@ double TightestBoundSettlingBy(const std::string& path, double settle, double* l
   return tightest;
 }
 
+// One scenario's row of a robustness summary.csv.
+struct RobotRow {
+  std::string scenario;
+  double samples, falls, settle_p5, settle_p50, settle_p95, peak_p50, chatter_p50;
+};
+
+std::vector<RobotRow> ReadRobotSummary(const std::string& path) {
+  const std::array<const char*, 8> columns = {"scenario", "samples", "falls", "settle_all_p5", "settle_all_p50",
+                                              "settle_all_p95", "peak_torque_p50", "chatter_u1_p50"};
+  std::vector<RobotRow> rows;
+  for (const CsvRow<8>& r : ReadCsvColumns(path, columns)) {
+    double v[7];
+    for (int i = 1; i < 8; ++i) v[i - 1] = CsvNumber(r.cells[i], path, r.line, columns[i]);
+    rows.push_back({r.cells[0], v[0], v[1], v[2], v[3], v[4], v[5], v[6]});
+  }
+  return rows;
+}
+
+// Two gain sets on one robot's Monte-Carlo (`twbmr robustness` of each,
+// left in on_robot/ beside the report by scripts/paper.sh).
+std::string OnARobot(const std::string& dir) {
+  const std::string paper = dir + "/on_robot/paper_set/summary.csv", robot = dir + "/on_robot/robot_set/summary.csv";
+  if (!std::filesystem::exists(paper) || !std::filesystem::exists(robot)) return "";
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "## On a robot\n\nThis set and the set tuned for the robot of `configs/robot.yaml`, each run on "
+                    "the same fresh plant samples of that robot's uncertainty, with its sensors, delay, alpha bias and "
+                    "torque limit (`twbmr robustness`, `on_robot/*/samples.csv`). Settling quantiles are over the "
+                    "samples that stayed up; chatter is u1's.\n\n"
+                    "| scenario | set | falls | settle_all 5 / 50 / 95 % (s) | peak torque, median (N m) | chatter, median (N m/s) |\n"
+                    "|---|---|---:|---:|---:|---:|\n");
+  for (const auto& [name, file] : {std::pair<const char*, std::string>{"paper", paper}, {"robot", robot}}) {
+    for (const RobotRow& r : ReadRobotSummary(file)) {
+      fmt::format_to(o, "| {} | {} | {}/{} | {:.3f} / {:.3f} / {:.3f} | {:.1f} | {:.4g} |\n", r.scenario, name, r.falls,
+                     r.samples, r.settle_p5, r.settle_p50, r.settle_p95, r.peak_p50, r.chatter_p50);
+    }
+  }
+  fmt::format_to(o, "\nThe robot's reports: `on_robot/paper_set/report.md` and `on_robot/robot_set/report.md`.\n\n");
+  return fmt::to_string(out);
+}
+
 // Why a set misses the balance claim, with the figures of the runs of this
 // report and of the sweeps beside it (when scripts/paper.sh left them).
 std::string BalanceLimit(const Job& job, const std::vector<RunMetrics>& m, const std::string& dir) {
@@ -229,7 +295,7 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
     fs::copy_file(options.history_file, options.out_dir + "/history.csv", fs::copy_options::overwrite_existing, ec);
   }
   std::vector<Figure> figures;
-  for (const Figure& f : PaperFigures(have_history)) {
+  for (const Figure& f : PaperFigures(job, have_history)) {
     const bool all = std::all_of(f.needs.begin(), f.needs.end(), [&](const std::string& n) { return job.FindScenario(n); });
     if (all) figures.push_back(f);
   }
@@ -246,12 +312,15 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
   fmt::format_to(o, "# twbmr report: {}\n\nJob `{}`; gains `{}`.\n\n", job.file, job.file,
                  options.gains_file.empty() ? "(the job's)" : options.gains_file);
   fmt::format_to(o, "```yaml\ngains: {}\n```\n\n", FormatGainsFlow(gains));
-  fmt::format_to(o, "## The paper's claims\n\n{}{}\n", Verdicts(job, gains, metrics),
-                 BalanceLimit(job, metrics, options.out_dir));
+  if (HasThePapersCases(job)) {
+    fmt::format_to(o, "## The paper's claims\n\n{}{}\n", Verdicts(job, gains, metrics),
+                   BalanceLimit(job, metrics, options.out_dir));
+  }
   std::vector<std::string> titles;
   for (const Scenario& sc : job.scenarios) titles.push_back(sc.name);
   fmt::format_to(o, "## Metrics per scenario\n\nSettling: last time outside the band; integrals over the whole run; "
                     "torques in N m.\n\n{}\n", FormatMetricsTable(titles, metrics, TableStyle::kMarkdown));
+  fmt::format_to(o, "{}", OnARobot(options.out_dir));
   fmt::format_to(o, "## Figures\n\n");
   if (!missing.empty()) {
     fmt::format_to(o, "gnuplot was not found or failed, so these figures are missing: {}. Install it "

@@ -102,6 +102,31 @@ std::string EnvelopeCsv(const ScenarioRobustness& r) {
   return fmt::to_string(out);
 }
 
+// One row per scenario: what other reports quote (the paper report's "On a robot").
+std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "scenario,samples,falls,settle_all_p5,settle_all_p50,settle_all_p95,peak_torque_p50,peak_torque_p95,"
+                    "chatter_u1_p50\n");
+  for (const ScenarioRobustness& r : results) {
+    std::vector<double> settle, peak, chatter;
+    int falls = 0;
+    for (const SampleRun& s : r.runs) {
+      if (Failed(s.metrics.outcome)) {
+        ++falls;
+        continue;
+      }
+      settle.push_back(s.metrics.settle_all);
+      peak.push_back(s.metrics.peak_torque);
+      chatter.push_back(s.metrics.chatter_u1);
+    }
+    fmt::format_to(o, "{},{},{},{},{},{},{},{},{}\n", r.scenario, r.runs.size(), falls, Quantile(settle, 0.05),
+                   Quantile(settle, 0.5), Quantile(settle, 0.95), Quantile(peak, 0.5), Quantile(peak, 0.95),
+                   Quantile(chatter, 0.5));
+  }
+  return fmt::to_string(out);
+}
+
 std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const std::vector<int>& params) {
   std::string s = GnuplotPreamble();
   for (const ScenarioRobustness& r : results) {
@@ -251,6 +276,7 @@ std::string SummariseRobustness(const Job& job, const Uncertainty& u, const Cost
   const std::vector<int> params = DrawnParameterList(u);
   MakeDirectories(options.out_dir, "output");
   WriteFileAtomically(options.out_dir + "/samples.csv", SamplesCsv(results, params));
+  WriteFileAtomically(options.out_dir + "/summary.csv", SummaryCsv(results));
   for (const ScenarioRobustness& r : results) WriteFileAtomically(options.out_dir + "/envelope_" + r.scenario + ".csv", EnvelopeCsv(r));
   const bool drawn = RunGnuplot(options.out_dir, FiguresScript(results, params));
   fmt::memory_buffer md;

@@ -45,6 +45,13 @@ std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job&
   out << YAML::BeginMap;
   out << YAML::Key << "gains" << YAML::Value;
   EmitGains(out, r.best);
+  // The options the set was tuned with: a gain file carries them (commands
+  // that read it apply them), since a set tuned with a boundary layer is not
+  // the same controller without one.
+  out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  EmitKeyFloat(out, "boundary_layer", job.controller.boundary_layer);
+  EmitKeyFloat(out, "eps", job.controller.eps);
+  out << YAML::EndMap;
   out << YAML::Key << "start_gains" << YAML::Value;
   EmitGains(out, r.start);
   EmitKeyFloat(out, "cost", r.final_cost);

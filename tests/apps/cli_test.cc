@@ -125,10 +125,17 @@ TEST(Cli, ResumedTuneReplaysTheCheckpointAndEndsWithTheUninterruptedGains) {
   const Result stopped = RunTwbmr("tune " + job + " --quiet --threads 2 --stop-after 150 --out " + cut);
   ASSERT_EQ(stopped.status, 130) << stopped.output;
   EXPECT_NE(ReadAll(cut + "/gains.yaml").find("interrupted: true"), std::string::npos);
+  // Every evaluation finished before the stop is in the checkpoint (with two
+  // threads, one or two more than 150 finish as the stop spreads).
+  const std::string checkpoint = ReadAll(cut + "/checkpoint.csv");
+  const long finished = std::count(checkpoint.begin(), checkpoint.end(), '\n') - 2;  // less signature and header
+  EXPECT_GE(finished, 150);
+  EXPECT_LE(finished, 152);
   const Result resumed = RunTwbmr("tune " + job + " --quiet --threads 1 --resume " + cut);
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   // The finished evaluations were replayed, not simulated again.
-  EXPECT_NE(resumed.output.find("(151 replayed from the checkpoint)"), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find("(" + std::to_string(finished) + " replayed from the checkpoint)"), std::string::npos)
+      << resumed.output;
   EXPECT_EQ(ReadAll(cut + "/gains.yaml"), ReadAll(whole + "/gains.yaml"));
   EXPECT_EQ(ReadAll(cut + "/history.csv"), ReadAll(whole + "/history.csv"));
   // A checkpoint is tied to its job and seed.
@@ -326,6 +333,24 @@ TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
   for (const char* fig : {"envelope_balance.png", "envelope_track.png", "settling_histogram.png", "settling_vs_parameters.png"}) {
     EXPECT_GE(PngSize(a + "/" + fig).first, 400u) << fig;
   }
+}
+
+TEST(Cli, AGainFileCarriesTheControllerOptionsItWasTunedWith) {
+  // The same gains with controller: {boundary_layer: 0.1} in the gain file
+  // simulate as a job with that boundary layer does, not as the job's sgn().
+  const std::string dir = FreshDir("gain_controller");
+  std::filesystem::create_directories(dir);
+  const std::string gains = "{kx: 0.72, kbeta: 3.3, c1: 0.0125, c2: 0.012, c3: 3.4, c4: 0.0157, c5: 2.07, k1: 11.8, "
+                            "k2: 1.04, k3: 1.28, k4: 14.6, gamma: 0.138, zeta: 0.14}";
+  const std::string scenarios = "scenarios:\n  - {name: balance, duration: 3, initial: {alpha: 0.5}}\n";
+  std::ofstream(dir + "/sgn.yaml") << "gains: " << gains << "\n" << scenarios;
+  std::ofstream(dir + "/layer.yaml") << "controller: {boundary_layer: 0.1}\ngains: " << gains << "\n" << scenarios;
+  std::ofstream(dir + "/set.yaml") << "gains: " << gains << "\ncontroller: {boundary_layer: 0.1, eps: 0.001}\n";
+  ASSERT_EQ(RunTwbmr("simulate " + dir + "/sgn.yaml --out " + dir + "/sgn.csv").status, 0);
+  ASSERT_EQ(RunTwbmr("simulate " + dir + "/layer.yaml --out " + dir + "/layer.csv").status, 0);
+  ASSERT_EQ(RunTwbmr("simulate " + dir + "/sgn.yaml --gains " + dir + "/set.yaml --out " + dir + "/with_set.csv").status, 0);
+  EXPECT_EQ(ReadAll(dir + "/with_set.csv"), ReadAll(dir + "/layer.csv"));
+  EXPECT_NE(ReadAll(dir + "/with_set.csv"), ReadAll(dir + "/sgn.csv"));
 }
 
 TEST(Cli, PolesFromASmallTiltReachesTheLinearLimitThatOneRadianMisses) {

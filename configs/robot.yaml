@@ -1,0 +1,85 @@
+# The robot of the identification example (configs/identify.yaml): its plant
+# identified from configs/logs/excited.csv (configs/robot_identified.yaml,
+# written by `twbmr identify configs/identify.yaml --out configs/robot_identified.yaml`),
+# its sensors, 2 samples of delay, an alpha bias of 0.005 rad either way and
+# 50 N m per wheel. Tune with
+#   build/twbmr tune configs/robot.yaml --identified configs/robot_identified.yaml --out reports/robot
+# and verify on fresh plants with
+#   build/twbmr robustness configs/robot.yaml --identified configs/robot_identified.yaml --gains reports/robot/gains.yaml --samples 1000
+plant: {D: 0.6, L: 0.5, R: 0.15, m_p: 27, m_w: 2, J: 0.0225, K: 0.015,
+        I_A: 0.005, I_B: 0.005, I_C: 0.002, g: 9.81, c: 0.7}
+controller: {type: ftsmc, Ts: 0.001, boundary_layer: 0.1, torque_limit: 50}
+# The starting gain set of configs/paper.yaml.
+gains: {kx: 0.72, kbeta: 3.3, c1: 0.0125, c2: 0.012, c3: 3.4, c4: 0.0157, c5: 2.07, k1: 11.8, k2: 1.04, k3: 1.28, k4: 14.6, gamma: 0.138, zeta: 0.14}
+sensors:
+  noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
+  delay: 2
+  seed: 1
+scenarios:
+  - name: balance
+    duration: 4
+    initial: {alpha: 0.5}
+    reference: {type: hold}
+    sensors:
+      noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
+      bias: {alpha: 0.005}
+      delay: 2
+  - name: track
+    duration: 5
+    initial: {x: -1, y: -1, alpha: 0.2}
+    reference: {type: line, v: 1.0, heading: 0}
+    sensors:
+      noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
+      bias: {alpha: -0.005}
+      delay: 2
+  - name: disturbed
+    duration: 4
+    initial: {alpha: 0.5}
+    reference: {type: hold}
+    disturbance: {channel: u1, amplitude: 1.0, frequency: 40, phase: 0}
+    sensors:
+      noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
+      bias: {alpha: -0.005}
+      delay: 2
+# The identified estimates, widened threefold (models are never that good),
+# and what the log cannot tell, relative to the nominal plant so that it
+# follows the robot that --identified names.
+uncertainty:
+  samples: 64
+  seed: 1
+  identified: {file: robot_identified.yaml, scale: 3}
+  parameters:
+    I_A: {relative: {std: 0.3}}
+    I_C: {relative: {std: 0.3}}
+    K:   {relative: {std: 0.3}}
+    m_w: {relative: {std: 0.05}}
+tuning:
+  seed: 1
+  stages:
+    - name: robust
+      free:
+        kx:    {lower: 0.05, upper: 5, scale: log}
+        c1:    {lower: 1.0e-05, upper: 5, scale: log}
+        c2:    {lower: 1.0e-05, upper: 5, scale: log}
+        c3:    {lower: 0.1, upper: 50, scale: log}
+        c4:    {lower: 0.001, upper: 20, scale: log}
+        k1:    {lower: 0.001, upper: 50, scale: log}
+        k2:    {lower: 0.01, upper: 500, scale: log}
+        kbeta: {lower: 0.1, upper: 20, scale: log}
+        gamma: {lower: 0.01, upper: 5, scale: log}
+        zeta:  {lower: 0.01, upper: 5, scale: log}
+      cost:
+        scenarios: [balance, track, disturbed]
+        samples: 8
+        aggregate: mean
+        terms: {settle_all: 1, itae_alpha: 0.5, overshoot_alpha: 1}
+        requirements:
+          settle_all: {max: 3.0, weight: 20, probability: 0.95}
+      optimizers:
+        - {algorithm: GN_CRS2_LM, max_evals: 1200}
+        - {algorithm: LN_SBPLX, max_evals: 600}
+      starts: 2
+robustness:
+  scenarios: [balance, track, disturbed]
+  requirements:
+    settle_all: {max: 3.0, probability: 0.95}

@@ -1,0 +1,53 @@
+set terminal pngcairo size 1100,800 font 'sans,11' noenhanced
+set datafile separator ','
+set key autotitle columnhead
+set grid
+set xlabel 't (s)'
+set output 'fig3_balance.png'
+set xlabel 't (s)'
+unset title
+set multiplot layout 2,1 title 'Balancing from alpha(0) = 0.5 rad'
+set ylabel 'position error (m)'
+plot 'data/balance.csv' using 1:13 with lines lw 2 title 'e_x', 'data/balance.csv' using 1:14 with lines lw 2 title 'e_y'
+set ylabel 'v (m/s), alpha (rad)'
+plot 'data/balance.csv' using 1:6 with lines lw 2 title 'v (m/s)', 'data/balance.csv' using 1:5 with lines lw 2 title 'alpha (rad)'
+unset multiplot
+set output 'fig4_track.png'
+set xlabel 't (s)'
+unset title
+set multiplot layout 2,2 title 'Tracking a 1 m/s line from (-1, -1)'
+set xlabel 'x (m)'
+set ylabel 'y (m)'
+set title 'path'
+plot 'data/track.csv' using 2:3 with lines lw 2 title 'robot', 'data/track.csv' using 16:17 with lines lw 2 dt 2 title 'reference'
+set xlabel 't (s)'
+set ylabel 'error (m, rad)'
+set title 'errors'
+plot 'data/track.csv' using 1:13 with lines lw 2 title 'e_x (m)', 'data/track.csv' using 1:14 with lines lw 2 title 'e_y (m)', 'data/track.csv' using 1:15 with lines lw 2 title 'e_beta (rad)'
+set ylabel 'v (m/s)'
+set title 'speed'
+plot 'data/track.csv' using 1:6 with lines lw 2 title 'v'
+set ylabel 'alpha (rad)'
+set title 'tilt'
+plot 'data/track.csv' using 1:5 with lines lw 2 title 'alpha'
+unset multiplot
+set output 'torques.png'
+set xlabel 't (s)'
+unset title
+set multiplot layout 2,1 title 'Wheel torques'
+set ylabel 'torque (N m)'
+set title 'balance'
+plot 'data/balance.csv' using 1:11 with lines lw 2 title 'T_L', 'data/balance.csv' using 1:12 with lines lw 2 title 'T_R'
+set title 'track'
+plot 'data/track.csv' using 1:11 with lines lw 2 title 'T_L', 'data/track.csv' using 1:12 with lines lw 2 title 'T_R'
+unset multiplot
+set output 'convergence.png'
+set xlabel 't (s)'
+unset title
+set datafile separator ','
+set logscale y
+set xlabel 'evaluation'
+set ylabel 'best cost so far'
+set title 'Tuning convergence, stage by stage'
+plot 'history.csv' using 1:5 every ::1 with lines lw 2 title 'best so far (resets at each stage)'
+unset logscale y

@@ -54,16 +54,23 @@ int RunTune(const TuneCommandOptions& o) {
               << "': every evaluated set failed (fell, non-finite or singular); widen the bounds or change the start\n";
     return 1;
   }
+  // The metrics and the report of the set as it was tuned: with its options.
+  Job tuned = job;
+  if (r.options_tuned) {
+    tuned.controller.boundary_layer = r.best_set.boundary_layer;
+    tuned.controller.eps = r.best_set.eps;
+    for (Scenario& sc : tuned.scenarios) sc = WithOptions(sc, r.best_set);
+  }
   std::vector<RunMetrics> metrics;
   std::vector<std::string> names;
-  for (const Scenario& sc : job.scenarios) {
-    metrics.push_back(EvaluateScenario(job.plant, r.best, sc));
+  for (const Scenario& sc : tuned.scenarios) {
+    metrics.push_back(EvaluateScenario(tuned.plant, r.best, sc));
     names.push_back(sc.name);
   }
   const Provenance p{o.job, job_hash, options.seed, o.threads};
-  WriteFileAtomically(out + "/gains.yaml", FormatGainsYaml(r, p, job, metrics));
+  WriteFileAtomically(out + "/gains.yaml", FormatGainsYaml(r, p, tuned, metrics));
   WriteFileAtomically(out + "/history.csv", FormatHistoryCsv(r));
-  if (!o.no_report) WriteReport(job, r.best, {out, out + "/gains.yaml", out + "/history.csv"});
+  if (!o.no_report) WriteReport(tuned, r.best, {out, out + "/gains.yaml", out + "/history.csv"});
   std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet) std::cout << FormatMetricsTable(names, metrics);

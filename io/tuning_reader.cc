@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "core/gain_set.h"
 #include "io/job_reader.h"
 
 namespace twbmr {
@@ -73,9 +74,13 @@ StageSpec ReadStage(MapReader r, const Job& job) {
   if (!r.Has("free")) r.FailMissing("free");
   MapReader free = r.Map("free");
   for (const std::string& name : free.Keys()) {
-    const int g = GainIndex(name);
-    if (g < 0) free.Fail(name, "not a gain (the gains are kx kbeta c1 c2 c3 c4 c5 k1 k2 k3 k4 gamma zeta)");
+    // Beside the gains, the controller options a gain file carries.
+    const int g = name == "boundary_layer" ? kFreeBoundaryLayer : name == "eps" ? kFreeEps : GainIndex(name);
+    if (g < 0) {
+      free.Fail(name, "not a gain (the gains are kx kbeta c1 c2 c3 c4 c5 k1 k2 k3 k4 gamma zeta) nor boundary_layer or eps");
+    }
     s.free.push_back(ReadGainBound(free.Map(name), g));
+    if (g == kFreeEps && !(s.free.back().lower > 0)) free.Fail(name, "eps must stay > 0: give lower > 0");
   }
   if (s.free.empty()) r.Fail("free", "frees no gain");
   free.Finish();

@@ -83,4 +83,10 @@ Evaluation Objective::Evaluate(const Gains& gains, double bound) const {
   return ev;
 }
 
+Evaluation Objective::Evaluate(const GainSet& set, double bound) const {
+  Objective with_options = *this;
+  for (Scenario& sc : with_options.scenarios_) sc = WithOptions(sc, set);
+  return with_options.Evaluate(set.gains, bound);
+}
+
 }  // namespace twbmr

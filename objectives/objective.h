@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/gain_set.h"
 #include "objectives/cost.h"
 
 namespace twbmr {
@@ -17,6 +18,9 @@ class Objective {
 
   // bound: prune once the cost is known to exceed it (infinity: never).
   Evaluation Evaluate(const Gains& gains, double bound = std::numeric_limits<double>::infinity()) const;
+  // The same with the set's controller options in every scenario (a stage
+  // that frees boundary_layer or eps).
+  Evaluation Evaluate(const GainSet& set, double bound = std::numeric_limits<double>::infinity()) const;
 
   const CostSpec& spec() const { return spec_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }

@@ -50,7 +50,9 @@ double NloptObjective(unsigned n, const double* z, double* /*grad: derivative-fr
     } else {
       // Prune against this start's own best: the answer then does not depend
       // on how starts are spread over threads.
-      const Evaluation ev = ctx->objective->Evaluate(ctx->space->ToGains(z), r.best_cost);
+      const GainSet set = ctx->space->ToGainSet(z);
+      const Evaluation ev = ctx->space->AppliesOptions() ? ctx->objective->Evaluate(set, r.best_cost)
+                                                         : ctx->objective->Evaluate(set.gains, r.best_cost);
       cost = ev.cost;
       outcome = ev.Describe();
     }

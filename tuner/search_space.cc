@@ -1,12 +1,23 @@
 #include "tuner/search_space.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace twbmr {
 namespace {
 
 double Coord(const GainBound& b, double gain) { return b.log_scale ? std::log(gain) : gain; }
+
+// The gains then the two options, as one array indexed by GainBound::gain_index.
+std::array<double, kNumGains + 2> Flatten(const GainSet& s) {
+  std::array<double, kNumGains + 2> a{};
+  const std::array<double, kNumGains> g = s.gains.ToArray();
+  std::copy(g.begin(), g.end(), a.begin());
+  a[kFreeBoundaryLayer] = s.boundary_layer;
+  a[kFreeEps] = s.eps;
+  return a;
+}
 
 }  // namespace
 
@@ -22,20 +33,27 @@ std::vector<double> SearchSpace::Upper() const {
   return hi;
 }
 
-Gains SearchSpace::ToGains(const double* z) const {
-  std::array<double, kNumGains> a = frozen_.ToArray();
+
+GainSet SearchSpace::ToGainSet(const double* z) const {
+  std::array<double, kNumGains + 2> a = Flatten(frozen_);
   for (std::size_t i = 0; i < free_.size(); ++i) {
     const GainBound& b = free_[i];
     a[b.gain_index] = std::clamp(b.log_scale ? std::exp(z[i]) : z[i], b.lower, b.upper);
   }
-  return Gains::FromArray(a);
+  std::array<double, kNumGains> g;
+  std::copy(a.begin(), a.begin() + kNumGains, g.begin());
+  return {Gains::FromArray(g), a[kFreeBoundaryLayer], a[kFreeEps]};
 }
 
-std::vector<double> SearchSpace::FromGains(const Gains& g) const {
-  const std::array<double, kNumGains> a = g.ToArray();
+std::vector<double> SearchSpace::FromGainSet(const GainSet& s) const {
+  const std::array<double, kNumGains + 2> a = Flatten(s);
   std::vector<double> z;
   for (const GainBound& b : free_) z.push_back(Coord(b, std::clamp(a[b.gain_index], b.lower, b.upper)));
   return z;
+}
+
+bool SearchSpace::FreesOptions() const {
+  return std::any_of(free_.begin(), free_.end(), [](const GainBound& b) { return b.gain_index >= kNumGains; });
 }
 
 std::vector<double> SearchSpace::FromUnit(const std::vector<double>& u) const {

@@ -49,8 +49,8 @@ std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job&
   // that read it apply them), since a set tuned with a boundary layer is not
   // the same controller without one.
   out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  EmitKeyFloat(out, "boundary_layer", job.controller.boundary_layer);
-  EmitKeyFloat(out, "eps", job.controller.eps);
+  EmitKeyFloat(out, "boundary_layer", r.best_set.boundary_layer);
+  EmitKeyFloat(out, "eps", r.best_set.eps);
   out << YAML::EndMap;
   out << YAML::Key << "start_gains" << YAML::Value;
   EmitGains(out, r.start);

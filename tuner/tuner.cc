@@ -74,9 +74,11 @@ std::map<std::pair<int, int>, std::vector<HistoryRow>> GroupReplay(const std::ve
 
 }  // namespace
 
+GainSet JobGainSet(const Job& job) { return {*job.gains, job.controller.boundary_layer, job.controller.eps}; }
+
 void CheckTuning(const Job& job, const TuningSpec& spec) {
   for (const StageSpec& stage : spec.stages) {
-    const SearchSpace space(stage.free, *job.gains);
+    const SearchSpace space(stage.free, JobGainSet(job));
     for (const OptimizerSpec& o : stage.optimizers) CheckOptimizer(o, space);
   }
 }
@@ -87,12 +89,13 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
   const auto replay = GroupReplay(options.replay);
   std::atomic<long> evaluated{0};
   out.start = *job.gains;
-  Gains current = out.start;
+  GainSet current = JobGainSet(job);
+  bool options_tuned = false;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   for (std::size_t si = 0; si < spec.stages.size() && !out.interrupted; ++si) {
     const StageSpec& stage = spec.stages[si];
     const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
-    const SearchSpace space(stage.free, current);
+    const SearchSpace space(stage.free, current, options_tuned);
     long budget = 0;
     for (const OptimizerSpec& o : stage.optimizers) budget += o.max_evals;
     Progress progress(options.progress, fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name),
@@ -107,7 +110,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int i = 0; i < stage.starts; ++i) {
       try {
-        const std::vector<double> centre = space.FromGains(current);
+        const std::vector<double> centre = space.FromGainSet(current);
         const std::vector<double> u = UnitPoint(options.seed, static_cast<int>(si), i, space.dimension());
         const std::vector<double> z0 = i == 0                     ? centre
                                        : stage.start_spread >= 1 ? space.FromUnit(u)
@@ -138,13 +141,16 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     sr.cost = starts[best].best_cost;
     sr.terminations = starts[best].terminations;
     out.evaluations += sr.evaluations;
-    if (std::isfinite(sr.cost)) current = space.ToGains(starts[best].z_best.data());
+    if (std::isfinite(sr.cost)) current = space.ToGainSet(starts[best].z_best.data());
+    options_tuned = space.AppliesOptions();
     out.final_cost = sr.cost;
     // From the runs' outcomes: no cost threshold holds once weights vary.
     out.stabilising = starts[best].best_stays_up;
     out.stages.push_back(sr);
   }
-  out.best = current;
+  out.best = current.gains;
+  out.best_set = current;
+  out.options_tuned = options_tuned;
   return out;
 }
 

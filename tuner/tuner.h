@@ -35,6 +35,8 @@ struct StageResult {
 struct TuneResult {
   Gains start;                // the job's gains
   Gains best;                 // after the last stage run
+  GainSet best_set;           // best with the controller options it goes with
+  bool options_tuned = false; // a stage freed boundary_layer or eps
   double final_cost = 0;      // the last stage's cost of best
   bool interrupted = false;
   bool stabilising = true;    // false when no evaluation of the last stage kept the robot up
@@ -43,6 +45,9 @@ struct TuneResult {
   std::vector<StageResult> stages;
   std::vector<HistoryRow> history;  // in (stage, start, evaluation) order
 };
+
+// The job's gains with its controller options: where tuning starts.
+GainSet JobGainSet(const Job& job);
 
 // Every optimizer of every stage as NLopt would take it; an InputError
 // naming the job's key otherwise. Tune calls it before any run.

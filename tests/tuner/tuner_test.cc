@@ -126,5 +126,27 @@ TEST(Objective, PrunesAboveTheBoundWithALowerBound) {
   EXPECT_FALSE(objective.Evaluate(*job.gains, full.cost).pruned);
 }
 
+// A stage may free the boundary layer beside the gains: the set it returns
+// carries the layer, within its bounds, and costs what the stage reported
+// when evaluated with that layer, and a later stage keeps it.
+TEST(Tuner, AStageThatFreesTheBoundaryLayerTunesItAndLaterStagesKeepIt) {
+  Job job = SmallJob();
+  StageSpec& stage = job.tuning->stages[0];
+  stage.free.push_back({kFreeBoundaryLayer, 0.001, 1.0, true});
+  StageSpec gains_only = stage;
+  gains_only.name = "gains_only";
+  gains_only.free.pop_back();
+  job.tuning->stages.push_back(gains_only);
+  const TuneResult r = TuneWith(job, 2);
+  ASSERT_TRUE(r.options_tuned);
+  EXPECT_GE(r.best_set.boundary_layer, 0.001);
+  EXPECT_LE(r.best_set.boundary_layer, 1.0);
+  EXPECT_NE(r.best_set.boundary_layer, job.controller.boundary_layer);
+  const Objective objective(job.plant, gains_only.cost, ResolveScenarios(job, gains_only.cost));
+  EXPECT_DOUBLE_EQ(objective.Evaluate(r.best_set).cost, r.stages.back().cost);
+  // Without its layer the same gains are another controller.
+  EXPECT_NE(objective.Evaluate(r.best).cost, r.stages.back().cost);
+}
+
 }  // namespace
 }  // namespace twbmr

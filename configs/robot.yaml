@@ -79,7 +79,10 @@ tuning:
         - {algorithm: GN_CRS2_LM, max_evals: 1200}
         - {algorithm: LN_SBPLX, max_evals: 600}
       starts: 2
+# No sample falls (a fall meets no requirement; alpha stays under 1.5 rad in
+# every sample) and settling by 3 s with probability 0.95.
 robustness:
   scenarios: [balance, track, disturbed]
   requirements:
+    max_abs_alpha: {max: 1.5, probability: 1.0}
     settle_all: {max: 3.0, probability: 0.95}

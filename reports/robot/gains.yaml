@@ -7,7 +7,7 @@ interrupted: false
 evaluations: 3601
 seed: 1
 job: "configs/robot.yaml"
-job_hash: fnv1a64:242b783ca4be37ae
+job_hash: fnv1a64:371d452183a49d51
 versions: {twbmr: "0.1.0", nlopt: "2.7.1"}
 stages:
   - {name: robust, cost: 8.620001556102427, evaluations: 3601, best_start: 1, termination: [MAXEVAL_REACHED, MAXEVAL_REACHED]}

@@ -11,6 +11,12 @@ Gains ResolveGains(Job* job, const std::string& gains_file) {
   return *job->gains;
 }
 
+void AddIdentifiedOption(CLI::App* sub, std::string* file) {
+  sub->add_option("--identified", *file,
+                  "An identification result: its plant becomes the nominal one and its estimates the "
+                  "uncertainty.identified distribution (robust costs and robustness draw from it)");
+}
+
 void RequireScenarios(const Job& job) {
   if (job.scenarios.empty()) {
     throw InputError(job.file + ": scenarios: missing required key (only identify runs a job without scenarios)");

@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "io/job.h"
 
 namespace twbmr {
@@ -13,6 +15,9 @@ Gains ResolveGains(Job* job, const std::string& gains_file);
 
 // InputError unless the job has scenarios (a job for identify may have none).
 void RequireScenarios(const Job& job);
+
+// --identified FILE, as tune and robustness take it (LoadJob's identified_file).
+void AddIdentifiedOption(CLI::App* sub, std::string* file);
 
 // The named scenario, or the first when name is empty; InputError if unknown.
 const Scenario& SelectScenario(const Job& job, const std::string& name);

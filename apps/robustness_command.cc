@@ -75,9 +75,7 @@ std::function<int()> AddRobustnessCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("robustness", "Monte-Carlo verification of a gain set over the job's uncertain plants");
   sub->add_option("JOB", o->job, "Job file (YAML) with an uncertainty: section")->required();
   sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
-  sub->add_option("--identified", o->identified,
-                  "An identification result: its plant becomes the nominal one and its estimates the "
-                  "uncertainty.identified distribution");
+  AddIdentifiedOption(sub, &o->identified);
   sub->add_option("--samples", o->samples, "Plant samples per scenario; default: uncertainty.samples");
   sub->add_option("--seed", o->seed,
                   "Plant seed (0 to 2^64-1); default: uncertainty.seed + 1000000, so that verification draws plants "

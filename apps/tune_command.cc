@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "apps/job_gains.h"
 #include "report/metrics_table.h"
 #include "io/atomic_file.h"
 #include "tuner/checkpoint.h"
@@ -84,9 +85,7 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("tune", "Tune the gains as the job's tuning: stages describe");
   sub->add_option("JOB", o->job, "Job file (YAML) with a tuning: section")->required();
   sub->add_option("--plant", o->plant, "Nominal plant from this file's plant: mapping (e.g. twbmr identify's result)");
-  sub->add_option("--identified", o->identified,
-                  "An identification result: its plant becomes the nominal one and its estimates the "
-                  "uncertainty.identified distribution (robust costs draw from it)");
+  AddIdentifiedOption(sub, &o->identified);
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   sub->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--seed", o->seed, "Seed (default: the job's tuning.seed)")->check(CLI::NonNegativeNumber);

@@ -39,6 +39,12 @@ endif()
 if(TWBMR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan Eigen switches to its own aligned allocator, but Ceres (built
+  # without it) allocates and frees Eigen storage with malloc/free; where the
+  # linker hands Ceres our instantiation of an Eigen resize, a block made by
+  # one is freed by the other. glibc's malloc is 16-byte aligned on x86-64, as
+  # Eigen needs here, so keep Eigen on malloc as Ceres is.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 # The yaml-cpp target is named yaml-cpp in 0.7 and yaml-cpp::yaml-cpp in 0.8.

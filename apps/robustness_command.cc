@@ -1,7 +1,5 @@
 // twbmr robustness JOB --gains G [--samples N] [--seed S] [--threads T] [--out DIR]:
 // Monte-Carlo verification of a gain set over the job's uncertain plants.
-#include <cerrno>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -12,6 +10,7 @@
 #include "base/input_error.h"
 #include "base/interrupt.h"
 #include "io/job_reader.h"
+#include "io/yaml_reader.h"
 #include "io/uncertainty_reader.h"
 #include "report/robustness.h"
 
@@ -31,11 +30,9 @@ struct RobustnessCommandOptions {
 };
 
 std::uint64_t ParseSeed(const std::string& text) {
-  const bool digits = !text.empty() && text.size() <= 20 && text.find_first_not_of("0123456789") == std::string::npos;
-  errno = 0;
-  const unsigned long long v = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
-  if (!digits || errno == ERANGE) throw InputError("--seed: expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
-  return v;
+  std::uint64_t seed = 0;
+  if (!ParseUint64(text, &seed)) throw InputError("--seed: expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
+  return seed;
 }
 
 int RunRobustnessCommand(const RobustnessCommandOptions& o) {

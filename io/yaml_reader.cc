@@ -110,19 +110,23 @@ bool MapReader::Read(const std::string& key, int* out) {
   return true;
 }
 
+bool ParseUint64(const std::string& text, std::uint64_t* out) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!digits) return false;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE) return false;
+  *out = static_cast<std::uint64_t>(v);
+  return true;
+}
+
 bool MapReader::Read(const std::string& key, std::uint64_t* out) {
   if (!Has(key)) return false;
   const YAML::Node n = Scalar(key);
-  const std::string& text = n.Scalar();
-  const bool digits = !text.empty() && text.size() <= 20 &&
-                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-  errno = 0;
-  char* end = nullptr;
-  const unsigned long long v = digits ? std::strtoull(text.c_str(), &end, 10) : 0;
-  if (!digits || errno == ERANGE || *end != '\0') {
+  if (!ParseUint64(n.Scalar(), out)) {
     Fail(key, "expected a whole number from 0 to 18446744073709551615, got " + Describe(n));
   }
-  *out = static_cast<std::uint64_t>(v);
   return true;
 }
 

@@ -67,6 +67,10 @@ class MapReader {
   std::set<std::string> used_;
 };
 
+// A whole number 0 .. 2^64 - 1 written in decimal digits, exactly (seeds
+// in files and on the command line); false for anything else.
+bool ParseUint64(const std::string& text, std::uint64_t* out);
+
 // Scalar text of a node for messages.
 std::string Describe(const YAML::Node& node);
 

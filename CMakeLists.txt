@@ -9,6 +9,7 @@ option(TWBMR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TWBMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TWBMR_TSAN "Build with ThreadSanitizer" OFF)
 option(TWBMR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(TWBMR_PYTHON "Build the Python module (import twbmr) into build/python" ON)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
@@ -21,6 +22,15 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 # fast-cpp-csv-parser (Debian's libfccp-dev) is header-only.
 find_path(TWBMR_FCCP_INCLUDE libfccp/csv.h REQUIRED)
+if(TWBMR_PYTHON)
+  # Debian's Python, where Debian's numpy, scipy and pytest are; pybind11
+  # builds the module against it.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 REQUIRED CONFIG)
+  # The libraries go into a shared module too.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 if(TWBMR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -66,6 +76,9 @@ add_subdirectory(tuner)
 add_subdirectory(identify)
 add_subdirectory(report)
 add_subdirectory(apps)
+if(TWBMR_PYTHON)
+  add_subdirectory(python)
+endif()
 if(TWBMR_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -22,5 +22,6 @@ std::function<int()> AddIdentifyCommand(CLI::App& app);
 std::function<int()> AddSweepCommand(CLI::App& app);
 std::function<int()> AddPolesCommand(CLI::App& app);
 std::function<int()> AddRobustnessCommand(CLI::App& app);
+std::function<int()> AddExportCommand(CLI::App& app);
 
 }  // namespace twbmr

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
       twbmr::AddSweepCommand,
       twbmr::AddPolesCommand,
       twbmr::AddRobustnessCommand,
+      twbmr::AddExportCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));

@@ -4,4 +4,6 @@ function(twbmr_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   # Eigen must not spawn its own threads inside our OpenMP regions.
   target_compile_definitions(${target} PUBLIC EIGEN_DONT_PARALLELIZE)
+  # The version every result file and export records.
+  target_compile_definitions(${target} PRIVATE TWBMR_VERSION="${PROJECT_VERSION}")
 endfunction()

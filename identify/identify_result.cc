@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "io/plant_file.h"
 #include "io/yaml_writer.h"
 
 namespace twbmr {
@@ -75,9 +76,8 @@ std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance
   out << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
   for (const std::string& w : r.warnings) out << YAML::DoubleQuoted << w;
   out << YAML::EndSeq;
-  out << YAML::Key << "plant" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  for (int i = 0; i < kNumPlantParams; ++i) EmitKeyFloat(out, kPlantParamNames[i], PlantParamAt(r.plant, i));
-  out << YAML::EndMap;
+  out << YAML::Key << "plant" << YAML::Value;
+  EmitPlant(out, r.plant);
   out << YAML::Key << "job" << YAML::Value << YAML::DoubleQuoted << p.job_file;
   out << YAML::Key << "job_hash" << YAML::Value << p.job_hash;
   out << YAML::Key << "log" << YAML::Value << YAML::DoubleQuoted << p.log_file;

@@ -17,4 +17,19 @@ std::string FormatGainsFlow(const Gains& g) {
   return out.c_str();
 }
 
+std::string FormatGainFile(const GainFile& file, const std::string& comment) {
+  YAML::Emitter out;
+  out << YAML::Comment(comment);
+  out << YAML::BeginMap << YAML::Key << "gains" << YAML::Value;
+  EmitGains(out, file.gains);
+  if (file.boundary_layer || file.eps) {
+    out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    if (file.boundary_layer) EmitKeyFloat(out, "boundary_layer", *file.boundary_layer);
+    if (file.eps) EmitKeyFloat(out, "eps", *file.eps);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace twbmr

@@ -236,22 +236,59 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
   return job;
 }
 
-Gains LoadGainsFile(const std::string& path, Job* job) {
-  MapReader root(LoadYamlFile(path), "", path);
+namespace {
+
+// Provenance keys are kept as their text: a hand-written gain file may say
+// anything there, and only export quotes them.
+std::string ScalarText(const YAML::Node& root, const char* key) {
+  const YAML::Node n = root[key];
+  return n && n.IsScalar() ? n.Scalar() : std::string();
+}
+
+}  // namespace
+
+GainFile ReadGainFile(const std::string& path) {
+  const YAML::Node node = LoadYamlFile(path);
+  MapReader root(node, "", path);
   if (!root.Has("gains")) root.FailMissing("gains");
-  if (job && root.Has("controller")) {
-    // The options the set was tuned with go with it (SPEC §8's controller:).
+  GainFile file;
+  file.path = path;
+  if (root.Has("controller")) {
     MapReader c = root.Map("controller");
-    ControllerOptions& options = job->controller;
-    if (c.Read("boundary_layer", &options.boundary_layer)) RequireNonNegative(c, "boundary_layer", options.boundary_layer);
-    if (c.Read("eps", &options.eps)) RequirePositive(c, "eps", options.eps);
-    c.Finish();
-    for (Scenario& sc : job->scenarios) {
-      sc.controller.boundary_layer = options.boundary_layer;
-      sc.controller.eps = options.eps;
+    double value = 0;
+    if (c.Read("boundary_layer", &value)) {
+      RequireNonNegative(c, "boundary_layer", value);
+      file.boundary_layer = value;
     }
+    if (c.Read("eps", &value)) {
+      RequirePositive(c, "eps", value);
+      file.eps = value;
+    }
+    c.Finish();
   }
-  return ReadGains(root.Map("gains"));
+  file.gains = ReadGains(root.Map("gains"));
+  if (root.Has("plant")) file.plant = ReadPlant(root.Map("plant"), PlantParams{});
+  file.job = ScalarText(node, "job");
+  file.job_hash = ScalarText(node, "job_hash");
+  file.cost = ScalarText(node, "cost");
+  return file;
+}
+
+void ApplyGainFileOptions(const GainFile& file, Job* job) {
+  ControllerOptions& options = job->controller;
+  if (file.boundary_layer) options.boundary_layer = *file.boundary_layer;
+  if (file.eps) options.eps = *file.eps;
+  for (Scenario& sc : job->scenarios) {
+    sc.controller.boundary_layer = options.boundary_layer;
+    sc.controller.eps = options.eps;
+  }
+}
+
+Gains LoadGainsFile(const std::string& path, Job* job) {
+  const GainFile file = ReadGainFile(path);
+  // The options the set was tuned with go with it (SPEC §8's controller:).
+  if (job && (file.boundary_layer || file.eps)) ApplyGainFileOptions(file, job);
+  return file.gains;
 }
 
 }  // namespace twbmr

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "io/gain_file.h"
 #include "io/job.h"
 #include "io/yaml_reader.h"
 
@@ -16,9 +17,14 @@ namespace twbmr {
 Job LoadJob(const std::string& path, const std::string& plant_file = "", const std::string& identified_file = "");
 
 // A gain set file (SPEC §8): a top-level `gains:` mapping of all 13 names;
-// other top-level keys are allowed beside it.
-// With job, the file's `controller:` options (boundary_layer, eps: those
-// the set was tuned with) replace the job's and every scenario's.
+// other top-level keys are allowed beside it, and `controller:` holds the
+// options the set was tuned with (boundary_layer, eps).
+GainFile ReadGainFile(const std::string& path);
+
+// The file's options replace the job's and every scenario's.
+void ApplyGainFileOptions(const GainFile& file, Job* job);
+
+// ReadGainFile, with the options applied to job when given.
 Gains LoadGainsFile(const std::string& path, Job* job = nullptr);
 
 // Building blocks, reused by the tuning and identification sections.

@@ -3,17 +3,21 @@
 #include <iterator>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace twbmr {
 
+std::array<double, kRunCsvColumns> RunCsvRow(const Sample& r) {
+  const ControlOutput& c = r.control;
+  return {r.t,  r.s[kX], r.s[kY], r.s[kBeta], r.s[kAlpha], r.s[kV],  r.s[kAlphaDot], r.s[kBetaDot], c.u1,
+          c.u2, c.T_L,   c.T_R,   c.e_x,      c.e_y,       c.e_beta, r.ref.x_d,       r.ref.y_d,      r.ref.beta_d};
+}
+
 std::string FormatRunCsv(const std::vector<Sample>& rows) {
   fmt::memory_buffer out;
-  fmt::format_to(std::back_inserter(out), "{}\n", kRunCsvHeader);
+  fmt::format_to(std::back_inserter(out), "{}\n", fmt::join(kRunCsvNames, ","));
   for (const Sample& r : rows) {
-    const ControlOutput& c = r.control;
-    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.t, r.s[kX], r.s[kY],
-                   r.s[kBeta], r.s[kAlpha], r.s[kV], r.s[kAlphaDot], r.s[kBetaDot], c.u1, c.u2, c.T_L, c.T_R, c.e_x,
-                   c.e_y, c.e_beta, r.ref.x_d, r.ref.y_d, r.ref.beta_d);
+    fmt::format_to(std::back_inserter(out), "{}\n", fmt::join(RunCsvRow(r), ","));
   }
   return fmt::to_string(out);
 }

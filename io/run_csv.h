@@ -1,6 +1,7 @@
 // The CSV of a run (SPEC §8).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -8,7 +9,13 @@
 
 namespace twbmr {
 
-inline constexpr const char* kRunCsvHeader = "t,x,y,beta,alpha,v,alpha_dot,beta_dot,u1,u2,T_L,T_R,e_x,e_y,e_beta,x_d,y_d,beta_d";
+inline constexpr int kRunCsvColumns = 18;
+inline constexpr const char* kRunCsvNames[kRunCsvColumns] = {
+    "t",  "x",  "y",   "beta", "alpha", "v",   "alpha_dot", "beta_dot", "u1",
+    "u2", "T_L", "T_R", "e_x",  "e_y",   "e_beta", "x_d",     "y_d",      "beta_d"};
+
+// One row's values, in the order of kRunCsvNames.
+std::array<double, kRunCsvColumns> RunCsvRow(const Sample& r);
 
 // The rows as CSV text, numbers printed shortest-round-trip (exact).
 std::string FormatRunCsv(const std::vector<Sample>& rows);

@@ -35,6 +35,18 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(job_reader_test PRIVATE -Wno-maybe-uninitialized)
   target_compile_options(yaml_writer_test PRIVATE -Wno-maybe-uninitialized)
 endif()
+# The header `twbmr export --format cpp` writes, generated at build time and
+# compiled into a test of its values.
+set(TWBMR_EXPORTED_HEADER ${CMAKE_CURRENT_BINARY_DIR}/exported/exported_gains.h)
+add_custom_command(OUTPUT ${TWBMR_EXPORTED_HEADER}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/exported
+  COMMAND $<TARGET_FILE:twbmr> export tests/data/export/gains.yaml --job tests/data/export/job.yaml --format cpp
+          --node exported --out ${TWBMR_EXPORTED_HEADER}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  DEPENDS twbmr ${PROJECT_SOURCE_DIR}/tests/data/export/gains.yaml ${PROJECT_SOURCE_DIR}/tests/data/export/job.yaml
+  COMMENT "twbmr export --format cpp (tests/data/export)")
+twbmr_test(export_header_test twbmr::io io/export_header_test.cc ${TWBMR_EXPORTED_HEADER})
+target_include_directories(export_header_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 twbmr_test(tuner_test twbmr::tuner tuner/tuner_test.cc)
 twbmr_test(identify_test twbmr::identify identify/identify_test.cc)
 # Checks the residuals of objectives/ with Ceres' own differentiation.
@@ -49,3 +61,20 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME PyYaml.ReadsEveryFileTwbmrWritesWithNumbersAsNumbers
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/yaml_files_test.py
                  $<TARGET_FILE:twbmr> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pyyaml_work)
+
+# The Python module and `twbmr export`, tested from Python (pytest), and the
+# notebook example run headless.
+if(TWBMR_PYTHON)
+  set(TWBMR_PYTHON_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/tests/python"
+      "TWBMR_EXE=$<TARGET_FILE:twbmr>" "TWBMR_SOURCE=${PROJECT_SOURCE_DIR}" "MPLBACKEND=Agg")
+  add_test(NAME Python.ModuleAndExport
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python/test_module.py
+                   ${PROJECT_SOURCE_DIR}/tests/python/test_export.py
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(Python.ModuleAndExport PROPERTIES ENVIRONMENT "${TWBMR_PYTHON_ENV}" TIMEOUT 600)
+  add_test(NAME Python.NotebookExampleRunsHeadless
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/tune_a_stage.py
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/example_out
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Python.NotebookExampleRunsHeadless PROPERTIES ENVIRONMENT "${TWBMR_PYTHON_ENV}" TIMEOUT 600)
+endif()

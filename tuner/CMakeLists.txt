@@ -4,4 +4,3 @@ add_library(twbmr_tuner search_space.cc nlopt_search.cc tuner.cc checkpoint.cc t
 add_library(twbmr::tuner ALIAS twbmr_tuner)
 target_link_libraries(twbmr_tuner PUBLIC twbmr::io NLopt::nlopt PRIVATE OpenMP::OpenMP_CXX fmt::fmt)
 twbmr_target_defaults(twbmr_tuner)
-target_compile_definitions(twbmr_tuner PRIVATE TWBMR_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "io/gain_file.h"
+#include "io/plant_file.h"
 #include "io/yaml_writer.h"
 
 namespace twbmr {
@@ -52,6 +53,10 @@ std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job&
   EmitKeyFloat(out, "boundary_layer", r.best_set.boundary_layer);
   EmitKeyFloat(out, "eps", r.best_set.eps);
   out << YAML::EndMap;
+  // The nominal model the set was tuned on (the controller's own model,
+  // e.g. an identified plant): what a deployed controller is built with.
+  out << YAML::Key << "plant" << YAML::Value;
+  EmitPlant(out, job.plant);
   out << YAML::Key << "start_gains" << YAML::Value;
   EmitGains(out, r.start);
   EmitKeyFloat(out, "cost", r.final_cost);

@@ -1,0 +1,14 @@
+// A plant as the YAML mapping SPEC §1 names (`plant: {D: ..., c: ...}`): in
+// identification results and gain files, the nominal model of the run.
+#pragma once
+
+#include <yaml-cpp/emitter.h>
+
+#include "core/plant_params.h"
+
+namespace twbmr {
+
+// Emits {D: ..., ..., c: ...} (every parameter, in kPlantParamNames order).
+void EmitPlant(YAML::Emitter& out, const PlantParams& plant);
+
+}  // namespace twbmr

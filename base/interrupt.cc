@@ -21,6 +21,8 @@ void InstallInterruptHandlers() {
 
 void RequestStop() { g_signal.store(SIGINT, std::memory_order_relaxed); }
 
+void ClearStop() { g_signal.store(0, std::memory_order_relaxed); }
+
 bool Interrupted() { return g_signal.load(std::memory_order_relaxed) != 0; }
 
 int InterruptExitStatus() {

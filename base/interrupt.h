@@ -10,6 +10,9 @@ void InstallInterruptHandlers();
 bool Interrupted();
 // Stops the run as SIGINT would (tune --stop-after).
 void RequestStop();
+// Lowers the flag again: a process that runs one job after another (the
+// Python module, the tests) starts the next one afresh.
+void ClearStop();
 // 130 for SIGINT, 143 for SIGTERM, 0 when none arrived.
 int InterruptExitStatus();
 

@@ -64,6 +64,10 @@ OptimizerSpec ReadOptimizer(MapReader r) {
   if (r.Read("max_evals", &o.max_evals) && o.max_evals < 1) r.Fail("max_evals", fmt::format("must be >= 1, got {}", o.max_evals));
   if (r.Read("max_time", &o.max_time)) RequireNonNegative(r, "max_time", o.max_time);
   if (r.Read("xtol_rel", &o.xtol_rel)) RequireNonNegative(r, "xtol_rel", o.xtol_rel);
+  if (r.Read("population", &o.population) && o.population < 1) {
+    r.Fail("population", fmt::format("must be >= 1, got {}", o.population));
+  }
+  if (r.Read("sigma", &o.sigma) && !(o.sigma > 0 && o.sigma <= 1)) r.Fail("sigma", fmt::format("must be in (0, 1], got {}", o.sigma));
   r.Finish();
   return o;
 }
@@ -95,6 +99,9 @@ StageSpec ReadStage(MapReader r, const Job& job) {
   if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", fmt::format("must be >= 1, got {}", s.starts));
   if (r.Read("start_spread", &s.start_spread) && !(s.start_spread > 0 && s.start_spread <= 1)) {
     r.Fail("start_spread", fmt::format("must be in (0, 1], got {}", s.start_spread));
+  }
+  if (r.Read("screen", &s.screen) && s.screen != 0 && s.screen < s.starts) {
+    r.Fail("screen", fmt::format("must be 0 or at least starts ({}), got {}", s.starts, s.screen));
   }
   r.Finish();
   return s;

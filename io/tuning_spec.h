@@ -19,8 +19,10 @@ struct GainBound {
 };
 
 struct OptimizerSpec {
-  std::string algorithm;   // NLopt's name without the prefix, e.g. GN_CRS2_LM, LN_SBPLX
-  int max_evals = 1000;    // per start
+  std::string algorithm;   // NLopt's name (GN_CRS2_LM, LN_SBPLX, ...) or pagmo's (cmaes, xnes, sade, de1220, pso_gen)
+  int max_evals = 1000;    // per start, spent exactly by pagmo's methods
+  int population = 0;      // pagmo's methods: individuals per generation (0: the method's default)
+  double sigma = 0.2;      // cmaes, xnes: initial step, a fraction of each coordinate's range
   double max_time = 0;     // s per start; 0: no limit
   double xtol_rel = 1e-6;  // local algorithms only (global ones ignore tolerances)
   std::string where;       // "file:line:col: key.path" of the algorithm, for NLopt's refusals
@@ -35,6 +37,9 @@ struct StageSpec {
   // Where starts 1.. are drawn: a box around the current gains of this
   // fraction of each coordinate's range (1: the whole bounds).
   double start_spread = 1.0;
+  // Points of a quasi-random screening design evaluated first; its best
+  // `starts` points are the starts (0: no screening).
+  int screen = 0;
 };
 
 struct TuningSpec {

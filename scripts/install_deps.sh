@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libnlopt-cxx-dev libceres-dev libyaml-cpp-dev
+  libeigen3-dev libnlopt-cxx-dev libpagmo-dev libceres-dev libyaml-cpp-dev
   libgtest-dev libcli11-dev libfmt-dev libfccp-dev
   python3 python3-yaml
   pybind11-dev python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest

@@ -1,7 +1,5 @@
 #include "tuner/tuner.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <atomic>
 #include <map>
@@ -12,9 +10,18 @@
 
 #include <fmt/format.h>
 
+#include <memory>
+#include <thread>
+
+#include "base/input_error.h"
 #include "base/interrupt.h"
-#include "io/job_reader.h"
+#include "batch/cost_batch.h"
 #include "core/random.h"
+#include "io/job_reader.h"
+#include "tuner/cost_broker.h"
+#include "tuner/nlopt_search.h"
+#include "tuner/pagmo_search.h"
+#include "tuner/screening.h"
 
 namespace twbmr {
 namespace {
@@ -72,6 +79,142 @@ std::map<std::pair<int, int>, std::vector<HistoryRow>> GroupReplay(const std::ve
   return by_start;
 }
 
+const std::vector<HistoryRow>* ReplayOf(const std::map<std::pair<int, int>, std::vector<HistoryRow>>& replay, int stage,
+                                        int start) {
+  const auto found = replay.find({stage, start});
+  return found == replay.end() ? nullptr : &found->second;
+}
+
+void CheckOptimizer(const OptimizerSpec& o, const SearchSpace& space) {
+  if (IsPagmoAlgorithm(o.algorithm)) return CheckPagmoOptimizer(o, space);
+  if (IsNloptAlgorithm(o.algorithm)) return CheckNloptOptimizer(o, space);
+  throw InputError(fmt::format("{}: unknown algorithm '{}' (NLopt's: e.g. GN_CRS2_LM, GN_DIRECT_L, GN_ISRES, LN_SBPLX, "
+                               "LN_BOBYQA, LN_NELDERMEAD; pagmo's: cmaes, xnes, sade, de1220, pso_gen)",
+                               o.where, o.algorithm));
+}
+
+long StageBudget(const StageSpec& stage) {
+  long per_start = 0;
+  for (const OptimizerSpec& o : stage.optimizers) per_start += o.max_evals;
+  return stage.screen + per_start * stage.starts;
+}
+
+// One start: the stage's optimizers in sequence, each from the best so far.
+void RunStart(const StageSpec& stage, unsigned long seed, Searcher* searcher) {
+  StartResult& r = searcher->result();
+  for (std::size_t i = 0; i < stage.optimizers.size(); ++i) {
+    const OptimizerSpec& o = stage.optimizers[i];
+    searcher->SetBudget(searcher->Spent() + o.max_evals);
+    try {
+      r.terminations.push_back(IsPagmoAlgorithm(o.algorithm) ? RunPagmo(o, seed * 7919 + i, searcher)
+                                                             : RunNlopt(o, seed * 7919 + i, searcher));
+    } catch (const SearchStopped&) {
+      r.interrupted = true;
+      r.terminations.push_back("FORCED_STOP");
+      return;
+    }
+  }
+}
+
+// Screening: the design's points in batches (the run may stop between two),
+// replayed where the checkpoint has them. Returns the design's costs so far.
+std::vector<double> Screen(const std::vector<std::vector<double>>& design, const SearchSpace& space, int stage,
+                           const std::vector<HistoryRow>* replay, const CostBroker::EvaluateBatch& evaluate,
+                           TuneResult* out) {
+  constexpr std::size_t kChunk = 256;
+  std::vector<double> costs;
+  for (std::size_t begin = 0; begin < design.size() && !Interrupted(); begin += kChunk) {
+    const std::size_t end = std::min(design.size(), begin + kChunk);
+    std::vector<CostRequest> ask;
+    std::vector<std::size_t> asked;
+    for (std::size_t i = begin; i < end; ++i) {
+      const bool replayed = replay && i < replay->size() && (*replay)[i].z == design[i];
+      if (!replayed) {
+        ask.push_back({space.ToGainSet(design[i].data()), space.AppliesOptions()});
+        asked.push_back(i);
+      }
+    }
+    const std::vector<Evaluation> answers = evaluate(ask);
+    std::size_t next = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      HistoryRow row{stage, -1, static_cast<int>(i), 0, "", design[i]};
+      if (next < asked.size() && asked[next] == i) {
+        row.cost = answers[next].cost;
+        row.outcome = answers[next].Describe();
+        ++next;
+      } else {
+        row.cost = (*replay)[i].cost;
+        row.outcome = (*replay)[i].outcome;
+        ++out->replayed;
+      }
+      costs.push_back(row.cost);
+      out->history.push_back(std::move(row));
+    }
+  }
+  return costs;
+}
+
+// Where each start begins: the best screened points, else the current gains
+// and points drawn at random (in the box around them with start_spread < 1).
+std::vector<std::vector<double>> StartPoints(const StageSpec& stage, const SearchSpace& space, const GainSet& current,
+                                             unsigned long seed, int si, const std::vector<std::vector<double>>& design,
+                                             const std::vector<double>& screened) {
+  std::vector<std::vector<double>> z0;
+  if (stage.screen > 0) {
+    for (int i : BestIndices(screened, stage.starts)) z0.push_back(design[static_cast<std::size_t>(i)]);
+    return z0;
+  }
+  const std::vector<double> centre = space.FromGainSet(current);
+  for (int i = 0; i < stage.starts; ++i) {
+    const std::vector<double> u = UnitPoint(seed, si, i, space.dimension());
+    z0.push_back(i == 0                     ? centre
+                 : stage.start_spread >= 1 ? space.FromUnit(u)
+                                           : space.Around(centre, u, stage.start_spread));
+  }
+  return z0;
+}
+
+// The starts of a stage in lockstep: one thread each, their costs evaluated
+// in batches by the broker on this thread.
+std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& space,
+                                    const std::vector<std::vector<double>>& z0, unsigned long seed, int si,
+                                    const std::map<std::pair<int, int>, std::vector<HistoryRow>>& replay,
+                                    const CostBroker::EvaluateBatch& evaluate) {
+  const int n = static_cast<int>(z0.size());
+  CostBroker broker(n);
+  std::vector<std::unique_ptr<Searcher>> searchers;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < n; ++i) {
+    searchers.push_back(std::make_unique<Searcher>(&broker, i, space, si, i, ReplayOf(replay, si, i)));
+    searchers.back()->result().z_best = z0[static_cast<std::size_t>(i)];
+  }
+  for (int i = 0; i < n; ++i) {
+    threads.emplace_back([&, i] {
+      try {
+        RunStart(stage, seed * 131 + static_cast<unsigned long>(si) * 17 + static_cast<unsigned long>(i), searchers[i].get());
+      } catch (...) {
+        errors[static_cast<std::size_t>(i)] = std::current_exception();
+      }
+      broker.Done(i);
+    });
+  }
+  std::exception_ptr served;
+  try {
+    broker.Serve(evaluate, [] { return Interrupted(); });
+  } catch (...) {
+    served = std::current_exception();
+  }
+  for (std::thread& t : threads) t.join();
+  if (served) std::rethrow_exception(served);
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  std::vector<StartResult> results;
+  for (auto& s : searchers) results.push_back(std::move(s->result()));
+  return results;
+}
+
 }  // namespace
 
 GainSet JobGainSet(const Job& job) { return {*job.gains, job.controller.boundary_layer, job.controller.eps}; }
@@ -87,48 +230,41 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
   CheckTuning(job, spec);
   TuneResult out;
   const auto replay = GroupReplay(options.replay);
-  std::atomic<long> evaluated{0};
+  const std::unique_ptr<BatchEvaluator> evaluator = MakeEvaluator(options.threads);
+  long evaluated = 0;
   out.start = *job.gains;
   GainSet current = JobGainSet(job);
   bool options_tuned = false;
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   for (std::size_t si = 0; si < spec.stages.size() && !out.interrupted; ++si) {
     const StageSpec& stage = spec.stages[si];
+    const int stage_index = static_cast<int>(si);
     const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
     const SearchSpace space(stage.free, current, options_tuned);
-    long budget = 0;
-    for (const OptimizerSpec& o : stage.optimizers) budget += o.max_evals;
     Progress progress(options.progress, fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name),
-                      budget * stage.starts);
-    const auto count = [&](double cost) {
-      progress.Count(cost);
-      if (options.stop_after > 0 && ++evaluated >= options.stop_after) RequestStop();
+                      StageBudget(stage));
+    const CostBroker::EvaluateBatch evaluate = [&](const std::vector<CostRequest>& batch) {
+      std::vector<Evaluation> costs = EvaluateCosts(*evaluator, objective, batch);
+      for (const Evaluation& e : costs) progress.Count(e.cost);
+      evaluated += static_cast<long>(batch.size());
+      if (options.stop_after > 0 && evaluated >= options.stop_after) RequestStop();
+      return costs;
     };
 
-    std::vector<StartResult> starts(static_cast<std::size_t>(stage.starts));
-    std::vector<std::exception_ptr> errors(starts.size());
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int i = 0; i < stage.starts; ++i) {
-      try {
-        const std::vector<double> centre = space.FromGainSet(current);
-        const std::vector<double> u = UnitPoint(options.seed, static_cast<int>(si), i, space.dimension());
-        const std::vector<double> z0 = i == 0                     ? centre
-                                       : stage.start_spread >= 1 ? space.FromUnit(u)
-                                                                 : space.Around(centre, u, stage.start_spread);
-        const auto found = replay.find({static_cast<int>(si), i});
-        starts[i] = RunStart(objective, space, stage.optimizers, z0, options.seed * 131 + si * 17 + i,
-                             static_cast<int>(si), i, count, found == replay.end() ? nullptr : &found->second);
-      } catch (...) {
-        errors[i] = std::current_exception();  // never across the OpenMP region
-      }
+    const std::vector<std::vector<double>> design =
+        ScreeningDesign(space, space.FromGainSet(current), stage.screen);
+    const std::size_t screen_rows = out.history.size();
+    const std::vector<double> screened = Screen(design, space, stage_index, ReplayOf(replay, stage_index, -1), evaluate, &out);
+    std::vector<StartResult> starts;
+    if (screened.size() == design.size() && !Interrupted()) {
+      starts = SearchFrom(stage, space, StartPoints(stage, space, current, options.seed, stage_index, design, screened),
+                          options.seed, stage_index, replay, evaluate);
     }
     progress.Finish();
-    for (const std::exception_ptr& e : errors) {
-      if (e) std::rethrow_exception(e);
-    }
     // Reduce in start order: ties go to the lower index.
     StageResult sr;
     sr.name = stage.name;
+    sr.evaluations = static_cast<int>(out.history.size() - screen_rows);
+    out.interrupted = screened.size() < design.size() || Interrupted();
     std::size_t best = 0;
     for (std::size_t i = 0; i < starts.size(); ++i) {
       if (starts[i].best_cost < starts[best].best_cost) best = i;
@@ -137,10 +273,23 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
       out.history.insert(out.history.end(), starts[i].history.begin(), starts[i].history.end());
       out.interrupted = out.interrupted || starts[i].interrupted;
     }
+    out.evaluations += sr.evaluations;
+    if (starts.empty()) {
+      // Stopped while screening: the best screened point stands for the stage.
+      StartResult s;
+      for (std::size_t i = screen_rows; i < out.history.size(); ++i) {
+        if (out.history[i].cost < s.best_cost) {
+          s.best_cost = out.history[i].cost;
+          s.z_best = out.history[i].z;
+          s.best_stays_up = out.history[i].outcome == Evaluation{}.Describe();
+        }
+      }
+      s.terminations = {"FORCED_STOP"};
+      starts.push_back(std::move(s));
+    }
     sr.best_start = static_cast<int>(best);
     sr.cost = starts[best].best_cost;
     sr.terminations = starts[best].terminations;
-    out.evaluations += sr.evaluations;
     if (std::isfinite(sr.cost)) current = space.ToGainSet(starts[best].z_best.data());
     options_tuned = space.AppliesOptions();
     out.final_cost = sr.cost;

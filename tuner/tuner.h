@@ -1,7 +1,9 @@
 // The hierarchical tuner: the job's stages in order (inner balancing loop
-// first, paper §3.3), each searched by independent multistarts spread over
-// the threads with dynamic scheduling; results are reduced by start index, so
-// the gains do not depend on the thread count.
+// first, paper §3.3). A stage may screen a quasi-random design first; its
+// starts (the best screened points, else the current gains and random
+// points) are searched in lockstep, every cost going through the batch
+// evaluator; results are reduced by start index, so the gains do not depend
+// on the thread count.
 #pragma once
 
 #include <string>
@@ -9,7 +11,7 @@
 
 #include "objectives/objective.h"
 #include "io/job.h"
-#include "tuner/nlopt_search.h"
+#include "tuner/searcher.h"
 
 namespace twbmr {
 
@@ -49,8 +51,8 @@ struct TuneResult {
 // The job's gains with its controller options: where tuning starts.
 GainSet JobGainSet(const Job& job);
 
-// Every optimizer of every stage as NLopt would take it; an InputError
-// naming the job's key otherwise. Tune calls it before any run.
+// Every optimizer of every stage as NLopt or pagmo would take it; an
+// InputError naming the job's key otherwise. Tune calls it before any run.
 void CheckTuning(const Job& job, const TuningSpec& spec);
 
 TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& options);

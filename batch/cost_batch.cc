@@ -1,0 +1,49 @@
+#include "batch/cost_batch.h"
+
+namespace twbmr {
+namespace {
+
+// An evaluation as doubles: cost, pruned, worst outcome, t_fail, index of the
+// failed scenario (-1: none).
+constexpr int kWidth = 5;
+
+void Encode(const Evaluation& ev, const Objective& objective, double* out) {
+  int failed = -1;
+  const std::vector<Scenario>& scenarios = objective.scenarios();
+  for (std::size_t i = 0; i < scenarios.size() && failed < 0 && !ev.failed_scenario.empty(); ++i) {
+    if (scenarios[i].name == ev.failed_scenario) failed = static_cast<int>(i);
+  }
+  out[0] = ev.cost;
+  out[1] = ev.pruned ? 1 : 0;
+  out[2] = static_cast<double>(ev.worst);
+  out[3] = ev.t_fail;
+  out[4] = failed;
+}
+
+Evaluation Decode(const double* in, const Objective& objective) {
+  Evaluation ev;
+  ev.cost = in[0];
+  ev.pruned = in[1] != 0;
+  ev.worst = static_cast<Outcome>(static_cast<int>(in[2]));
+  ev.t_fail = in[3];
+  if (in[4] >= 0) ev.failed_scenario = objective.scenarios()[static_cast<std::size_t>(in[4])].name;
+  return ev;
+}
+
+}  // namespace
+
+std::vector<Evaluation> EvaluateCosts(const BatchEvaluator& evaluator, const Objective& objective,
+                                      const std::vector<CostRequest>& requests) {
+  const std::vector<double> flat =
+      evaluator.Map(static_cast<int>(requests.size()), kWidth, [&](int i, double* out) {
+        const CostRequest& r = requests[static_cast<std::size_t>(i)];
+        const Evaluation ev = r.apply_options ? objective.Evaluate(r.set, r.bound) : objective.Evaluate(r.set.gains, r.bound);
+        Encode(ev, objective, out);
+      });
+  std::vector<Evaluation> out;
+  out.reserve(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) out.push_back(Decode(flat.data() + i * kWidth, objective));
+  return out;
+}
+
+}  // namespace twbmr

@@ -1,0 +1,84 @@
+#include "tuner/cost_broker.h"
+
+#include <exception>
+
+namespace twbmr {
+
+CostBroker::CostBroker(int searchers) : slots_(static_cast<std::size_t>(searchers)) {}
+
+std::vector<Evaluation> CostBroker::Ask(int s, std::vector<CostRequest> points) {
+  if (points.empty()) return {};
+  std::unique_lock<std::mutex> lock(mu_);
+  Slot& slot = slots_[static_cast<std::size_t>(s)];
+  slot.points = std::move(points);
+  slot.state = State::kWaiting;
+  wake_driver_.notify_one();
+  wake_searchers_.wait(lock, [&] { return slot.state == State::kAnswered; });
+  slot.state = State::kRunning;
+  if (slot.stopped) throw SearchStopped();
+  return std::move(slot.answer);
+}
+
+void CostBroker::Done(int s) {
+  std::lock_guard<std::mutex> lock(mu_);
+  slots_[static_cast<std::size_t>(s)].state = State::kDone;
+  wake_driver_.notify_one();
+}
+
+void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()>& stop) {
+  std::exception_ptr error;
+  for (;;) {
+    std::vector<std::size_t> asking;
+    std::vector<CostRequest> batch;
+    {
+      std::unique_lock<std::mutex> lock(mu_);
+      // Until no searcher is still computing its next point.
+      wake_driver_.wait(lock, [&] {
+        for (const Slot& s : slots_) {
+          if (s.state == State::kRunning || s.state == State::kAnswered) return false;
+        }
+        return true;
+      });
+      for (std::size_t i = 0; i < slots_.size(); ++i) {
+        if (slots_[i].state == State::kWaiting) asking.push_back(i);
+      }
+      if (asking.empty()) break;  // every searcher is done
+      const bool stopping = error || stop();
+      for (std::size_t i : asking) {
+        if (stopping) {
+          slots_[i].stopped = true;
+          slots_[i].state = State::kAnswered;
+        } else {
+          batch.insert(batch.end(), slots_[i].points.begin(), slots_[i].points.end());
+        }
+      }
+      if (stopping) {
+        wake_searchers_.notify_all();
+        continue;
+      }
+    }
+    std::vector<Evaluation> costs;
+    try {
+      costs = evaluate(batch);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(mu_);
+    std::size_t next = 0;
+    for (std::size_t i : asking) {
+      Slot& slot = slots_[i];
+      if (error) {
+        slot.stopped = true;
+      } else {
+        slot.answer.assign(costs.begin() + static_cast<std::ptrdiff_t>(next),
+                           costs.begin() + static_cast<std::ptrdiff_t>(next + slot.points.size()));
+        next += slot.points.size();
+      }
+      slot.state = State::kAnswered;
+    }
+    wake_searchers_.notify_all();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace twbmr

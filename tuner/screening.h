@@ -1,0 +1,21 @@
+// The screening phase of a stage: a quasi-random (Halton) design over the
+// stage's box, in search coordinates (so a log-scaled gain is sampled
+// log-uniformly), evaluated in batches; its best points become the stage's
+// starts. Screening is what makes a cheap baseline strong on this landscape:
+// a plateau of sets that fall, and a settling time that moves in steps.
+#pragma once
+
+#include <vector>
+
+#include "tuner/search_space.h"
+
+namespace twbmr {
+
+// The current point first, then n - 1 points of the Halton sequence (its
+// origin skipped).
+std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n);
+
+// Indices of the k lowest costs, ties going to the lower index.
+std::vector<int> BestIndices(const std::vector<double>& costs, int k);
+
+}  // namespace twbmr

@@ -15,6 +15,7 @@
 
 #include "apps/command.h"
 #include "apps/job_gains.h"
+#include "apps/search_bench.h"
 #include "objectives/metrics.h"
 #include "identify/identifier.h"
 #include "base/input_error.h"
@@ -32,6 +33,9 @@ struct BenchOptions {
   int repeat = 200;
   bool tune = false;
   bool identify = false;
+  std::string search;  // a search benchmark file
+  std::string out = "search_bench";
+  int threads = 0;
 };
 
 // Peak resident memory of this process so far (Linux reports KiB).
@@ -79,6 +83,7 @@ int RunTuneBench(const Job& job) {
 }
 
 int RunBench(const BenchOptions& o) {
+  if (!o.search.empty()) return RunSearchBench(o.search, o.out, o.threads, false);
   Job job = LoadJob(o.job);
   if (o.tune) return RunTuneBench(job);
   if (o.identify) return RunIdentifyBench(job);
@@ -113,6 +118,10 @@ std::function<int()> AddBenchCommand(CLI::App& app) {
   sub->add_option("--scenario", o->scenario, "Scenario to run")->capture_default_str();
   sub->add_option("--repeat", o->repeat, "Number of runs")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_flag("--identify", o->identify, "Time the job's identification by both methods on its log");
+  sub->add_option("--search", o->search,
+                  "Compare the search strategies FILE lists (bench/search.yaml) at equal budgets over seeds");
+  sub->add_option("--out", o->out, "Where --search writes its tables and figures")->capture_default_str();
+  sub->add_option("--threads", o->threads, "Threads of --search (0: all cores)")->check(CLI::NonNegativeNumber);
   sub->add_flag("--tune", o->tune, "Time the job's tuning with 1 and 2 threads: evaluations per second and speedup");
   return [o] { return RunBench(*o); };
 }

@@ -8,7 +8,6 @@
 // With --tilts it reruns the grid from smaller initial tilts, bands and bound
 // scaled alike, so that the smallest tilt shows the linear model's own limit
 // and the larger ones how the nonlinearity of a 1 rad start costs settling.
-#include <omp.h>
 
 #include <algorithm>
 #include <iostream>
@@ -18,6 +17,7 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "batch/batch_evaluator.h"
 #include "apps/job_gains.h"
 #include "core/sliding_linearisation.h"
 #include "objectives/metrics.h"
@@ -103,11 +103,10 @@ Design FastestDesign(const Job& job, const Gains& base, const ScaledCase& c, con
   const int n = static_cast<int>(grid.size());
   const int total = n * n * (n + 1);  // omega also takes 0
   std::vector<Design> designs(static_cast<std::size_t>(total));
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int i = 0; i < total; ++i) {
+  MakeEvaluator(0)->Map(total, 0, [&](int i, double*) {
     const int a = i / (n * (n + 1)), b = (i / (n + 1)) % n, k = i % (n + 1);
-    designs[i] = PlacedDesign(job, base, c, grid[a], grid[b], k == 0 ? 0.0 : grid[k - 1]);
-  }
+    designs[static_cast<std::size_t>(i)] = PlacedDesign(job, base, c, grid[a], grid[b], k == 0 ? 0.0 : grid[k - 1]);
+  });
   // Reduced in grid order: the answer does not depend on the threads.
   Design best;
   for (const Design& d : designs) {

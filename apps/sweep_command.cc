@@ -21,6 +21,7 @@
 #include "base/interrupt.h"
 #include "io/job_reader.h"
 #include "io/gain_file.h"
+#include "tuner/stage_variants.h"
 #include "tuner/tuner.h"
 
 namespace twbmr {
@@ -31,6 +32,7 @@ struct SweepOptions {
   std::vector<double> values, torque_limits;
   double settle = 3.0;  // s, the settling bound the torque-limit search asks for
   double budget = 1.0;  // fraction of the stage's evaluations
+  double torque_limit = 0;  // N m per wheel for a requirement sweep (0: none)
   int threads = 0;
   bool quiet = false;
 };
@@ -56,34 +58,15 @@ const StageSpec& FindStage(const Job& job, const std::string& name) {
 // The job with one value applied: the stage alone, its budget scaled.
 Job Variant(const Job& base, const StageSpec& stage, const SweepOptions& o, double value, bool torque) {
   Job job = base;
-  StageSpec s = stage;
-  for (OptimizerSpec& opt : s.optimizers) opt.max_evals = std::max(10, static_cast<int>(opt.max_evals * o.budget));
-  // A hard bound: each point is the best the stage finds while honouring it.
-  constexpr double kHard = 1000;
+  StageSpec s = WithBudgetScaled(stage, o.budget);
   if (torque) {
-    for (Scenario& sc : job.scenarios) sc.controller.torque_limit = value;
-    // Settling by o.settle becomes a hard bound; the stage's other
-    // requirements (overshoot) stay as they were, soft, so the search trades
-    // them rather than swinging the robot past -1 rad to settle early.
-    bool found = false;
-    for (Requirement& r : s.cost.requirements) {
-      if (r.metric == "settle_all") r.max = o.settle, r.weight = std::max(r.weight, kHard), found = true;
-    }
-    if (!found) s.cost.requirements.push_back({"settle_all", o.settle, kHard});
+    LimitTorque(&job, value);
+    s = WithHardSettling(s, o.settle);
   } else {
-    // The front: this bound hard; the stage's other requirements stay but
-    // soft (a hard settling bound would pull each point off the front, and
-    // without it the search trades settling away entirely).
-    constexpr double kSoft = 20;
-    bool found = false;
-    for (Requirement& r : s.cost.requirements) {
-      if (r.metric == o.requirement) {
-        r.max = value, r.weight = kHard, found = true;
-      } else {
-        r.weight = std::min(r.weight, kSoft);
-      }
-    }
-    if (!found) s.cost.requirements.push_back({o.requirement, value, kHard});
+    // The front: each point is the best the stage finds while honouring
+    // this bound, under the --torque-limit clamp if one is given.
+    if (o.torque_limit > 0) LimitTorque(&job, o.torque_limit);
+    s = WithHardBound(s, o.requirement, value);
   }
   job.tuning->stages = {s};
   return job;
@@ -147,6 +130,7 @@ int RunSweep(const SweepOptions& o) {
   const bool torque = !o.torque_limits.empty();
   if (torque == !o.values.empty()) throw InputError("sweep: give either --requirement with --values, or --torque-limits");
   if (!torque && o.requirement.empty()) throw InputError("sweep: --values needs --requirement METRIC");
+  if (torque && o.torque_limit > 0) throw InputError("sweep: --torque-limit goes with --requirement; --torque-limits sweeps the limit");
   if (!torque && !IsMetricName(o.requirement)) throw InputError("sweep: --requirement: unknown metric '" + o.requirement + "'");
   const Job base = LoadJob(o.job);
   if (!base.gains) throw InputError(o.job + ": gains: missing; the sweep starts from the job's gains");
@@ -204,6 +188,9 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
   sub->add_option("--values", o->values, "Bounds to sweep, comma separated")->delimiter(',');
   sub->add_option("--torque-limits", o->torque_limits, "Per-wheel torque limits to sweep (N m), comma separated")
       ->delimiter(',')->check(CLI::PositiveNumber);
+  sub->add_option("--torque-limit", o->torque_limit,
+                  "Per-wheel torque limit (N m) of every scenario in a requirement sweep: a front a motor can drive")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--settle", o->settle, "Settling bound of the torque-limit search (s)")->capture_default_str();
   sub->add_option("--budget", o->budget, "Fraction of the stage's evaluations per value")
       ->capture_default_str()->check(CLI::Range(0.01, 10.0));

@@ -1,6 +1,6 @@
 # What users read: reports and figures (gnuplot, run as a program), metrics
 # tables, and the regression checks of recorded costs.
-add_library(twbmr_report report.cc gnuplot.cc identify_report.cc metrics_table.cc regression.cc robustness.cc)
+add_library(twbmr_report report.cc fronts.cc gnuplot.cc identify_report.cc metrics_table.cc regression.cc robustness.cc)
 add_library(twbmr::report ALIAS twbmr_report)
-target_link_libraries(twbmr_report PUBLIC twbmr::identify twbmr::io PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
+target_link_libraries(twbmr_report PUBLIC twbmr::identify twbmr::io twbmr::batch PRIVATE fmt::fmt)
 twbmr_target_defaults(twbmr_report)

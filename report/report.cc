@@ -12,6 +12,7 @@
 #include "core/sliding_linearisation.h"
 #include "objectives/metrics.h"
 #include "io/atomic_file.h"
+#include "report/fronts.h"
 #include "report/gnuplot.h"
 #include "base/input_error.h"
 #include "io/gain_file.h"
@@ -321,6 +322,7 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
   fmt::format_to(o, "## Metrics per scenario\n\nSettling: last time outside the band; integrals over the whole run; "
                     "torques in N m.\n\n{}\n", FormatMetricsTable(titles, metrics, TableStyle::kMarkdown));
   fmt::format_to(o, "{}", OnARobot(options.out_dir));
+  fmt::format_to(o, "{}", FrontsSection(options.out_dir));
   fmt::format_to(o, "## Figures\n\n");
   if (!missing.empty()) {
     fmt::format_to(o, "gnuplot was not found or failed, so these figures are missing: {}. Install it "

@@ -1,7 +1,5 @@
 #include "report/robustness.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -13,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "base/interrupt.h"
+#include "batch/batch_evaluator.h"
 #include "core/simulator.h"
 #include "io/atomic_file.h"
 #include "report/gnuplot.h"
@@ -210,9 +209,8 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
   std::mutex print;
   const auto t0 = std::chrono::steady_clock::now();
   double last_print = -1;
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
-#pragma omp parallel for schedule(dynamic, 4) num_threads(threads)
-  for (int i = 0; i < total; ++i) {
+  // Each run fills its own slot (its traces feed the envelope figures).
+  MakeEvaluator(options.threads)->Map(total, 0, [&](int i, double*) {
     ScenarioRobustness& r = results[static_cast<std::size_t>(i / n)];
     const int j = i % n;
     const Scenario sc = SampleScenario(*job.FindScenario(r.scenario), drawn[j], j);
@@ -232,7 +230,7 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
                   << std::flush;
       }
     }
-  }
+  });
   if (options.progress) std::cerr << "\n";
   return results;
 }

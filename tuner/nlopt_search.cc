@@ -90,6 +90,10 @@ std::string RunNlopt(const OptimizerSpec& spec, unsigned long seed, Searcher* se
     termination = "ROUNDOFF_LIMITED";
   } catch (const std::invalid_argument& e) {
     if (!ctx.error) throw InputError(fmt::format("{}: NLopt refuses '{}': {}", spec.where, spec.algorithm, e.what()));
+  } catch (const std::runtime_error& e) {
+    // NLopt gave up (e.g. a simplex from a point on a bound): the run so far
+    // stands, and the stage goes on.
+    termination = fmt::format("FAILURE ({})", e.what());
   }
   if (ctx.error) std::rethrow_exception(ctx.error);
   if (ctx.stopped) throw SearchStopped();

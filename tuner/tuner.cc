@@ -245,6 +245,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     const CostBroker::EvaluateBatch evaluate = [&](const std::vector<CostRequest>& batch) {
       std::vector<Evaluation> costs = EvaluateCosts(*evaluator, objective, batch);
       for (const Evaluation& e : costs) progress.Count(e.cost);
+      if (options.on_batch) options.on_batch(costs);
       evaluated += static_cast<long>(batch.size());
       if (options.stop_after > 0 && evaluated >= options.stop_after) RequestStop();
       return costs;

@@ -6,6 +6,7 @@
 // on the thread count.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct TuneOptions {
   std::vector<HistoryRow> replay;
   // Stop as if interrupted after this many evaluations (0: never).
   long stop_after = 0;
+  // Called with each evaluated batch, in the order the search made them
+  // (convergence curves of the search benchmark).
+  std::function<void(const std::vector<Evaluation>&)> on_batch;
 };
 
 struct StageResult {

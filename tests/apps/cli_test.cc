@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -84,6 +85,46 @@ TEST(Cli, BenchCountsTheStepsItTimes) {
   const double mib = Figure(r.output, "peak_memory_mib");
   EXPECT_GT(mib, 1);     // the process itself
   EXPECT_LT(mib, 1024);  // and no run kept in memory
+}
+
+// The search benchmark: every run spends the problem's budget exactly, and
+// the summary's median and spread are those of the runs it lists.
+TEST(Cli, SearchBenchRunsEveryStrategyAtTheSameBudgetAndSummarisesTheRuns) {
+  const std::string out = testing::TempDir() + "/search_bench";
+  std::filesystem::remove_all(out);
+  const Result r = RunTwbmr("bench --search " + kSource + "/tests/data/search_small.yaml --threads 2 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream runs(out + "/runs.csv");
+  std::string line;
+  std::getline(runs, line);
+  ASSERT_EQ(line.rfind("problem,strategy,seed,evaluations,cost", 0), 0u) << line;
+  std::map<std::string, std::vector<double>> costs;
+  int rows = 0;
+  while (std::getline(runs, line)) {
+    std::vector<std::string> cell;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cell.push_back(c);
+    EXPECT_EQ(cell[3], "300") << line;  // the problem's budget, whatever the strategy
+    costs[cell[0] + "," + cell[1]].push_back(std::stod(cell[4]));
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2 * 2 * 2);  // problems x strategies x seeds
+  std::ifstream summary(out + "/summary.csv");
+  std::getline(summary, line);
+  int summarised = 0;
+  while (std::getline(summary, line)) {
+    std::vector<std::string> cell;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cell.push_back(c);
+    std::vector<double> c = costs.at(cell[0] + "," + cell[1]);
+    std::sort(c.begin(), c.end());
+    EXPECT_DOUBLE_EQ(std::stod(cell[3]), 0.5 * (c[0] + c[1])) << line;  // median of two
+    EXPECT_DOUBLE_EQ(std::stod(cell[4]), c[0]);
+    EXPECT_DOUBLE_EQ(std::stod(cell[5]), c[1]);
+    ++summarised;
+  }
+  EXPECT_EQ(summarised, 4);
+  EXPECT_TRUE(std::filesystem::exists(out + "/convergence_small_bound.png"));
 }
 
 TEST(Cli, BenchTimesBothIdentificationMethodsOnTheWholeLog) {

@@ -1,0 +1,274 @@
+#include "apps/search_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "base/input_error.h"
+#include "base/interrupt.h"
+#include "io/atomic_file.h"
+#include "io/job_reader.h"
+#include "report/gnuplot.h"
+#include "tuner/stage_variants.h"
+#include "tuner/tuner.h"
+
+namespace twbmr {
+namespace {
+
+// One stage to search: a job's stage, with a requirement made hard at a bound.
+struct Problem {
+  std::string name;
+  Job job;
+  StageSpec stage;
+  std::string bound_metric;  // empty: the stage as it is
+  double bound = 0;
+  long budget = 0;           // evaluations per run
+};
+
+struct StrategyOptimizer {
+  OptimizerSpec spec;  // max_evals set per problem from share
+  double share = 1;    // of each start's evaluations
+};
+
+// A way to spend a budget: screening, starts, optimizers in sequence.
+struct Strategy {
+  std::string name;
+  double screen = 0;  // fraction of the budget spent screening
+  int starts = 1;
+  std::vector<StrategyOptimizer> optimizers;
+};
+
+struct BenchSpec {
+  std::vector<unsigned long> seeds;
+  std::vector<Problem> problems;
+  std::vector<Strategy> strategies;
+};
+
+std::string Relative(const std::string& file, const std::string& path) {
+  return (std::filesystem::path(file).parent_path() / path).lexically_normal().string();
+}
+
+Problem ReadProblem(MapReader r) {
+  Problem p;
+  std::string job, identified, stage;
+  if (!r.Read("name", &p.name)) r.FailMissing("name");
+  if (!r.Read("job", &job)) r.FailMissing("job");
+  r.Read("identified", &identified);
+  if (!r.Read("stage", &stage)) r.FailMissing("stage");
+  p.job = LoadJob(Relative(r.file(), job), "", identified.empty() ? "" : Relative(r.file(), identified));
+  const StageSpec* found = nullptr;
+  if (p.job.tuning) {
+    for (const StageSpec& s : p.job.tuning->stages) found = s.name == stage ? &s : found;
+  }
+  if (!found) r.Fail("stage", "no tuning stage named '" + stage + "' in " + job);
+  p.stage = *found;
+  if (r.Has("bound")) {
+    MapReader b = r.Map("bound");
+    const std::vector<std::string> keys = b.Keys();
+    if (keys.size() != 1 || !IsMetricName(keys.front())) b.Fail("", "expected one metric and its bound, e.g. {overshoot_alpha: 0.4}");
+    p.bound_metric = keys.front();
+    b.Read(p.bound_metric, &p.bound);
+    b.Finish();
+    p.stage = WithHardBound(p.stage, p.bound_metric, p.bound);
+  }
+  long per_start = 0;
+  for (const OptimizerSpec& o : p.stage.optimizers) per_start += o.max_evals;
+  p.budget = p.stage.screen + per_start * p.stage.starts;  // the stage's own budget unless given
+  int budget = 0;
+  if (r.Read("budget", &budget)) {
+    if (budget < 100) r.Fail("budget", fmt::format("must be >= 100 evaluations, got {}", budget));
+    p.budget = budget;
+  }
+  r.Finish();
+  return p;
+}
+
+Strategy ReadStrategy(MapReader r) {
+  Strategy s;
+  if (!r.Read("name", &s.name)) r.FailMissing("name");
+  if (r.Read("screen", &s.screen) && !(s.screen >= 0 && s.screen < 1)) r.Fail("screen", "must be a fraction in [0, 1)");
+  if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", "must be >= 1");
+  const YAML::Node list = r.Node("optimizers");
+  if (!list.IsSequence() || list.size() == 0) r.Fail("optimizers", "expected a non-empty list");
+  double total = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader o(list[i], r.KeyPath(fmt::format("optimizers[{}]", i)), r.file());
+    StrategyOptimizer so;
+    if (!o.Read("algorithm", &so.spec.algorithm)) o.FailMissing("algorithm");
+    so.spec.where = o.Locate("algorithm");
+    o.Read("share", &so.share);
+    if (!(so.share > 0)) o.Fail("share", "must be > 0");
+    o.Read("population", &so.spec.population);
+    o.Read("sigma", &so.spec.sigma);
+    o.Finish();
+    total += so.share;
+    s.optimizers.push_back(so);
+  }
+  for (StrategyOptimizer& o : s.optimizers) o.share /= total;
+  r.Finish();
+  return s;
+}
+
+BenchSpec ReadBench(const std::string& path) {
+  MapReader root(LoadYamlFile(path), "", path);
+  BenchSpec b;
+  const YAML::Node seeds = root.Node("seeds");
+  if (!seeds.IsSequence() || seeds.size() == 0) root.Fail("seeds", "expected a non-empty list of seeds");
+  for (const YAML::Node& s : seeds) b.seeds.push_back(s.as<unsigned long>());
+  for (const char* key : {"problems", "strategies"}) {
+    const YAML::Node list = root.Node(key);
+    if (!list.IsSequence() || list.size() == 0) root.Fail(key, "expected a non-empty list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      MapReader item(list[i], root.KeyPath(fmt::format("{}[{}]", key, i)), path);
+      if (std::string(key) == "problems") {
+        b.problems.push_back(ReadProblem(item));
+      } else {
+        b.strategies.push_back(ReadStrategy(item));
+      }
+    }
+  }
+  root.Finish();
+  return b;
+}
+
+// The strategy's stage for a problem: the same cost, its own search, exactly
+// the problem's budget (the screening takes what the starts leave over).
+StageSpec Posed(const Problem& p, const Strategy& s) {
+  StageSpec stage = p.stage;
+  stage.starts = s.starts;
+  const long screen = static_cast<long>(s.screen * p.budget);
+  const long per_start = (p.budget - screen) / s.starts;
+  stage.screen = s.screen > 0 ? static_cast<int>(p.budget - per_start * s.starts) : 0;
+  stage.optimizers.clear();
+  long given = 0;
+  for (std::size_t i = 0; i < s.optimizers.size(); ++i) {
+    OptimizerSpec o = s.optimizers[i].spec;
+    const bool last = i + 1 == s.optimizers.size();
+    o.max_evals = static_cast<int>(last ? per_start - given : static_cast<long>(s.optimizers[i].share * per_start));
+    given += o.max_evals;
+    stage.optimizers.push_back(o);
+  }
+  return stage;
+}
+
+struct Run {
+  double cost = 0, settle = 0, swept = 0, seconds = 0;
+  long evaluations = 0;
+  bool up = true;
+  std::vector<double> best_so_far;  // after each evaluation, in the order the search made them
+};
+
+Run RunOnce(const Problem& p, const Strategy& s, unsigned long seed, int threads, bool progress) {
+  Job job = p.job;
+  job.tuning->seed = seed;
+  job.tuning->stages = {Posed(p, s)};
+  Run run;
+  TuneOptions o;
+  o.threads = threads;
+  o.seed = seed;
+  o.progress = progress;
+  o.on_batch = [&](const std::vector<Evaluation>& batch) {
+    for (const Evaluation& e : batch) {
+      const double last = run.best_so_far.empty() ? std::numeric_limits<double>::infinity() : run.best_so_far.back();
+      run.best_so_far.push_back(std::min(last, e.cost));
+    }
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  const TuneResult r = Tune(job, *job.tuning, o);
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.cost = r.final_cost;
+  run.evaluations = r.evaluations;
+  const std::vector<Scenario> scenarios = ResolveScenarios(job, job.tuning->stages[0].cost);
+  for (const Scenario& sc : scenarios) {
+    const RunMetrics m = EvaluateScenario(job.plant, r.best_set.gains, WithOptions(sc, r.best_set));
+    run.up = run.up && !Failed(m.outcome);
+    run.settle = std::max(run.settle, m.settle_all);
+    if (!p.bound_metric.empty()) run.swept = std::max(run.swept, MetricByName(m, p.bound_metric));
+  }
+  return run;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string ConvergenceScript(const BenchSpec& b, const Problem& p) {
+  std::string s = GnuplotPreamble() + fmt::format("set output 'convergence_{}.png'\n", p.name);
+  s += fmt::format("set logscale y\nset xlabel 'evaluations'\nset ylabel 'best stage cost (median over {} seeds)'\n"
+                   "set title \"{}: equal budgets of {} evaluations\"\nset key top right\nplot ",
+                   b.seeds.size(), p.name, p.budget);
+  for (std::size_t i = 0; i < b.strategies.size(); ++i) {
+    s += fmt::format("{}'convergence.csv' using (strcol(1) eq '{}' && strcol(2) eq '{}' ? $3 : 1/0):4 with lines lw 2 "
+                     "title '{}'",
+                     i ? ", " : "", p.name, b.strategies[i].name, b.strategies[i].name);
+  }
+  return s + "\n";
+}
+
+}  // namespace
+
+int RunSearchBench(const std::string& file, const std::string& out, int threads, bool progress) {
+  const BenchSpec b = ReadBench(file);
+  MakeDirectories(out, "output");
+  InstallInterruptHandlers();
+  fmt::memory_buffer runs_csv, curve_csv, summary_csv, table;
+  fmt::format_to(std::back_inserter(runs_csv),
+                 "problem,strategy,seed,evaluations,cost,stays_up,settle_all,bound_metric,bound_value,seconds\n");
+  fmt::format_to(std::back_inserter(curve_csv), "problem,strategy,evaluation,median_best_cost\n");
+  fmt::format_to(std::back_inserter(summary_csv),
+                 "problem,strategy,runs,median_cost,min_cost,max_cost,median_settle_all,min_settle_all,max_settle_all,"
+                 "runs_within_bound\n");
+  for (const Problem& p : b.problems) {
+    for (const Strategy& s : b.strategies) {
+      std::vector<Run> runs;
+      for (unsigned long seed : b.seeds) {
+        if (Interrupted()) break;
+        runs.push_back(RunOnce(p, s, seed, threads, progress));
+        const Run& r = runs.back();
+        fmt::format_to(std::back_inserter(runs_csv), "{},{},{},{},{},{},{},{},{},{:.2f}\n", p.name, s.name, seed,
+                       r.evaluations, r.cost, r.up ? 1 : 0, r.settle, p.bound_metric, r.swept, r.seconds);
+      }
+      if (runs.empty()) break;
+      std::vector<double> costs, settles;
+      int within = 0;
+      for (const Run& r : runs) {
+        costs.push_back(r.cost);
+        settles.push_back(r.settle);
+        within += r.up && (p.bound_metric.empty() || r.swept <= p.bound) ? 1 : 0;
+      }
+      const std::size_t n = std::min_element(runs.begin(), runs.end(), [](const Run& a, const Run& c) {
+                              return a.best_so_far.size() < c.best_so_far.size();
+                            })->best_so_far.size();
+      for (std::size_t e = 0; e < n; e += std::max<std::size_t>(1, n / 400)) {
+        std::vector<double> at;
+        for (const Run& r : runs) at.push_back(r.best_so_far[e]);
+        fmt::format_to(std::back_inserter(curve_csv), "{},{},{},{}\n", p.name, s.name, e + 1, Median(at));
+      }
+      const auto [cmin, cmax] = std::minmax_element(costs.begin(), costs.end());
+      const auto [smin, smax] = std::minmax_element(settles.begin(), settles.end());
+      fmt::format_to(std::back_inserter(summary_csv), "{},{},{},{},{},{},{},{},{},{}\n", p.name, s.name, runs.size(),
+                     Median(costs), *cmin, *cmax, Median(settles), *smin, *smax, within);
+      const std::string line = fmt::format("{:<16} {:<22} cost median {:9.4f} [{:9.4f}, {:9.4f}]  settle median {:.3f} s "
+                                           "[{:.3f}, {:.3f}]  within bound {}/{}\n",
+                                           p.name, s.name, Median(costs), *cmin, *cmax, Median(settles), *smin, *smax,
+                                           within, runs.size());
+      fmt::format_to(std::back_inserter(table), "{}", line);
+      std::cout << line << std::flush;
+    }
+  }
+  WriteFileAtomically(out + "/runs.csv", fmt::to_string(runs_csv));
+  WriteFileAtomically(out + "/convergence.csv", fmt::to_string(curve_csv));
+  WriteFileAtomically(out + "/summary.csv", fmt::to_string(summary_csv));
+  for (const Problem& p : b.problems) RunGnuplot(out, ConvergenceScript(b, p));
+  return Interrupted() ? InterruptExitStatus() : 0;
+}
+
+}  // namespace twbmr

@@ -1,5 +1,7 @@
 #include "apps/search_bench.h"
 
+#include "apps/search_strategy.h"
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -29,19 +31,6 @@ struct Problem {
   std::string bound_metric;  // empty: the stage as it is
   double bound = 0;
   long budget = 0;           // evaluations per run
-};
-
-struct StrategyOptimizer {
-  OptimizerSpec spec;  // max_evals set per problem from share
-  double share = 1;    // of each start's evaluations
-};
-
-// A way to spend a budget: screening, starts, optimizers in sequence.
-struct Strategy {
-  std::string name;
-  double screen = 0;  // fraction of the budget spent screening
-  int starts = 1;
-  std::vector<StrategyOptimizer> optimizers;
 };
 
 struct BenchSpec {
@@ -77,9 +66,7 @@ Problem ReadProblem(MapReader r) {
     b.Finish();
     p.stage = WithHardBound(p.stage, p.bound_metric, p.bound);
   }
-  long per_start = 0;
-  for (const OptimizerSpec& o : p.stage.optimizers) per_start += o.max_evals;
-  p.budget = p.stage.screen + per_start * p.stage.starts;  // the stage's own budget unless given
+  p.budget = BudgetOf(p.stage);  // the stage's own budget unless given
   int budget = 0;
   if (r.Read("budget", &budget)) {
     if (budget < 100) r.Fail("budget", fmt::format("must be >= 100 evaluations, got {}", budget));
@@ -87,32 +74,6 @@ Problem ReadProblem(MapReader r) {
   }
   r.Finish();
   return p;
-}
-
-Strategy ReadStrategy(MapReader r) {
-  Strategy s;
-  if (!r.Read("name", &s.name)) r.FailMissing("name");
-  if (r.Read("screen", &s.screen) && !(s.screen >= 0 && s.screen < 1)) r.Fail("screen", "must be a fraction in [0, 1)");
-  if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", "must be >= 1");
-  const YAML::Node list = r.Node("optimizers");
-  if (!list.IsSequence() || list.size() == 0) r.Fail("optimizers", "expected a non-empty list");
-  double total = 0;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    MapReader o(list[i], r.KeyPath(fmt::format("optimizers[{}]", i)), r.file());
-    StrategyOptimizer so;
-    if (!o.Read("algorithm", &so.spec.algorithm)) o.FailMissing("algorithm");
-    so.spec.where = o.Locate("algorithm");
-    o.Read("share", &so.share);
-    if (!(so.share > 0)) o.Fail("share", "must be > 0");
-    o.Read("population", &so.spec.population);
-    o.Read("sigma", &so.spec.sigma);
-    o.Finish();
-    total += so.share;
-    s.optimizers.push_back(so);
-  }
-  for (StrategyOptimizer& o : s.optimizers) o.share /= total;
-  r.Finish();
-  return s;
 }
 
 BenchSpec ReadBench(const std::string& path) {
@@ -137,26 +98,6 @@ BenchSpec ReadBench(const std::string& path) {
   return b;
 }
 
-// The strategy's stage for a problem: the same cost, its own search, exactly
-// the problem's budget (the screening takes what the starts leave over).
-StageSpec Posed(const Problem& p, const Strategy& s) {
-  StageSpec stage = p.stage;
-  stage.starts = s.starts;
-  const long screen = static_cast<long>(s.screen * p.budget);
-  const long per_start = (p.budget - screen) / s.starts;
-  stage.screen = s.screen > 0 ? static_cast<int>(p.budget - per_start * s.starts) : 0;
-  stage.optimizers.clear();
-  long given = 0;
-  for (std::size_t i = 0; i < s.optimizers.size(); ++i) {
-    OptimizerSpec o = s.optimizers[i].spec;
-    const bool last = i + 1 == s.optimizers.size();
-    o.max_evals = static_cast<int>(last ? per_start - given : static_cast<long>(s.optimizers[i].share * per_start));
-    given += o.max_evals;
-    stage.optimizers.push_back(o);
-  }
-  return stage;
-}
-
 struct Run {
   double cost = 0, settle = 0, swept = 0, seconds = 0;
   long evaluations = 0;
@@ -167,7 +108,7 @@ struct Run {
 Run RunOnce(const Problem& p, const Strategy& s, unsigned long seed, int threads, bool progress) {
   Job job = p.job;
   job.tuning->seed = seed;
-  job.tuning->stages = {Posed(p, s)};
+  job.tuning->stages = {Posed(p.stage, s, p.budget)};
   Run run;
   TuneOptions o;
   o.threads = threads;

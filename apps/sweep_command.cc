@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "apps/search_strategy.h"
 #include "io/atomic_file.h"
 #include "report/gnuplot.h"
 #include "base/input_error.h"
@@ -33,6 +34,8 @@ struct SweepOptions {
   double settle = 3.0;  // s, the settling bound the torque-limit search asks for
   double budget = 1.0;  // fraction of the stage's evaluations
   double torque_limit = 0;  // N m per wheel for a requirement sweep (0: none)
+  std::string strategy;     // a strategy of `strategies` instead of the stage's own search
+  std::string strategies = "bench/search.yaml";
   int threads = 0;
   bool quiet = false;
 };
@@ -58,7 +61,9 @@ const StageSpec& FindStage(const Job& job, const std::string& name) {
 // The job with one value applied: the stage alone, its budget scaled.
 Job Variant(const Job& base, const StageSpec& stage, const SweepOptions& o, double value, bool torque) {
   Job job = base;
-  StageSpec s = WithBudgetScaled(stage, o.budget);
+  // Another strategy spends the stage's own budget its way.
+  const StageSpec searched = o.strategy.empty() ? stage : Posed(stage, LoadStrategy(o.strategies, o.strategy), BudgetOf(stage));
+  StageSpec s = WithBudgetScaled(searched, o.budget);
   if (torque) {
     LimitTorque(&job, value);
     s = WithHardSettling(s, o.settle);
@@ -191,6 +196,9 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
   sub->add_option("--torque-limit", o->torque_limit,
                   "Per-wheel torque limit (N m) of every scenario in a requirement sweep: a front a motor can drive")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--strategy", o->strategy,
+                  "Search each point with this strategy of --strategies (at the stage's budget) instead of the stage's own");
+  sub->add_option("--strategies", o->strategies, "Strategies file (twbmr bench --search's)")->capture_default_str();
   sub->add_option("--settle", o->settle, "Settling bound of the torque-limit search (s)")->capture_default_str();
   sub->add_option("--budget", o->budget, "Fraction of the stage's evaluations per value")
       ->capture_default_str()->check(CLI::Range(0.01, 10.0));

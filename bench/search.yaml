@@ -1,20 +1,26 @@
 # Search strategies compared by `twbmr bench --search bench/search.yaml`:
-# each strategy searches each problem's stage (same cost, same box) with the
-# problem's budget, once per seed. A strategy's `screen` is the fraction of
-# the budget spent on its quasi-random design; the rest is split evenly over
-# its starts, and each start's share over its optimizers.
+# each strategy searches each problem's stage (same cost) with the problem's
+# budget, once per seed. A strategy's `screen` is the fraction of the budget
+# spent on its quasi-random design; the rest is split evenly over its starts,
+# and each start's share over its optimizers. A strategy's `free:` replaces
+# or adds to the stage's bounds (its own box).
 seeds: [1, 2, 3]
 problems:
-  - {name: overshoot_0.40, job: ../configs/paper.yaml, stage: balancing, bound: {overshoot_alpha: 0.40}, budget: 26400}
-  - {name: overshoot_0.60, job: ../configs/paper.yaml, stage: balancing, bound: {overshoot_alpha: 0.60}, budget: 26400}
+  # The paper job's balancing stage as `twbmr tune` runs it (settling hard, overshoot soft).
+  - {name: paper_balancing, job: ../configs/paper.yaml, stage: balancing}
+  # The same stage with the overshoot bound hard, as `twbmr sweep` poses each point of the front.
+  - {name: overshoot_0.40, job: ../configs/paper.yaml, stage: balancing, bound: {overshoot_alpha: 0.40}}
+  - {name: overshoot_0.60, job: ../configs/paper.yaml, stage: balancing, bound: {overshoot_alpha: 0.60}}
+  # Half the robot stage's own budget (3600): each evaluation is 24 runs
+  # (3 scenarios x 8 plants), and the benchmark runs 12 of them.
   - {name: robot_robust, job: ../configs/robot.yaml, identified: ../configs/robot_identified.yaml, stage: robust,
-     budget: 3600}
+     budget: 1800}
 strategies:
-  # What the paper job shipped with before: CRS2 then a subplex polish, 8 starts.
+  # The shipped jobs' search: CRS2 then a subplex polish.
   - name: crs2_sbplx
     starts: 8
     optimizers: [{algorithm: GN_CRS2_LM, share: 0.758}, {algorithm: LN_SBPLX, share: 0.242}]
-  # The plain baseline: random (here quasi-random) screening, Nelder-Mead from the best 12.
+  # The plain baseline: (quasi-)random screening, Nelder-Mead from the best 12.
   - name: screen_neldermead
     screen: 0.1515
     starts: 12
@@ -23,13 +29,18 @@ strategies:
   - name: ipop_cmaes
     starts: 8
     optimizers: [{algorithm: cmaes, sigma: 0.3}]
-  # CMA-ES from the best 8 screened points.
-  - name: screen_cmaes
-    screen: 0.1515
-    starts: 8
-    optimizers: [{algorithm: cmaes, sigma: 0.1}]
-  # Subplex from the best 12 screened points.
-  - name: screen_sbplx
+  # Screening and subplex from the best 12, in a wider box with kx free:
+  # on the sliding manifold kx, gamma/zeta and c3 place the balancing poles,
+  # and the fastest bounded sets lie near the stage's lower bounds of c1, c2,
+  # c4, k1 and upper bound of k2.
+  - name: screen_sbplx_wide
     screen: 0.1515
     starts: 12
     optimizers: [{algorithm: LN_SBPLX}]
+    free:
+      kx: {lower: 0.01, upper: 10, scale: log}
+      c1: {lower: 1.0e-07, upper: 5, scale: log}
+      c2: {lower: 1.0e-07, upper: 5, scale: log}
+      c4: {lower: 1.0e-05, upper: 20, scale: log}
+      k1: {lower: 1.0e-05, upper: 300, scale: log}
+      k2: {lower: 0.01, upper: 5000, scale: log}

@@ -76,18 +76,13 @@ tuning:
   seed: 1
   stages:
     - name: balancing
-      # kx is free here too: on the sliding manifold the balancing loop's
-      # poles are placed by kx, gamma/zeta and c3 (README, "What the tuned
-      # paper set reaches"). The lower bounds of c1, c2, c4, k1 and the upper
-      # bound of k2 are wide because the fastest sets lie near them.
       free:
-        kx: {lower: 0.01, upper: 10, scale: log}
-        c1: {lower: 1.0e-07, upper: 5, scale: log}
-        c2: {lower: 1.0e-07, upper: 5, scale: log}
+        c1: {lower: 0.00001, upper: 5, scale: log}
+        c2: {lower: 0.00001, upper: 5, scale: log}
         c3: {lower: 0.1, upper: 50, scale: log}
-        c4: {lower: 1.0e-05, upper: 20, scale: log}
-        k1: {lower: 1.0e-05, upper: 300, scale: log}
-        k2: {lower: 0.01, upper: 5000, scale: log}
+        c4: {lower: 0.001, upper: 20, scale: log}
+        k1: {lower: 0.001, upper: 300, scale: log}
+        k2: {lower: 0.01, upper: 500, scale: log}
         gamma: {lower: 0.001, upper: 2, scale: log}
         zeta: {lower: 0.001, upper: 2, scale: log}
       cost:
@@ -96,13 +91,12 @@ tuning:
         requirements:
           settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
-      # The strategy that won `twbmr bench --search bench/search.yaml`
-      # (reports/search/): a quasi-random screening of 4008 points, then
-      # subplex from the best 12 of them; 26 400 evaluations in all.
-      screen: 4008
+      # The strategy that won this stage in `twbmr bench --search
+      # bench/search.yaml` (reports/search/, problem paper_balancing).
       optimizers:
-        - {algorithm: LN_SBPLX, max_evals: 1866}
-      starts: 12
+        - {algorithm: GN_CRS2_LM, max_evals: 2500}
+        - {algorithm: LN_SBPLX, max_evals: 800}
+      starts: 8
     - name: heading
       free:
         c5: {lower: 0.1, upper: 20, scale: log}
@@ -132,13 +126,13 @@ tuning:
       free:
         kx: {lower: 0.01, upper: 10, scale: log}
         kbeta: {lower: 0.01, upper: 10, scale: log}
-        c1: {lower: 1.0e-07, upper: 5, scale: log}
-        c2: {lower: 1.0e-07, upper: 5, scale: log}
+        c1: {lower: 0.00001, upper: 5, scale: log}
+        c2: {lower: 0.00001, upper: 5, scale: log}
         c3: {lower: 0.1, upper: 50, scale: log}
-        c4: {lower: 1.0e-05, upper: 20, scale: log}
+        c4: {lower: 0.001, upper: 20, scale: log}
         c5: {lower: 0.1, upper: 20, scale: log}
-        k1: {lower: 1.0e-05, upper: 300, scale: log}
-        k2: {lower: 0.01, upper: 5000, scale: log}
+        k1: {lower: 0.001, upper: 300, scale: log}
+        k2: {lower: 0.01, upper: 500, scale: log}
         k3: {lower: 0.001, upper: 20, scale: log}
         k4: {lower: 0.01, upper: 50, scale: log}
         gamma: {lower: 0.001, upper: 2, scale: log}

@@ -38,6 +38,8 @@ SensorModel ReadSensors(MapReader r);
 // `requirements: {metric: {max, weight}}`, `combine: sum|worst`, `weights`.
 CostSpec ReadCost(MapReader r, const Job& job);
 TuningSpec ReadTuning(MapReader r, const Job& job);
+// A stage's `free:` mapping: gain (or boundary_layer, eps) -> {lower, upper, scale}.
+std::vector<GainBound> ReadFree(MapReader free);
 
 // The job's scenarios named by a cost, in its order.
 std::vector<Scenario> ResolveScenarios(const Job& job, const CostSpec& cost);

@@ -72,22 +72,31 @@ OptimizerSpec ReadOptimizer(MapReader r) {
   return o;
 }
 
-StageSpec ReadStage(MapReader r, const Job& job) {
-  StageSpec s;
-  if (!r.Read("name", &s.name)) r.FailMissing("name");
-  if (!r.Has("free")) r.FailMissing("free");
-  MapReader free = r.Map("free");
+}  // namespace
+
+std::vector<GainBound> ReadFree(MapReader free) {
+  std::vector<GainBound> bounds;
   for (const std::string& name : free.Keys()) {
     // Beside the gains, the controller options a gain file carries.
     const int g = name == "boundary_layer" ? kFreeBoundaryLayer : name == "eps" ? kFreeEps : GainIndex(name);
     if (g < 0) {
       free.Fail(name, "not a gain (the gains are kx kbeta c1 c2 c3 c4 c5 k1 k2 k3 k4 gamma zeta) nor boundary_layer or eps");
     }
-    s.free.push_back(ReadGainBound(free.Map(name), g));
-    if (g == kFreeEps && !(s.free.back().lower > 0)) free.Fail(name, "eps must stay > 0: give lower > 0");
+    bounds.push_back(ReadGainBound(free.Map(name), g));
+    if (g == kFreeEps && !(bounds.back().lower > 0)) free.Fail(name, "eps must stay > 0: give lower > 0");
   }
-  if (s.free.empty()) r.Fail("free", "frees no gain");
+  if (bounds.empty()) free.Fail("", "frees no gain");
   free.Finish();
+  return bounds;
+}
+
+namespace {
+
+StageSpec ReadStage(MapReader r, const Job& job) {
+  StageSpec s;
+  if (!r.Read("name", &s.name)) r.FailMissing("name");
+  if (!r.Has("free")) r.FailMissing("free");
+  s.free = ReadFree(r.Map("free"));
   if (!r.Has("cost")) r.FailMissing("cost");
   s.cost = ReadCost(r.Map("cost"), job);
   if (!r.Has("optimizers")) r.FailMissing("optimizers");

@@ -1,19 +1,23 @@
 #!/usr/bin/env bash
 # The main job of the README: the identification example, the trade-offs the
 # paper's claims sit on (a Pareto front of settling time against the overshoot
-# bound, the same front under per-wheel torque limits, the torque-limit search, and the linear designs from growing initial
-# tilts that explain the overshoot limit), then the tuning of the paper's
+# bound, the same front under per-wheel torque limits, the torque-limit
+# search, and the linear designs from growing initial tilts that explain the
+# overshoot limit), then the tuning of the paper's
 # controller, whose report (reports/paper/report.md) shows all of them, and the
 # robot job (reports/robot/), whose Monte-Carlo the paper report compares.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build/twbmr identify configs/identify.yaml --out reports/paper/identify/identified.yaml --report reports/paper/identify
-build/twbmr sweep configs/paper.yaml --stage balancing --requirement overshoot_alpha \
+# The fronts are searched with the strategy that won the bounded problems of
+# `twbmr bench --search bench/search.yaml` (reports/search/).
+front=(--stage balancing --requirement overshoot_alpha --strategy screen_sbplx_wide --strategies bench/search.yaml)
+build/twbmr sweep configs/paper.yaml "${front[@]}" \
   --values 0.3,0.35,0.4,0.45,0.5,0.55,0.6,0.8,1,1.2 --budget 1 --quiet --out reports/paper/pareto
 # The same front re-tuned under per-wheel torque limits a motor can deliver.
 for limit in 50 100 200; do
-  build/twbmr sweep configs/paper.yaml --stage balancing --requirement overshoot_alpha --values 0.4,0.6,1 \
+  build/twbmr sweep configs/paper.yaml "${front[@]}" --values 0.4,0.6,1 \
     --torque-limit "$limit" --budget 1 --quiet --out "reports/paper/pareto_torque_$limit"
 done
 build/twbmr sweep configs/paper.yaml --stage balancing --torque-limits 10,20,30,50,100,200 \

@@ -1,13 +1,48 @@
 #include "tuner/cost_broker.h"
 
+#include <algorithm>
 #include <exception>
 
 namespace twbmr {
 
 CostBroker::CostBroker(int searchers) : slots_(static_cast<std::size_t>(searchers)) {}
 
+CostBroker::CostBroker(int searchers, int workers, EvaluateBatch evaluate, std::function<bool()> stop)
+    : slots_(static_cast<std::size_t>(searchers)),
+      free_workers_(workers),
+      direct_(std::move(evaluate)),
+      stop_(std::move(stop)) {}
+
+std::vector<Evaluation> CostBroker::AskWhenReady(std::vector<CostRequest> points) {
+  {
+    std::unique_lock<std::mutex> lock(mu_);
+    wake_searchers_.wait(lock, [&] { return free_workers_ > 0 || stopping_; });
+    if (!stopping_ && stop_()) stopping_ = true;
+    if (stopping_) {
+      wake_searchers_.notify_all();
+      throw SearchStopped();
+    }
+    --free_workers_;
+  }
+  std::vector<Evaluation> costs;
+  try {
+    costs = direct_(points);
+  } catch (...) {
+    std::lock_guard<std::mutex> lock(mu_);
+    ++free_workers_;
+    stopping_ = true;  // the others stop; this error goes up through its searcher
+    wake_searchers_.notify_all();
+    throw;
+  }
+  std::lock_guard<std::mutex> lock(mu_);
+  ++free_workers_;
+  wake_searchers_.notify_one();
+  return costs;
+}
+
 std::vector<Evaluation> CostBroker::Ask(int s, std::vector<CostRequest> points) {
   if (points.empty()) return {};
+  if (direct_) return AskWhenReady(std::move(points));
   std::unique_lock<std::mutex> lock(mu_);
   Slot& slot = slots_[static_cast<std::size_t>(s)];
   slot.points = std::move(points);
@@ -26,6 +61,14 @@ void CostBroker::Done(int s) {
 }
 
 void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()>& stop) {
+  if (direct_) {
+    // The searchers evaluate for themselves: wait for them all to end.
+    std::unique_lock<std::mutex> lock(mu_);
+    wake_driver_.wait(lock, [&] {
+      return std::all_of(slots_.begin(), slots_.end(), [](const Slot& s) { return s.state == State::kDone; });
+    });
+    return;
+  }
   std::exception_ptr error;
   for (;;) {
     std::vector<std::size_t> asking;

@@ -1,9 +1,14 @@
-// Searchers in lockstep: each searcher of a stage (an NLopt or pagmo run from
-// one start) runs in a thread of its own and asks for the costs of its points;
-// the broker waits until every searcher still running has asked, then has the
-// batch evaluator evaluate all their points at once. A searcher's points
-// depend only on its own costs, and its pruning bound is its own best, so a
-// stage's result does not depend on the number of workers or on timing.
+// The searchers of a stage (each an NLopt or pagmo run from one start) run in
+// threads of their own and ask the broker for the costs of their points. A
+// searcher's points depend only on its own costs, and its pruning bound is its
+// own best, so a stage's result depends neither on the number of workers nor
+// on timing, and the broker may serve them in either of two ways:
+// - lockstep: it waits until every searcher still running has asked, then
+//   has the batch evaluator evaluate all their points at once (what an
+//   evaluator that ships batches elsewhere needs, and what gives the search
+//   benchmark its evaluation order);
+// - as ready: a searcher evaluates its own points as soon as one of the
+//   workers is free, so that no worker waits for the slowest run of a batch.
 #pragma once
 
 #include <condition_variable>
@@ -28,7 +33,12 @@ class CostBroker {
   // evaluate: one batch, in order; stop: asked before each batch.
   using EvaluateBatch = std::function<std::vector<Evaluation>(const std::vector<CostRequest>&)>;
 
+  // Lockstep over the searchers.
   explicit CostBroker(int searchers);
+  // As ready: at most `workers` evaluations at once, each by `evaluate` on
+  // the asking searcher's thread (it must be safe to call concurrently);
+  // stop is asked before each.
+  CostBroker(int searchers, int workers, EvaluateBatch evaluate, std::function<bool()> stop);
 
   // From searcher s: the costs of its points, once the batch holding them
   // has been evaluated. Throws SearchStopped when the run stops.
@@ -37,7 +47,8 @@ class CostBroker {
   void Done(int s);
 
   // On the driving thread, while the searchers run: serves batches until
-  // every searcher is done. Rethrows the first error of an evaluation.
+  // every searcher is done (as ready: only waits for that). Rethrows the
+  // first error of an evaluation.
   void Serve(const EvaluateBatch& evaluate, const std::function<bool()>& stop);
 
  private:
@@ -49,9 +60,16 @@ class CostBroker {
     bool stopped = false;
   };
 
+  std::vector<Evaluation> AskWhenReady(std::vector<CostRequest> points);
+
   std::mutex mu_;
   std::condition_variable wake_driver_, wake_searchers_;
   std::vector<Slot> slots_;
+  // As ready: free workers, the evaluation, and whether the run stops.
+  int free_workers_ = 0;
+  EvaluateBatch direct_;
+  std::function<bool()> stop_;
+  bool stopping_ = false;
 };
 
 }  // namespace twbmr

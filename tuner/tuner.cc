@@ -176,12 +176,16 @@ std::vector<std::vector<double>> StartPoints(const StageSpec& stage, const Searc
 
 // The starts of a stage in lockstep: one thread each, their costs evaluated
 // in batches by the broker on this thread.
+// direct_workers > 0: served as ready by that many workers, each searcher
+// evaluating its own points with `direct`; else in lockstep batches.
 std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& space,
                                     const std::vector<std::vector<double>>& z0, unsigned long seed, int si,
                                     const std::map<std::pair<int, int>, std::vector<HistoryRow>>& replay,
-                                    const CostBroker::EvaluateBatch& evaluate) {
+                                    const CostBroker::EvaluateBatch& evaluate, int direct_workers,
+                                    const CostBroker::EvaluateBatch& direct) {
   const int n = static_cast<int>(z0.size());
-  CostBroker broker(n);
+  CostBroker broker = direct_workers > 0 ? CostBroker(n, direct_workers, direct, [] { return Interrupted(); })
+                                         : CostBroker(n);
   std::vector<std::unique_ptr<Searcher>> searchers;
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
   std::vector<std::thread> threads;
@@ -242,14 +246,28 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     const SearchSpace space(stage.free, current, options_tuned);
     Progress progress(options.progress, fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name),
                       StageBudget(stage));
-    const CostBroker::EvaluateBatch evaluate = [&](const std::vector<CostRequest>& batch) {
-      std::vector<Evaluation> costs = EvaluateCosts(*evaluator, objective, batch);
+    std::mutex counting;
+    const auto count = [&](const std::vector<Evaluation>& costs) {
+      const std::lock_guard<std::mutex> lock(counting);
       for (const Evaluation& e : costs) progress.Count(e.cost);
       if (options.on_batch) options.on_batch(costs);
-      evaluated += static_cast<long>(batch.size());
+      evaluated += static_cast<long>(costs.size());
       if (options.stop_after > 0 && evaluated >= options.stop_after) RequestStop();
+    };
+    const CostBroker::EvaluateBatch evaluate = [&](const std::vector<CostRequest>& batch) {
+      std::vector<Evaluation> costs = EvaluateCosts(*evaluator, objective, batch);
+      count(costs);
       return costs;
     };
+    // In this process, searchers evaluate as soon as a worker is free; the
+    // benchmark's convergence curves need the lockstep order instead.
+    const SerialEvaluator serial;
+    const CostBroker::EvaluateBatch direct = [&](const std::vector<CostRequest>& batch) {
+      std::vector<Evaluation> costs = EvaluateCosts(serial, objective, batch);
+      count(costs);
+      return costs;
+    };
+    const int direct_workers = evaluator->workers() > 1 && !options.on_batch && !options.lockstep ? evaluator->workers() : 0;
 
     const std::vector<std::vector<double>> design =
         ScreeningDesign(space, space.FromGainSet(current), stage.screen);
@@ -258,7 +276,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     std::vector<StartResult> starts;
     if (screened.size() == design.size() && !Interrupted()) {
       starts = SearchFrom(stage, space, StartPoints(stage, space, current, options.seed, stage_index, design, screened),
-                          options.seed, stage_index, replay, evaluate);
+                          options.seed, stage_index, replay, evaluate, direct_workers, direct);
     }
     progress.Finish();
     // Reduce in start order: ties go to the lower index.

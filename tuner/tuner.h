@@ -28,6 +28,9 @@ struct TuneOptions {
   // Called with each evaluated batch, in the order the search made them
   // (convergence curves of the search benchmark).
   std::function<void(const std::vector<Evaluation>&)> on_batch;
+  // Serve the searchers in lockstep batches even in this process (the
+  // result is the same either way; tests compare the two).
+  bool lockstep = false;
 };
 
 struct StageResult {

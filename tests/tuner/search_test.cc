@@ -16,8 +16,10 @@ namespace {
 
 Job SmallJob() { return LoadJob(std::string(TWBMR_SOURCE_DIR) + "/tests/data/tune_small.yaml"); }
 
-TuneResult TuneWith(const Job& job, int threads, long stop_after = 0, std::vector<HistoryRow> replay = {}) {
+TuneResult TuneWith(const Job& job, int threads, long stop_after = 0, std::vector<HistoryRow> replay = {},
+                    bool lockstep = false) {
   TuneOptions o;
+  o.lockstep = lockstep;
   o.threads = threads;
   o.seed = job.tuning->seed;
   o.progress = false;
@@ -66,6 +68,21 @@ TEST_P(PagmoMethod, SpendsItsBudgetExactlyImprovesAndIgnoresTheWorkers) {
     ASSERT_EQ(one.history[i].cost, three.history[i].cost) << i;
   }
   EXPECT_EQ(one.best.ToArray(), three.best.ToArray());
+}
+
+// Served in lockstep batches or as workers come free, the searchers ask for
+// the same points and get the same costs.
+TEST(Tuner, LockstepBatchesAndAsReadyServingGiveTheSameSearch) {
+  Job job = WithMethod("LN_SBPLX", 50, 60);
+  job.tuning->stages[0].optimizers.insert(job.tuning->stages[0].optimizers.begin(), WithMethod("cmaes", 40).tuning->stages[0].optimizers[0]);
+  const TuneResult ready = TuneWith(job, 3);
+  const TuneResult lockstep = TuneWith(job, 3, 0, {}, true);
+  ASSERT_EQ(ready.history.size(), lockstep.history.size());
+  for (std::size_t i = 0; i < ready.history.size(); ++i) {
+    ASSERT_EQ(ready.history[i].z, lockstep.history[i].z) << i;
+    ASSERT_EQ(ready.history[i].cost, lockstep.history[i].cost) << i;
+  }
+  EXPECT_EQ(ready.evaluations, 60 + 3 * 90);
 }
 
 INSTANTIATE_TEST_SUITE_P(Tuner, PagmoMethod, testing::Values("cmaes", "xnes", "sade", "de1220", "pso_gen"));

@@ -1,0 +1,77 @@
+#include "apps/search_strategy.h"
+
+#include <fmt/format.h>
+
+namespace twbmr {
+
+Strategy ReadStrategy(MapReader r) {
+  Strategy s;
+  if (!r.Read("name", &s.name)) r.FailMissing("name");
+  if (r.Read("screen", &s.screen) && !(s.screen >= 0 && s.screen < 1)) r.Fail("screen", "must be a fraction in [0, 1)");
+  if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", "must be >= 1");
+  if (r.Has("free")) s.free = ReadFree(r.Map("free"));
+  const YAML::Node list = r.Node("optimizers");
+  if (!list.IsSequence() || list.size() == 0) r.Fail("optimizers", "expected a non-empty list");
+  double total = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    MapReader o(list[i], r.KeyPath(fmt::format("optimizers[{}]", i)), r.file());
+    StrategyOptimizer so;
+    if (!o.Read("algorithm", &so.spec.algorithm)) o.FailMissing("algorithm");
+    so.spec.where = o.Locate("algorithm");
+    o.Read("share", &so.share);
+    if (!(so.share > 0)) o.Fail("share", "must be > 0");
+    o.Read("population", &so.spec.population);
+    o.Read("sigma", &so.spec.sigma);
+    o.Finish();
+    total += so.share;
+    s.optimizers.push_back(so);
+  }
+  for (StrategyOptimizer& o : s.optimizers) o.share /= total;
+  r.Finish();
+  return s;
+}
+
+Strategy LoadStrategy(const std::string& file, const std::string& name) {
+  MapReader root(LoadYamlFile(file), "", file);
+  const YAML::Node list = root.Node("strategies");
+  std::string have;
+  for (std::size_t i = 0; list.IsSequence() && i < list.size(); ++i) {
+    Strategy s = ReadStrategy(MapReader(list[i], fmt::format("strategies[{}]", i), file));
+    if (s.name == name) return s;
+    have += (have.empty() ? "" : ", ") + s.name;
+  }
+  throw InputError(file + ": strategies: no strategy named '" + name + "' (the file has: " + have + ")");
+}
+
+StageSpec Posed(const StageSpec& stage, const Strategy& s, long budget) {
+  StageSpec posed = stage;
+  for (const GainBound& b : s.free) {
+    bool replaced = false;
+    for (GainBound& own : posed.free) {
+      if (own.gain_index == b.gain_index) own = b, replaced = true;
+    }
+    if (!replaced) posed.free.push_back(b);
+  }
+  posed.starts = s.starts;
+  const long screen = static_cast<long>(s.screen * budget);
+  const long per_start = (budget - screen) / s.starts;
+  posed.screen = s.screen > 0 ? static_cast<int>(budget - per_start * s.starts) : 0;
+  posed.optimizers.clear();
+  long given = 0;
+  for (std::size_t i = 0; i < s.optimizers.size(); ++i) {
+    OptimizerSpec o = s.optimizers[i].spec;
+    const bool last = i + 1 == s.optimizers.size();
+    o.max_evals = static_cast<int>(last ? per_start - given : static_cast<long>(s.optimizers[i].share * per_start));
+    given += o.max_evals;
+    posed.optimizers.push_back(o);
+  }
+  return posed;
+}
+
+long BudgetOf(const StageSpec& stage) {
+  long per_start = 0;
+  for (const OptimizerSpec& o : stage.optimizers) per_start += o.max_evals;
+  return stage.screen + per_start * stage.starts;
+}
+
+}  // namespace twbmr

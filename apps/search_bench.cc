@@ -50,6 +50,11 @@ Problem ReadProblem(MapReader r) {
   if (!r.Read("job", &job)) r.FailMissing("job");
   r.Read("identified", &identified);
   if (!r.Read("stage", &stage)) r.FailMissing("stage");
+  for (const auto& [key, path] : {std::pair<const char*, std::string>{"job", job}, {"identified", identified}}) {
+    if (!path.empty() && !std::filesystem::exists(Relative(r.file(), path))) {
+      r.Fail(key, "no such file: " + Relative(r.file(), path));
+    }
+  }
   p.job = LoadJob(Relative(r.file(), job), "", identified.empty() ? "" : Relative(r.file(), identified));
   const StageSpec* found = nullptr;
   if (p.job.tuning) {

@@ -140,6 +140,7 @@ int RunSweep(const SweepOptions& o) {
   const Job base = LoadJob(o.job);
   if (!base.gains) throw InputError(o.job + ": gains: missing; the sweep starts from the job's gains");
   const StageSpec& stage = FindStage(base, o.stage);
+  if (!o.strategy.empty()) LoadStrategy(o.strategies, o.strategy);  // before any output
   MakeDirectories(o.out, "output");
   InstallInterruptHandlers();
   std::vector<Point> points;

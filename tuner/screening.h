@@ -5,6 +5,7 @@
 // a plateau of sets that fall, and a settling time that moves in steps.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "tuner/search_space.h"
@@ -12,8 +13,10 @@
 namespace twbmr {
 
 // The current point first, then n - 1 points of the Halton sequence (its
-// origin skipped).
-std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n);
+// origin skipped), shifted modulo 1 by a random vector of the seed (a
+// Cranley-Patterson rotation: as uniform, and another design per seed).
+std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n,
+                                                 std::uint64_t seed);
 
 // Indices of the k lowest costs, ties going to the lower index.
 std::vector<int> BestIndices(const std::vector<double>& costs, int k);

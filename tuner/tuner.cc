@@ -270,7 +270,8 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     const int direct_workers = evaluator->workers() > 1 && !options.on_batch && !options.lockstep ? evaluator->workers() : 0;
 
     const std::vector<std::vector<double>> design =
-        ScreeningDesign(space, space.FromGainSet(current), stage.screen);
+        ScreeningDesign(space, space.FromGainSet(current), stage.screen,
+                        options.seed * 1000003ull + static_cast<std::uint64_t>(si) * 1009ull + 0x5c7ee11ull);
     const std::size_t screen_rows = out.history.size();
     const std::vector<double> screened = Screen(design, space, stage_index, ReplayOf(replay, stage_index, -1), evaluate, &out);
     std::vector<StartResult> starts;

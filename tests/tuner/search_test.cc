@@ -99,7 +99,10 @@ TEST(Screening, DesignCoversTheLogScaledBoxAndStartsAtTheCurrentPoint) {
   const Job job = SmallJob();
   const SearchSpace space(job.tuning->stages[0].free, GainSet{*job.gains});
   const std::vector<double> current = space.FromGainSet(GainSet{*job.gains});
-  const auto design = ScreeningDesign(space, current, 500);
+  const auto design = ScreeningDesign(space, current, 500, 7);
+  const auto other = ScreeningDesign(space, current, 500, 8);
+  EXPECT_NE(design[1], other[1]);  // another seed, another design
+  EXPECT_EQ(design, ScreeningDesign(space, current, 500, 7));
   ASSERT_EQ(design.size(), 500u);
   EXPECT_EQ(design[0], current);
   const std::vector<double> lo = space.Lower(), hi = space.Upper();

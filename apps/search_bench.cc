@@ -177,7 +177,9 @@ int RunSearchBench(const std::string& file, const std::string& out, int threads,
       std::vector<Run> runs;
       for (unsigned long seed : b.seeds) {
         if (Interrupted()) break;
-        runs.push_back(RunOnce(p, s, seed, threads, progress));
+        Run run = RunOnce(p, s, seed, threads, progress);
+        if (Interrupted()) break;  // a run cut short is not a result; the finished ones are written below
+        runs.push_back(std::move(run));
         const Run& r = runs.back();
         fmt::format_to(std::back_inserter(runs_csv), "{},{},{},{},{},{},{},{},{},{:.2f}\n", p.name, s.name, seed,
                        r.evaluations, r.cost, r.up ? 1 : 0, r.settle, p.bound_metric, r.swept, r.seconds);

@@ -71,7 +71,7 @@ Problem ReadProblem(MapReader r) {
     b.Finish();
     p.stage = WithHardBound(p.stage, p.bound_metric, p.bound);
   }
-  p.budget = BudgetOf(p.stage);  // the stage's own budget unless given
+  p.budget = StageBudget(p.stage);  // the stage's own budget unless given
   int budget = 0;
   if (r.Read("budget", &budget)) {
     if (budget < 100) r.Fail("budget", fmt::format("must be >= 100 evaluations, got {}", budget));

@@ -68,10 +68,4 @@ StageSpec Posed(const StageSpec& stage, const Strategy& s, long budget) {
   return posed;
 }
 
-long BudgetOf(const StageSpec& stage) {
-  long per_start = 0;
-  for (const OptimizerSpec& o : stage.optimizers) per_start += o.max_evals;
-  return stage.screen + per_start * stage.starts;
-}
-
 }  // namespace twbmr

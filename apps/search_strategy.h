@@ -34,7 +34,4 @@ Strategy LoadStrategy(const std::string& file, const std::string& name);
 // leave over).
 StageSpec Posed(const StageSpec& stage, const Strategy& s, long budget);
 
-// A stage's own budget: screen + starts x its optimizers' evaluations.
-long BudgetOf(const StageSpec& stage);
-
 }  // namespace twbmr

@@ -62,7 +62,7 @@ const StageSpec& FindStage(const Job& job, const std::string& name) {
 Job Variant(const Job& base, const StageSpec& stage, const SweepOptions& o, double value, bool torque) {
   Job job = base;
   // Another strategy spends the stage's own budget its way.
-  const StageSpec searched = o.strategy.empty() ? stage : Posed(stage, LoadStrategy(o.strategies, o.strategy), BudgetOf(stage));
+  const StageSpec searched = o.strategy.empty() ? stage : Posed(stage, LoadStrategy(o.strategies, o.strategy), StageBudget(stage));
   StageSpec s = WithBudgetScaled(searched, o.budget);
   if (torque) {
     LimitTorque(&job, value);

@@ -93,12 +93,6 @@ void CheckOptimizer(const OptimizerSpec& o, const SearchSpace& space) {
                                o.where, o.algorithm));
 }
 
-long StageBudget(const StageSpec& stage) {
-  long per_start = 0;
-  for (const OptimizerSpec& o : stage.optimizers) per_start += o.max_evals;
-  return stage.screen + per_start * stage.starts;
-}
-
 // One start: the stage's optimizers in sequence, each from the best so far.
 void RunStart(const StageSpec& stage, unsigned long seed, Searcher* searcher) {
   StartResult& r = searcher->result();
@@ -220,6 +214,12 @@ std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& s
 }
 
 }  // namespace
+
+long StageBudget(const StageSpec& stage) {
+  long per_start = 0;
+  for (const OptimizerSpec& o : stage.optimizers) per_start += o.max_evals;
+  return stage.screen + per_start * stage.starts;
+}
 
 GainSet JobGainSet(const Job& job) { return {*job.gains, job.controller.boundary_layer, job.controller.eps}; }
 

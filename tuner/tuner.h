@@ -55,6 +55,9 @@ struct TuneResult {
   std::vector<HistoryRow> history;  // in (stage, start, evaluation) order
 };
 
+// A stage's evaluation budget: screen + starts x its optimizers' evaluations.
+long StageBudget(const StageSpec& stage);
+
 // The job's gains with its controller options: where tuning starts.
 GainSet JobGainSet(const Job& job);
 

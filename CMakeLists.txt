@@ -10,6 +10,7 @@ option(TWBMR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(TWBMR_TSAN "Build with ThreadSanitizer" OFF)
 option(TWBMR_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(TWBMR_PYTHON "Build the Python module (import twbmr) into build/python" ON)
+option(TWBMR_MPI "Spread tune, sweep and robustness over MPI ranks (mpirun -np N build/twbmr ...)" ON)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
@@ -23,6 +24,15 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 # fast-cpp-csv-parser (Debian's libfccp-dev) is header-only.
 find_path(TWBMR_FCCP_INCLUDE libfccp/csv.h REQUIRED)
+if(TWBMR_MPI)
+  # Open MPI or MPICH from Debian (scripts/install_deps.sh installs Open MPI);
+  # -DTWBMR_MPI=OFF builds the same binary for one process.
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "MPI not found: run scripts/install_deps.sh (libopenmpi-dev), or configure with -DTWBMR_MPI=OFF "
+                        "for a build that runs in one process")
+  endif()
+endif()
 if(TWBMR_PYTHON)
   # Debian's Python, where Debian's numpy, scipy and pytest are; pybind11
   # builds the module against it.

@@ -1,16 +1,42 @@
 // twbmr: tune and identify the hybrid backstepping + FTSMC controller of a
 // two-wheeled balancing robot.
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <new>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/exceptions.h>
 
 #include "apps/command.h"
 #include "base/input_error.h"
+#include "batch/processes.h"
 
 namespace {
+
+// The commands whose work an MPI job spreads over its ranks.
+const std::vector<std::string> kMpiCommands = {"tune", "sweep", "robustness"};
+
+// The error's message and status. In an MPI job of several ranks the others
+// may be waiting for this one in a collective, so it ends the whole job
+// (MPI_Abort, with this status). Before the first collective every rank has
+// met the same error (they read the same input): rank 0 alone says it; after
+// it, a rank names itself.
+int Fail(const std::string& message, int status) {
+  using twbmr::ProcessCount;
+  if (ProcessCount() == 1) {
+    std::cerr << "twbmr: error: " << message << "\n";
+    return status;
+  }
+  if (twbmr::IsRootProcess()) {
+    std::cerr << "twbmr: error: " << message << "\n" << std::flush;
+  } else if (twbmr::CollectivesStarted()) {
+    std::cerr << "twbmr: error on rank " << twbmr::ProcessRank() << " of " << ProcessCount() << ": " << message << "\n"
+              << std::flush;
+  }
+  twbmr::AbortAllProcesses(status);
+}
 
 // Every exception ends here with a message and an exit status; nothing
 // aborts. Bad input is 2; anything else is a failure of the run, 1.
@@ -18,26 +44,22 @@ int RunReportingErrors(const std::function<int()>& run) {
   try {
     return run();
   } catch (const twbmr::InputError& e) {
-    std::cerr << "twbmr: error: " << e.what() << "\n";
-    return 2;
+    return Fail(e.what(), 2);
   } catch (const YAML::Exception& e) {
-    std::cerr << "twbmr: error: " << e.what() << "\n";
-    return 2;
+    return Fail(e.what(), 2);
   } catch (const std::bad_alloc&) {
-    std::cerr << "twbmr: error: out of memory (the job asks for more than this machine has)\n";
-    return 2;
+    return Fail("out of memory (the job asks for more than this machine has)", 2);
   } catch (const std::exception& e) {
-    std::cerr << "twbmr: error: " << e.what() << "\n";
-    return 1;
+    return Fail(e.what(), 1);
   } catch (...) {
-    std::cerr << "twbmr: error: an unknown error stopped the run\n";
-    return 1;
+    return Fail("an unknown error stopped the run", 1);
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  const twbmr::ProcessSession processes(&argc, &argv);
   CLI::App app{"twbmr: simulate, tune, identify and check the hybrid backstepping + FTSMC controller "
                "of a two-wheeled balancing mobile robot"};
   app.require_subcommand(1);
@@ -63,15 +85,19 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    if (twbmr::IsRootProcess()) app.exit(e);
     return 2;  // usage errors share the bad-input status
   }
   // Subcommands are listed in registration order, the order of runners.
   const std::vector<CLI::App*> subcommands = app.get_subcommands({});
   for (std::size_t i = 0; i < subcommands.size(); ++i) {
-    if (subcommands[i]->parsed()) {
-      return RunReportingErrors(runners[i]);
+    if (!subcommands[i]->parsed()) continue;
+    const std::string name = subcommands[i]->get_name();
+    if (twbmr::ProcessCount() > 1 && std::find(kMpiCommands.begin(), kMpiCommands.end(), name) == kMpiCommands.end()) {
+      return Fail("'" + name + "' runs in one process; of the commands only tune, sweep and robustness spread "
+                  "over MPI ranks (run it without mpirun)", 2);
     }
+    return RunReportingErrors(runners[i]);
   }
   return 2;
 }

@@ -9,6 +9,7 @@
 #include "apps/job_gains.h"
 #include "base/input_error.h"
 #include "base/interrupt.h"
+#include "batch/processes.h"
 #include "io/job_reader.h"
 #include "io/yaml_reader.h"
 #include "io/uncertainty_reader.h"
@@ -55,7 +56,9 @@ int RunRobustnessCommand(const RobustnessCommandOptions& o) {
   const CostSpec criteria = RobustnessCriteria(job);
   InstallInterruptHandlers();
   const auto results = RunRobustness(job, gains, criteria, options);
-  if (Interrupted()) {
+  const bool stopped = AgreeStop();
+  if (!IsRootProcess()) return stopped ? InterruptExitStatus() : 0;  // rank 0 alone writes
+  if (stopped) {
     std::cerr << "twbmr: robustness interrupted; nothing written\n";
     return InterruptExitStatus();
   }

@@ -7,14 +7,17 @@
 // figure of the front. Its front_settle_all column is, for a requirement
 // sweep, the fastest set of the whole sweep that meets the row's bound; for a
 // torque-limit sweep (where a set is tuned for its own clamp), the row's own.
+#include <array>
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <limits>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "batch/processes.h"
 #include "apps/search_strategy.h"
 #include "io/atomic_file.h"
 #include "report/gnuplot.h"
@@ -94,6 +97,40 @@ Point MeasurePoint(const Job& job, const TuneResult& r, double value, const std:
   return p;
 }
 
+// A point as doubles after its index: what ranks send each other.
+constexpr int kPointWidth = 8 + kNumGains;
+
+void EncodePoint(const Point& p, std::vector<double>* out) {
+  out->insert(out->end(), {p.value, p.cost, p.settle, p.overshoot, p.peak, p.swept, p.front, p.up ? 1.0 : 0.0});
+  const std::array<double, kNumGains> g = p.gains.ToArray();
+  out->insert(out->end(), g.begin(), g.end());
+}
+
+// The points of every rank ([index, point]...), in index order, up to the
+// first one missing (a rank interrupted before it).
+std::vector<Point> PointsInOrder(const std::vector<double>& rows) {
+  std::map<int, Point> by_index;
+  for (std::size_t at = 0; at + 1 + kPointWidth <= rows.size(); at += 1 + kPointWidth) {
+    const double* x = rows.data() + at + 1;
+    Point p;
+    p.value = x[0], p.cost = x[1], p.settle = x[2], p.overshoot = x[3], p.peak = x[4], p.swept = x[5], p.front = x[6];
+    p.up = x[7] != 0;
+    std::array<double, kNumGains> g;
+    std::copy(x + 8, x + 8 + kNumGains, g.begin());
+    p.gains = Gains::FromArray(g);
+    by_index[static_cast<int>(rows[at])] = p;
+  }
+  std::vector<Point> points;
+  for (int i = 0; by_index.count(i); ++i) points.push_back(by_index[i]);
+  return points;
+}
+
+void PrintPoint(const Point& p, bool torque, const std::string& requirement) {
+  std::cout << fmt::format("{} {:>8.4g}: settle {:.3f} s, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
+                           torque ? "torque limit" : requirement, p.value, p.settle, p.overshoot, p.peak,
+                           p.up ? "" : " (falls)");
+}
+
 // Each search is local and noisy, so a looser bound's own run may settle later
 // than a set found for a tighter one. The front is what the sweep as a whole
 // knows: for each bound, the fastest set of any of its runs that meets it.
@@ -143,20 +180,30 @@ int RunSweep(const SweepOptions& o) {
   if (!o.strategy.empty()) LoadStrategy(o.strategies, o.strategy);  // before any output
   MakeDirectories(o.out, "output");
   InstallInterruptHandlers();
-  std::vector<Point> points;
-  for (double value : torque ? o.torque_limits : o.values) {
-    const Job job = Variant(base, stage, o, value, torque);
+  const std::vector<double>& values = torque ? o.torque_limits : o.values;
+  // In an MPI job each rank tunes every N-th point with its own threads, and
+  // the points come back to every rank in order.
+  const int ranks = ProcessCount();
+  std::vector<double> mine;
+  for (std::size_t i = static_cast<std::size_t>(ProcessRank()); i < values.size(); i += static_cast<std::size_t>(ranks)) {
+    const Job job = Variant(base, stage, o, values[i], torque);
     TuneOptions t;
     t.threads = o.threads;
     t.seed = base.tuning->seed;
-    t.progress = !o.quiet;
+    t.progress = !o.quiet && ranks == 1;
+    t.in_this_process = true;
     const TuneResult r = Tune(job, *job.tuning, t);
     if (r.interrupted) break;  // keep the points done so far
-    points.push_back(MeasurePoint(job, r, value, torque ? "" : o.requirement));
-    const Point& p = points.back();
-    std::cout << fmt::format("{} {:>8.4g}: settle {:.3f} s, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
-                             torque ? "torque limit" : o.requirement, value, p.settle, p.overshoot, p.peak,
-                             p.up ? "" : " (falls)");
+    const Point p = MeasurePoint(job, r, values[i], torque ? "" : o.requirement);
+    mine.push_back(static_cast<double>(i));
+    EncodePoint(p, &mine);
+    if (ranks == 1) PrintPoint(p, torque, o.requirement);
+  }
+  std::vector<Point> points = PointsInOrder(AllGatherDoubles(mine));
+  const bool stopped = AgreeStop();
+  if (!IsRootProcess()) return stopped ? InterruptExitStatus() : 0;  // rank 0 alone writes
+  if (ranks > 1) {
+    for (const Point& p : points) PrintPoint(p, torque, o.requirement);
   }
   if (!torque) {
     FillFront(&points);
@@ -180,7 +227,7 @@ int RunSweep(const SweepOptions& o) {
       std::cout << fmt::format("no torque limit of the sweep settles by {} s\n", o.settle);
     }
   }
-  return Interrupted() ? InterruptExitStatus() : 0;
+  return stopped ? InterruptExitStatus() : 0;
 }
 
 }  // namespace

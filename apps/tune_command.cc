@@ -6,6 +6,7 @@
 
 #include "apps/command.h"
 #include "apps/job_gains.h"
+#include "batch/processes.h"
 #include "report/metrics_table.h"
 #include "io/atomic_file.h"
 #include "tuner/checkpoint.h"
@@ -43,12 +44,22 @@ int RunTune(const TuneCommandOptions& o) {
   options.seed = o.seed >= 0 ? static_cast<unsigned long>(o.seed) : job.tuning->seed;
   options.progress = !o.quiet;
   options.stop_after = o.stop_after;
-  if (!o.resume.empty()) options.replay = ReadCheckpoint(o.resume + "/checkpoint.csv", job_hash, options.seed);
-  MakeDirectories(out, "output");
+  const std::string checkpoint = out + "/checkpoint.csv";
+  if (!o.resume.empty()) options.replay = ReadCheckpoint(checkpoint, job_hash, options.seed);
+  // Every rank of an MPI job runs the search; rank 0 alone writes.
+  const bool writes = IsRootProcess();
+  std::unique_ptr<CheckpointLog> log;
+  if (writes) {
+    MakeDirectories(out, "output");
+    log = std::make_unique<CheckpointLog>(checkpoint, job_hash, options.seed, !o.resume.empty());
+    options.on_record = [&log](const HistoryRow& row) { log->Append(row); };
+  }
   InstallInterruptHandlers();
   const TuneResult r = Tune(job, *job.tuning, options);
+  if (!writes) return r.interrupted ? InterruptExitStatus() : 0;
+  log->Close();
   // Always: an interrupted run resumes from it, a finished one documents itself.
-  WriteFileAtomically(out + "/checkpoint.csv", FormatCheckpointCsv(r, job_hash, options.seed));
+  WriteFileAtomically(checkpoint, FormatCheckpointCsv(r, job_hash, options.seed));
 
   if (!r.stabilising && !r.interrupted) {
     std::cerr << "twbmr: no stabilising gain set was found within the bounds of stage '" << r.stages.back().name
@@ -75,6 +86,7 @@ int RunTune(const TuneCommandOptions& o) {
   std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet) std::cout << FormatMetricsTable(names, metrics);
+  if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
   return r.interrupted ? InterruptExitStatus() : 0;
 }
 

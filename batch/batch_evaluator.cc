@@ -4,6 +4,11 @@
 
 #include <exception>
 
+#include "batch/processes.h"
+#ifdef TWBMR_MPI
+#include "batch/mpi_evaluator.h"
+#endif
+
 namespace twbmr {
 
 std::vector<double> SerialEvaluator::Map(int n, int width, const Task& task) const {
@@ -31,10 +36,17 @@ std::vector<double> OpenMpEvaluator::Map(int n, int width, const Task& task) con
   return out;
 }
 
-std::unique_ptr<BatchEvaluator> MakeEvaluator(int threads) {
+std::unique_ptr<BatchEvaluator> MakeLocalEvaluator(int threads) {
   const int n = threads > 0 ? threads : omp_get_max_threads();
   if (n == 1) return std::make_unique<SerialEvaluator>();
   return std::make_unique<OpenMpEvaluator>(n);
+}
+
+std::unique_ptr<BatchEvaluator> MakeEvaluator(int threads) {
+#ifdef TWBMR_MPI
+  if (ProcessCount() > 1) return std::make_unique<MpiEvaluator>(MakeLocalEvaluator(threads));
+#endif
+  return MakeLocalEvaluator(threads);
 }
 
 }  // namespace twbmr

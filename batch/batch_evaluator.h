@@ -50,6 +50,11 @@ class OpenMpEvaluator final : public BatchEvaluator {
 };
 
 // Serial for one thread, OpenMP otherwise; threads <= 0: OpenMP's default.
+// In an MPI job of several ranks, that many threads on each rank, behind an
+// MpiEvaluator.
+// A collective in an MPI job: every rank makes it at the same point.
 std::unique_ptr<BatchEvaluator> MakeEvaluator(int threads);
+// This process's threads only, in an MPI job too (a rank's own work).
+std::unique_ptr<BatchEvaluator> MakeLocalEvaluator(int threads);
 
 }  // namespace twbmr

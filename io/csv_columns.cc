@@ -25,14 +25,12 @@ bool ReadRow(CsvReader& in, std::array<char*, N>& cells, std::index_sequence<I..
   return in.read_row(cells[I]...);
 }
 
-}  // namespace
-
-template <std::size_t N>
-std::vector<CsvRow<N>> ReadCsvColumns(const std::string& path, const std::array<const char*, N>& columns,
-                                      int skip_lines, std::vector<std::string>* skipped) {
+template <std::size_t N, class... Source>
+std::vector<CsvRow<N>> ReadColumns(const std::string& path, const std::array<const char*, N>& columns, int skip_lines,
+                                   std::vector<std::string>* skipped, Source&&... source) {
   std::vector<CsvRow<N>> rows;
   try {
-    Reader<N> in(path);
+    Reader<N> in(path, std::forward<Source>(source)...);
     for (int i = 0; i < skip_lines; ++i) {
       const char* line = in.next_line();
       if (line == nullptr) throw InputError(fmt::format("{}:{}: the file ends before its header", path, i + 1));
@@ -56,10 +54,27 @@ std::vector<CsvRow<N>> ReadCsvColumns(const std::string& path, const std::array<
   return rows;
 }
 
+}  // namespace
+
+template <std::size_t N>
+std::vector<CsvRow<N>> ReadCsvColumns(const std::string& path, const std::array<const char*, N>& columns,
+                                      int skip_lines, std::vector<std::string>* skipped) {
+  return ReadColumns(path, columns, skip_lines, skipped);
+}
+
+template <std::size_t N>
+std::vector<CsvRow<N>> ReadCsvColumnsOfText(const std::string& path, const std::string& text,
+                                            const std::array<const char*, N>& columns, int skip_lines,
+                                            std::vector<std::string>* skipped) {
+  return ReadColumns(path, columns, skip_lines, skipped, text.data(), text.data() + text.size());
+}
+
 template std::vector<CsvRow<5>> ReadCsvColumns<5>(const std::string&, const std::array<const char*, 5>&, int,
                                                   std::vector<std::string>*);
 template std::vector<CsvRow<6>> ReadCsvColumns<6>(const std::string&, const std::array<const char*, 6>&, int,
                                                   std::vector<std::string>*);
+template std::vector<CsvRow<6>> ReadCsvColumnsOfText<6>(const std::string&, const std::string&,
+                                                        const std::array<const char*, 6>&, int, std::vector<std::string>*);
 template std::vector<CsvRow<8>> ReadCsvColumns<8>(const std::string&, const std::array<const char*, 8>&, int,
                                                   std::vector<std::string>*);
 template std::vector<CsvRow<3>> ReadCsvColumns<3>(const std::string&, const std::array<const char*, 3>&, int,

@@ -21,6 +21,12 @@ template <std::size_t N>
 std::vector<CsvRow<N>> ReadCsvColumns(const std::string& path, const std::array<const char*, N>& columns,
                                       int skip_lines = 0, std::vector<std::string>* skipped = nullptr);
 
+// The same, of text already read from path (named in the messages).
+template <std::size_t N>
+std::vector<CsvRow<N>> ReadCsvColumnsOfText(const std::string& path, const std::string& text,
+                                            const std::array<const char*, N>& columns, int skip_lines = 0,
+                                            std::vector<std::string>* skipped = nullptr);
+
 // A cell as a double: decimal, hexadecimal (%a), nan or inf; an InputError
 // "path:line: column: ..." when it is anything else.
 double CsvNumber(const std::string& cell, const std::string& path, unsigned line, const char* column);

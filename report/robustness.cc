@@ -12,6 +12,8 @@
 
 #include "base/interrupt.h"
 #include "batch/batch_evaluator.h"
+#include "batch/processes.h"
+#include "batch/run_codec.h"
 #include "core/simulator.h"
 #include "io/atomic_file.h"
 #include "report/gnuplot.h"
@@ -205,33 +207,47 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
     results.push_back(std::move(r));
   }
   const int total = n * static_cast<int>(results.size());
-  std::atomic<int> done{0};
-  std::mutex print;
+  // Each run comes back as a row of doubles, its metrics and its kept trace
+  // (runs may be evaluated on other ranks of an MPI job). A completed run
+  // keeps as many rows as the nominal one, a fallen run fewer.
+  int max_rows = 0;
+  for (const ScenarioRobustness& r : results) max_rows = std::max(max_rows, static_cast<int>(r.t.size()));
+  const int width = kMetricsWidth + 1 + max_rows;
+  const std::unique_ptr<BatchEvaluator> evaluator = MakeEvaluator(options.threads);
+  // In chunks: between two, the progress line and the (agreed) decision to stop.
+  const int chunk = std::max(256, 8 * evaluator->workers());
   const auto t0 = std::chrono::steady_clock::now();
-  double last_print = -1;
-  // Each run fills its own slot (its traces feed the envelope figures).
-  MakeEvaluator(options.threads)->Map(total, 0, [&](int i, double*) {
-    ScenarioRobustness& r = results[static_cast<std::size_t>(i / n)];
-    const int j = i % n;
-    const Scenario sc = SampleScenario(*job.FindScenario(r.scenario), drawn[j], j);
-    SampleRun& run = r.runs[static_cast<std::size_t>(j)];
-    run.sample = j;
-    run.drawn = drawn[j];
-    run.noise_seed = sc.sensors.seed;
-    run.metrics = TraceRun(job.plant, gains, sc, criteria.bands, &run.alpha, &run.e_x);
-    const int now = ++done;
-    if (options.progress) {
-      const std::unique_lock<std::mutex> lock(print, std::try_to_lock);
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (lock.owns_lock() && (t - last_print >= 0.5 || now == total)) {
-        last_print = t;
-        std::cerr << fmt::format("\rrobustness: {}/{} runs, {:.1f} s elapsed, ETA {:.0f} s   ", now, total, t,
-                                 std::max(0.0, t * (static_cast<double>(total) / now - 1)))
-                  << std::flush;
-      }
+  const bool progress = options.progress && IsRootProcess();
+  for (int begin = 0; begin < total && !AgreeStop(); begin += chunk) {
+    const int count = std::min(chunk, total - begin);
+    const std::vector<double> rows = evaluator->Map(count, width, [&](int k, double* out) {
+      const int i = begin + k;
+      const int j = i % n;
+      const Scenario sc = SampleScenario(*job.FindScenario(results[static_cast<std::size_t>(i / n)].scenario), drawn[j], j);
+      std::vector<float> alpha, e_x;
+      EncodeMetrics(TraceRun(job.plant, gains, sc, criteria.bands, &alpha, &e_x), out);
+      EncodeTracePair(alpha, e_x, max_rows, out + kMetricsWidth);
+    });
+    for (int k = 0; k < count; ++k) {
+      const int i = begin + k, j = i % n;
+      ScenarioRobustness& r = results[static_cast<std::size_t>(i / n)];
+      SampleRun& run = r.runs[static_cast<std::size_t>(j)];
+      const double* row = rows.data() + static_cast<std::size_t>(k) * width;
+      run.sample = j;
+      run.drawn = drawn[j];
+      run.noise_seed = SampleScenario(*job.FindScenario(r.scenario), drawn[j], j).sensors.seed;
+      run.metrics = DecodeMetrics(row);
+      DecodeTracePair(row + kMetricsWidth, &run.alpha, &run.e_x);
     }
-  });
-  if (options.progress) std::cerr << "\n";
+    if (progress) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const int now = begin + count;
+      std::cerr << fmt::format("\rrobustness: {}/{} runs, {:.1f} s elapsed, ETA {:.0f} s   ", now, total, t,
+                               std::max(0.0, t * (static_cast<double>(total) / now - 1)))
+                << std::flush;
+    }
+  }
+  if (progress) std::cerr << "\n";
   return results;
 }
 

@@ -18,8 +18,9 @@ const HistoryRow* Searcher::Replayed(const std::vector<double>& z, std::size_t a
   return &row;
 }
 
-void Searcher::Record(const std::vector<double>& z, double cost, const std::string& outcome) {
+void Searcher::Record(const std::vector<double>& z, double cost, const std::string& outcome, bool replayed) {
   result_.history.push_back({stage_, start_, static_cast<int>(result_.history.size()), cost, outcome, z});
+  if (!replayed && on_record_ && *on_record_) (*on_record_)(result_.history.back());
   ++spent_;
   if (cost < result_.best_cost) {
     result_.best_cost = cost;
@@ -51,9 +52,9 @@ std::vector<double> Searcher::Costs(const std::vector<std::vector<double>>& poin
   for (std::size_t i = 0; i < n; ++i) {
     if (replayed[i]) {
       ++result_.replayed;
-      Record(points[i], replayed[i]->cost, replayed[i]->outcome);
+      Record(points[i], replayed[i]->cost, replayed[i]->outcome, true);
     } else {
-      Record(points[i], answers[next].cost, answers[next].Describe());
+      Record(points[i], answers[next].cost, answers[next].Describe(), false);
       ++next;
     }
     costs.push_back(result_.history.back().cost);

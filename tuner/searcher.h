@@ -4,6 +4,7 @@
 // recorded in the start's history, and counted against the budget.
 #pragma once
 
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
@@ -53,11 +54,15 @@ class Searcher {
   void SetBudget(long evaluations) { budget_ = evaluations; }
   long Spent() const { return spent_; }
 
+  // Called with each new evaluation as it is recorded (not with replayed
+  // ones); from this searcher's thread.
+  void OnRecord(const std::function<void(const HistoryRow&)>* sink) { on_record_ = sink; }
+
   const SearchSpace& space() const { return space_; }
   StartResult& result() { return result_; }
 
  private:
-  void Record(const std::vector<double>& z, double cost, const std::string& outcome);
+  void Record(const std::vector<double>& z, double cost, const std::string& outcome, bool replayed);
   const HistoryRow* Replayed(const std::vector<double>& z, std::size_t ahead) const;
 
   CostBroker* broker_;
@@ -65,6 +70,7 @@ class Searcher {
   const SearchSpace& space_;
   int stage_, start_;
   const std::vector<HistoryRow>* replay_;
+  const std::function<void(const HistoryRow&)>* on_record_ = nullptr;
   long budget_ = 0, spent_ = 0;
   StartResult result_;
 };

@@ -16,6 +16,7 @@
 #include "base/input_error.h"
 #include "base/interrupt.h"
 #include "batch/cost_batch.h"
+#include "batch/processes.h"
 #include "core/random.h"
 #include "io/job_reader.h"
 #include "tuner/cost_broker.h"
@@ -114,10 +115,11 @@ void RunStart(const StageSpec& stage, unsigned long seed, Searcher* searcher) {
 // replayed where the checkpoint has them. Returns the design's costs so far.
 std::vector<double> Screen(const std::vector<std::vector<double>>& design, const SearchSpace& space, int stage,
                            const std::vector<HistoryRow>* replay, const CostBroker::EvaluateBatch& evaluate,
-                           TuneResult* out) {
+                           const std::function<void(const HistoryRow&)>& on_record,
+                           const std::function<bool()>& stopped, TuneResult* out) {
   constexpr std::size_t kChunk = 256;
   std::vector<double> costs;
-  for (std::size_t begin = 0; begin < design.size() && !Interrupted(); begin += kChunk) {
+  for (std::size_t begin = 0; begin < design.size() && !stopped(); begin += kChunk) {
     const std::size_t end = std::min(design.size(), begin + kChunk);
     std::vector<CostRequest> ask;
     std::vector<std::size_t> asked;
@@ -136,6 +138,7 @@ std::vector<double> Screen(const std::vector<std::vector<double>>& design, const
         row.cost = answers[next].cost;
         row.outcome = answers[next].Describe();
         ++next;
+        if (on_record) on_record(row);
       } else {
         row.cost = (*replay)[i].cost;
         row.outcome = (*replay)[i].outcome;
@@ -176,7 +179,9 @@ std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& s
                                     const std::vector<std::vector<double>>& z0, unsigned long seed, int si,
                                     const std::map<std::pair<int, int>, std::vector<HistoryRow>>& replay,
                                     const CostBroker::EvaluateBatch& evaluate, int direct_workers,
-                                    const CostBroker::EvaluateBatch& direct) {
+                                    const CostBroker::EvaluateBatch& direct,
+                                    const std::function<void(const HistoryRow&)>* on_record,
+                                    const std::function<bool()>& stopped) {
   const int n = static_cast<int>(z0.size());
   CostBroker broker = direct_workers > 0 ? CostBroker(n, direct_workers, direct, [] { return Interrupted(); })
                                          : CostBroker(n);
@@ -186,6 +191,7 @@ std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& s
   for (int i = 0; i < n; ++i) {
     searchers.push_back(std::make_unique<Searcher>(&broker, i, space, si, i, ReplayOf(replay, si, i)));
     searchers.back()->result().z_best = z0[static_cast<std::size_t>(i)];
+    searchers.back()->OnRecord(on_record);
   }
   for (int i = 0; i < n; ++i) {
     threads.emplace_back([&, i] {
@@ -199,7 +205,7 @@ std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& s
   }
   std::exception_ptr served;
   try {
-    broker.Serve(evaluate, [] { return Interrupted(); });
+    broker.Serve(evaluate, stopped);
   } catch (...) {
     served = std::current_exception();
   }
@@ -234,7 +240,12 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
   CheckTuning(job, spec);
   TuneResult out;
   const auto replay = GroupReplay(options.replay);
-  const std::unique_ptr<BatchEvaluator> evaluator = MakeEvaluator(options.threads);
+  // Every rank of an MPI job takes part in each batch and in each decision to
+  // stop, unless this tuning is this rank's alone.
+  const bool shared = ProcessCount() > 1 && !options.in_this_process;
+  const std::unique_ptr<BatchEvaluator> evaluator =
+      shared ? MakeEvaluator(options.threads) : MakeLocalEvaluator(options.threads);
+  const std::function<bool()> stopped = [shared] { return shared ? AgreeStop() : Interrupted(); };
   long evaluated = 0;
   out.start = *job.gains;
   GainSet current = JobGainSet(job);
@@ -244,7 +255,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     const int stage_index = static_cast<int>(si);
     const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
     const SearchSpace space(stage.free, current, options_tuned);
-    Progress progress(options.progress, fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name),
+    Progress progress(options.progress && IsRootProcess(), fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name),
                       StageBudget(stage));
     std::mutex counting;
     const auto count = [&](const std::vector<Evaluation>& costs) {
@@ -267,24 +278,27 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
       count(costs);
       return costs;
     };
-    const int direct_workers = evaluator->workers() > 1 && !options.on_batch && !options.lockstep ? evaluator->workers() : 0;
+    const bool as_ready = !shared && evaluator->workers() > 1 && !options.on_batch && !options.lockstep;
+    const int direct_workers = as_ready ? evaluator->workers() : 0;
 
     const std::vector<std::vector<double>> design =
         ScreeningDesign(space, space.FromGainSet(current), stage.screen,
                         options.seed * 1000003ull + static_cast<std::uint64_t>(si) * 1009ull + 0x5c7ee11ull);
     const std::size_t screen_rows = out.history.size();
-    const std::vector<double> screened = Screen(design, space, stage_index, ReplayOf(replay, stage_index, -1), evaluate, &out);
+    const std::vector<double> screened =
+        Screen(design, space, stage_index, ReplayOf(replay, stage_index, -1), evaluate, options.on_record, stopped, &out);
     std::vector<StartResult> starts;
-    if (screened.size() == design.size() && !Interrupted()) {
+    const bool screened_all = screened.size() == design.size() && !stopped();
+    if (screened_all) {
       starts = SearchFrom(stage, space, StartPoints(stage, space, current, options.seed, stage_index, design, screened),
-                          options.seed, stage_index, replay, evaluate, direct_workers, direct);
+                          options.seed, stage_index, replay, evaluate, direct_workers, direct, &options.on_record, stopped);
     }
     progress.Finish();
     // Reduce in start order: ties go to the lower index.
     StageResult sr;
     sr.name = stage.name;
     sr.evaluations = static_cast<int>(out.history.size() - screen_rows);
-    out.interrupted = screened.size() < design.size() || Interrupted();
+    out.interrupted = !screened_all || stopped();
     std::size_t best = 0;
     for (std::size_t i = 0; i < starts.size(); ++i) {
       if (starts[i].best_cost < starts[best].best_cost) best = i;

@@ -3,7 +3,9 @@
 // starts (the best screened points, else the current gains and random
 // points) are searched in lockstep, every cost going through the batch
 // evaluator; results are reduced by start index, so the gains do not depend
-// on the thread count.
+// on the thread count. In an MPI job every rank runs the same search and
+// the batches are split over the ranks (batch/processes.h): searchers are
+// then always served in lockstep, and stop decisions are agreed by all ranks.
 #pragma once
 
 #include <functional>
@@ -28,6 +30,13 @@ struct TuneOptions {
   // Called with each evaluated batch, in the order the search made them
   // (convergence curves of the search benchmark).
   std::function<void(const std::vector<Evaluation>&)> on_batch;
+  // Called with each new evaluation (not the replayed ones) as soon as it is
+  // recorded, from any searcher's thread: the checkpoint appended as the run
+  // goes (tuner/checkpoint.h), so that a killed run loses nothing gathered.
+  std::function<void(const HistoryRow&)> on_record;
+  // In an MPI job, tune with this rank's threads alone (a sweep hands whole
+  // tunings to ranks); otherwise every rank takes part in every batch.
+  bool in_this_process = false;
   // Serve the searchers in lockstep batches even in this process (the
   // result is the same either way; tests compare the two).
   bool lockstep = false;

@@ -1,0 +1,84 @@
+#include "batch/mpi_evaluator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <exception>
+#include <stdexcept>
+
+#include <mpi.h>
+
+#include "batch/processes.h"
+
+namespace twbmr {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int CheckedCount(std::size_t doubles) {
+  if (doubles > static_cast<std::size_t>(INT_MAX)) {
+    throw std::runtime_error("a batch's results exceed what one MPI message holds (2^31 doubles); use fewer samples per run");
+  }
+  return static_cast<int>(doubles);
+}
+
+}  // namespace
+
+MpiEvaluator::MpiEvaluator(std::unique_ptr<BatchEvaluator> inner) : inner_(std::move(inner)) {
+  MarkCollectiveStarted();
+  const int mine = inner_->workers();
+  MPI_Allreduce(&mine, &workers_, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+}
+
+int MpiEvaluator::workers() const { return workers_; }
+
+std::vector<double> MpiEvaluator::Map(int n, int width, const Task& task) const {
+  if (width <= 0) throw std::logic_error("MpiEvaluator::Map: results must be returned, not written in place");
+  const auto t0 = std::chrono::steady_clock::now();
+  StartClaims();
+  // This rank's claims, each as [start, count, results of the count tasks].
+  const int threads = inner_->workers();
+  std::vector<double> mine;
+  std::exception_ptr error;
+  for (int start = ClaimTasks(threads); start < n && !error; start = ClaimTasks(threads)) {
+    const int count = std::min(threads, n - start);
+    try {
+      const std::vector<double> r = inner_->Map(count, width, [&](int k, double* out) { task(start + k, out); });
+      mine.push_back(start);
+      mine.push_back(count);
+      mine.insert(mine.end(), r.begin(), r.end());
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
+  // Sizes and failures, then the claims of every rank.
+  const int ranks = ProcessCount();
+  int head[2] = {CheckedCount(mine.size()), error ? 1 : 0};
+  std::vector<int> heads(2 * static_cast<std::size_t>(ranks));
+  MPI_Allgather(head, 2, MPI_INT, heads.data(), 2, MPI_INT, MPI_COMM_WORLD);
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
+  std::size_t total = 0;
+  for (int r = 0; r < ranks; ++r) {
+    if (heads[2 * r + 1]) {
+      if (error) std::rethrow_exception(error);
+      throw std::runtime_error("a task of this batch failed on rank " + std::to_string(r));
+    }
+    counts[r] = heads[2 * r];
+    offsets[r] = CheckedCount(total);
+    total += static_cast<std::size_t>(counts[r]);
+  }
+  std::vector<double> all(total);
+  MPI_Allgatherv(mine.data(), head[0], MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  std::vector<double> out(static_cast<std::size_t>(n) * static_cast<std::size_t>(width));
+  for (std::size_t at = 0; at < all.size();) {
+    const std::size_t start = static_cast<std::size_t>(all[at]), count = static_cast<std::size_t>(all[at + 1]);
+    std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(at + 2), count * width, out.begin() + static_cast<std::ptrdiff_t>(start * width));
+    at += 2 + count * width;
+  }
+  CountCollective(static_cast<double>(all.size() * sizeof(double)), SecondsSince(t0));
+  return out;
+}
+
+}  // namespace twbmr

@@ -1,10 +1,12 @@
 // twbmr: tune and identify the hybrid backstepping + FTSMC controller of a
 // two-wheeled balancing robot.
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <iostream>
 #include <new>
 #include <string>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/exceptions.h>
@@ -19,23 +21,22 @@ namespace {
 const std::vector<std::string> kMpiCommands = {"tune", "sweep", "robustness"};
 
 // The error's message and status. In an MPI job of several ranks the others
-// may be waiting for this one in a collective, so it ends the whole job
-// (MPI_Abort, with this status). Before the first collective every rank has
-// met the same error (they read the same input): rank 0 alone says it; after
-// it, a rank names itself.
+// may be waiting for this one in a collective, so the job ends (MPI_Abort,
+// with this status). Most errors are every rank's (they read the same
+// input): rank 0 says it and ends the job at once; another rank waits a
+// moment for that, and only when the job is still running (the error is its
+// own) says it, naming itself, and ends the job.
 int Fail(const std::string& message, int status) {
   using twbmr::ProcessCount;
-  if (ProcessCount() == 1) {
-    std::cerr << "twbmr: error: " << message << "\n";
-    return status;
-  }
-  if (twbmr::IsRootProcess()) {
-    std::cerr << "twbmr: error: " << message << "\n" << std::flush;
-  } else if (twbmr::CollectivesStarted()) {
+  if (ProcessCount() > 1 && !twbmr::IsRootProcess()) {
+    std::this_thread::sleep_for(std::chrono::seconds(2));
     std::cerr << "twbmr: error on rank " << twbmr::ProcessRank() << " of " << ProcessCount() << ": " << message << "\n"
               << std::flush;
+    twbmr::AbortAllProcesses(status);
   }
-  twbmr::AbortAllProcesses(status);
+  std::cerr << "twbmr: error: " << message << "\n" << std::flush;
+  if (ProcessCount() > 1) twbmr::AbortAllProcesses(status);
+  return status;
 }
 
 // Every exception ends here with a message and an exit status; nothing

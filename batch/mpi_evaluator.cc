@@ -27,7 +27,6 @@ int CheckedCount(std::size_t doubles) {
 }  // namespace
 
 MpiEvaluator::MpiEvaluator(std::unique_ptr<BatchEvaluator> inner) : inner_(std::move(inner)) {
-  MarkCollectiveStarted();
   const int mine = inner_->workers();
   MPI_Allreduce(&mine, &workers_, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
 }

@@ -16,7 +16,6 @@ namespace {
 int g_rank = 0;
 int g_count = 1;
 bool g_mpi = false;
-bool g_collectives = false;
 CollectiveTraffic g_traffic;
 int g_claims = 0;  // one process's counter
 #ifdef TWBMR_MPI
@@ -70,8 +69,6 @@ ProcessSession::~ProcessSession() {
 
 int ProcessRank() { return g_rank; }
 int ProcessCount() { return g_count; }
-bool CollectivesStarted() { return g_collectives; }
-void MarkCollectiveStarted() { g_collectives = true; }
 
 void AbortAllProcesses(int status) {
 #ifdef TWBMR_MPI
@@ -83,7 +80,6 @@ void AbortAllProcesses(int status) {
 std::vector<double> AllGatherDoubles(const std::vector<double>& mine) {
 #ifdef TWBMR_MPI
   if (g_count > 1) {
-    MarkCollectiveStarted();
     const int size = static_cast<int>(mine.size());
     std::vector<int> sizes(static_cast<std::size_t>(g_count)), offsets(static_cast<std::size_t>(g_count));
     MPI_Allgather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
@@ -104,7 +100,6 @@ void StartClaims() {
   g_claims = 0;
 #ifdef TWBMR_MPI
   if (g_count == 1) return;
-  MarkCollectiveStarted();
   if (g_rank == 0) {
     const int zero = 0;
     int old = 0;
@@ -148,7 +143,6 @@ bool AgreeStop() {
   bool stop = Interrupted();
 #ifdef TWBMR_MPI
   if (g_count > 1) {
-    MarkCollectiveStarted();
     int local = stop ? 1 : 0, any = 0;
     MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
     stop = any != 0;

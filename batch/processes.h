@@ -26,12 +26,6 @@ int ProcessRank();   // 0 .. ProcessCount()-1
 int ProcessCount();  // 1 without MPI
 inline bool IsRootProcess() { return ProcessRank() == 0; }
 
-// Whether a collective operation has taken place: before it, every rank has
-// seen the same input, so an error is every rank's and each may end on its
-// own; after it, an error of one rank would leave the others waiting.
-bool CollectivesStarted();
-void MarkCollectiveStarted();
-
 // Ends every rank of the job with this status (MPI_Abort); exits this process
 // otherwise.
 [[noreturn]] void AbortAllProcesses(int status);

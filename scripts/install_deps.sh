@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libcli11-dev libfmt-dev libfccp-dev
   python3 python3-yaml
   pybind11-dev python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest
+  libopenmpi-dev openmpi-bin
   gnuplot-nox
 )
 # Extra packages some scripts need (e.g. clang for scripts/fuzz.sh).

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 EXTRA_PACKAGES="clang libomp-dev" bash scripts/install_deps.sh
-CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_TSAN=ON -DTWBMR_PYTHON=OFF >/dev/null
+CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_TSAN=ON -DTWBMR_PYTHON=OFF -DTWBMR_MPI=OFF >/dev/null
 cmake --build build-tsan -j "$(nproc)" --target twbmr tuner_test search_test batch_evaluator_test cli_test
 # ignore_noninstrumented_modules: the OpenMP runtime itself is not built with TSan.
 export TSAN_OPTIONS="halt_on_error=1 ignore_noninstrumented_modules=1"

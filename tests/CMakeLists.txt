@@ -65,6 +65,16 @@ add_test(NAME PyYaml.ReadsEveryFileTwbmrWritesWithNumbersAsNumbers
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/python/yaml_files_test.py
                  $<TARGET_FILE:twbmr> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pyyaml_work)
 
+# An MPI job of 2 ranks writes the files of one process (tune, sweep,
+# robustness), survives a dead rank in its checkpoint, and resumes across
+# rank counts.
+if(TWBMR_MPI)
+  add_test(NAME Mpi.TwoRanksWriteTheFilesOfOneProcess
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/same_files_test.sh $<TARGET_FILE:twbmr> ${MPIEXEC_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_work)
+  set_tests_properties(Mpi.TwoRanksWriteTheFilesOfOneProcess PROPERTIES TIMEOUT 900)
+endif()
+
 # The Python module and `twbmr export`, tested from Python (pytest), and the
 # notebook example run headless.
 if(TWBMR_PYTHON)

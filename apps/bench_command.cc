@@ -7,6 +7,7 @@
 // its log, one thread. Every mode ends with the process's peak memory.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
@@ -14,6 +15,8 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "batch/batch_evaluator.h"
+#include "batch/processes.h"
 #include "apps/job_gains.h"
 #include "apps/search_bench.h"
 #include "objectives/metrics.h"
@@ -36,6 +39,8 @@ struct BenchOptions {
   std::string search;  // a search benchmark file
   std::string out = "search_bench";
   int threads = 0;
+  int batches = 0;     // time this many empty batches through the batch evaluator
+  int batch_size = 8;  // tasks in each
 };
 
 // Peak resident memory of this process so far (Linux reports KiB).
@@ -82,7 +87,31 @@ int RunTuneBench(const Job& job) {
   return 0;
 }
 
+// The cost of a batch itself: tasks that only write their index, so that the
+// time is the evaluator's (in an MPI job, the claims and the exchange).
+int RunBatchBench(const BenchOptions& o) {
+  const std::unique_ptr<BatchEvaluator> evaluator = MakeEvaluator(1);
+  constexpr int kWidth = 5;  // a cost's doubles (batch/cost_batch.cc)
+  const auto task = [](int i, double* out) { std::fill(out, out + kWidth, static_cast<double>(i)); };
+  for (int i = 0; i < 100; ++i) evaluator->Map(o.batch_size, kWidth, task);  // warm-up
+  std::vector<double> us;
+  for (int i = 0; i < o.batches; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<double> r = evaluator->Map(o.batch_size, kWidth, task);
+    us.push_back(1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (r[static_cast<std::size_t>(kWidth) * (o.batch_size - 1)] != o.batch_size - 1) throw std::logic_error("batch out of order");
+  }
+  std::sort(us.begin(), us.end());
+  if (!IsRootProcess()) return 0;
+  std::cout << fmt::format("evaluator: {}\nranks: {}\nbatch_tasks: {}\nbatch_bytes: {}\nbatches: {}\n", evaluator->name(),
+                           ProcessCount(), o.batch_size, o.batch_size * kWidth * sizeof(double), o.batches);
+  std::cout << fmt::format("us_per_batch_median: {:.2f}\nus_per_batch_p90: {:.2f}\n", us[us.size() / 2], us[us.size() * 9 / 10]);
+  return 0;
+}
+
 int RunBench(const BenchOptions& o) {
+  if (o.batches > 0) return RunBatchBench(o);
+  if (ProcessCount() > 1) throw InputError("bench: under MPI only --batches runs (the others time one process)");
   if (!o.search.empty()) return RunSearchBench(o.search, o.out, o.threads, false);
   Job job = LoadJob(o.job);
   if (o.tune) return RunTuneBench(job);
@@ -122,6 +151,9 @@ std::function<int()> AddBenchCommand(CLI::App& app) {
                   "Compare the search strategies FILE lists (bench/search.yaml) at equal budgets over seeds");
   sub->add_option("--out", o->out, "Where --search writes its tables and figures")->capture_default_str();
   sub->add_option("--threads", o->threads, "Threads of --search (0: all cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--batches", o->batches, "Time this many empty batches through the batch evaluator (the MPI overhead "
+                                          "of a batch under mpirun)")->check(CLI::PositiveNumber);
+  sub->add_option("--batch-size", o->batch_size, "Tasks in each of --batches")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_flag("--tune", o->tune, "Time the job's tuning with 1 and 2 threads: evaluations per second and speedup");
   return [o] { return RunBench(*o); };
 }

@@ -18,7 +18,7 @@
 namespace {
 
 // The commands whose work an MPI job spreads over its ranks.
-const std::vector<std::string> kMpiCommands = {"tune", "sweep", "robustness"};
+const std::vector<std::string> kMpiCommands = {"tune", "sweep", "robustness", "bench"};
 
 // The error's message and status. In an MPI job of several ranks the others
 // may be waiting for this one in a collective, so the job ends (MPI_Abort,
@@ -95,8 +95,8 @@ int main(int argc, char** argv) {
     if (!subcommands[i]->parsed()) continue;
     const std::string name = subcommands[i]->get_name();
     if (twbmr::ProcessCount() > 1 && std::find(kMpiCommands.begin(), kMpiCommands.end(), name) == kMpiCommands.end()) {
-      return Fail("'" + name + "' runs in one process; of the commands only tune, sweep and robustness spread "
-                  "over MPI ranks (run it without mpirun)", 2);
+      return Fail("'" + name + "' runs in one process; of the commands only tune, sweep, robustness (and bench "
+                  "--batches) spread over MPI ranks (run it without mpirun)", 2);
     }
     return RunReportingErrors(runners[i]);
   }

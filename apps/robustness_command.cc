@@ -65,6 +65,7 @@ int RunRobustnessCommand(const RobustnessCommandOptions& o) {
   std::cout << fmt::format("{} samples per scenario, plant seed {}\n", options.samples, options.seed)
             << SummariseRobustness(job, u, criteria, results, options);
   if (!o.out.empty()) std::cout << "\nwrote " << o.out << "/samples.csv and " << o.out << "/report.md\n";
+  if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
   return 0;
 }
 

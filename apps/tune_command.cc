@@ -46,6 +46,7 @@ int RunTune(const TuneCommandOptions& o) {
   options.stop_after = o.stop_after;
   const std::string checkpoint = out + "/checkpoint.csv";
   if (!o.resume.empty()) options.replay = ReadCheckpoint(checkpoint, job_hash, options.seed);
+  CheckTuning(job, *job.tuning);  // before any file is created
   // Every rank of an MPI job runs the search; rank 0 alone writes.
   const bool writes = IsRootProcess();
   std::unique_ptr<CheckpointLog> log;

@@ -35,13 +35,25 @@ int MpiEvaluator::workers() const { return workers_; }
 
 std::vector<double> MpiEvaluator::Map(int n, int width, const Task& task) const {
   if (width <= 0) throw std::logic_error("MpiEvaluator::Map: results must be returned, not written in place");
-  const auto t0 = std::chrono::steady_clock::now();
-  StartClaims();
-  // This rank's claims, each as [start, count, results of the count tasks].
+  // Time in MPI calls: the overhead of the batch, with the wait for the
+  // slowest rank at the exchange.
+  double in_mpi = 0;
+  const auto timed = [&in_mpi](auto&& call) {
+    const auto t0 = std::chrono::steady_clock::now();
+    call();
+    in_mpi += SecondsSince(t0);
+  };
+  timed([] { StartClaims(); });
   const int threads = inner_->workers();
+  const auto claim = [&] {
+    int first = 0;
+    timed([&] { first = ClaimTasks(threads); });
+    return first;
+  };
+  // This rank's claims, each as [start, count, results of the count tasks].
   std::vector<double> mine;
   std::exception_ptr error;
-  for (int start = ClaimTasks(threads); start < n && !error; start = ClaimTasks(threads)) {
+  for (int start = claim(); start < n && !error; start = claim()) {
     const int count = std::min(threads, n - start);
     try {
       const std::vector<double> r = inner_->Map(count, width, [&](int k, double* out) { task(start + k, out); });
@@ -56,7 +68,7 @@ std::vector<double> MpiEvaluator::Map(int n, int width, const Task& task) const 
   const int ranks = ProcessCount();
   int head[2] = {CheckedCount(mine.size()), error ? 1 : 0};
   std::vector<int> heads(2 * static_cast<std::size_t>(ranks));
-  MPI_Allgather(head, 2, MPI_INT, heads.data(), 2, MPI_INT, MPI_COMM_WORLD);
+  timed([&] { MPI_Allgather(head, 2, MPI_INT, heads.data(), 2, MPI_INT, MPI_COMM_WORLD); });
   std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
   std::size_t total = 0;
   for (int r = 0; r < ranks; ++r) {
@@ -69,14 +81,16 @@ std::vector<double> MpiEvaluator::Map(int n, int width, const Task& task) const 
     total += static_cast<std::size_t>(counts[r]);
   }
   std::vector<double> all(total);
-  MPI_Allgatherv(mine.data(), head[0], MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  timed([&] {
+    MPI_Allgatherv(mine.data(), head[0], MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  });
   std::vector<double> out(static_cast<std::size_t>(n) * static_cast<std::size_t>(width));
   for (std::size_t at = 0; at < all.size();) {
     const std::size_t start = static_cast<std::size_t>(all[at]), count = static_cast<std::size_t>(all[at + 1]);
     std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(at + 2), count * width, out.begin() + static_cast<std::ptrdiff_t>(start * width));
     at += 2 + count * width;
   }
-  CountCollective(static_cast<double>(all.size() * sizeof(double)), SecondsSince(t0));
+  CountCollective(static_cast<double>(all.size() * sizeof(double)), in_mpi);
   return out;
 }
 

@@ -135,7 +135,7 @@ void CountCollective(double bytes, double seconds) {
 std::string FormatTraffic(const CollectiveTraffic& t) {
   const double per = t.batches > 0 ? 1.0 / static_cast<double>(t.batches) : 0.0;
   return fmt::format("mpi: {} ranks, {} batches gathered, {:.3g} MB in all ({:.0f} B per batch), {:.2f} s in collectives "
-                     "on rank 0 ({:.3g} ms per batch, waiting for the slowest share included)",
+                     "on rank 0 ({:.3g} ms per batch, waiting for the slowest rank included)",
                      g_count, t.batches, t.bytes / 1e6, t.bytes * per, t.seconds, 1e3 * t.seconds * per);
 }
 

@@ -17,6 +17,7 @@ trap 'rm -rf "$work"' EXIT
 # Open MPI refuses root unless told (CI and containers run as root).
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 declare -A times
+pairs=""  # 2x1 / 1x2 of each round: the machine's drift cancels within a round
 for ((r = 1; r <= runs; r++)); do
   for config in 1x1 1x2 2x1; do
     case $config in
@@ -29,6 +30,8 @@ for ((r = 1; r <= runs; r++)); do
     end=$(date +%s.%N)
     t=$(awk -v a="$start" -v b="$end" 'BEGIN {print b - a}')
     times[$config]+="$t "
+    [ "$config" = 1x2 ] && t12=$t
+    [ "$config" = 2x1 ] && pairs+="$(awk -v a="$t" -v b="$t12" 'BEGIN {print a / b}') "
     printf 'run %d, %s (ranks x threads): %.2f s\n' "$r" "$config" "$t"
   done
 done
@@ -37,7 +40,8 @@ m11=$(median "${times[1x1]}")
 m12=$(median "${times[1x2]}")
 m21=$(median "${times[2x1]}")
 printf 'median 1x1: %.2f s\nmedian 1x2: %.2f s\nmedian 2x1: %.2f s\n' "$m11" "$m12" "$m21"
-awk -v a="$m11" -v b="$m12" -v c="$m21" 'BEGIN {printf "speedup 1x2: %.3f\nspeedup 2x1: %.3f\n2x1 / 1x2: %.3f\n", a / b, a / c, c / b}'
+awk -v a="$m11" -v b="$m12" -v c="$m21" 'BEGIN {printf "speedup 1x2: %.3f\nspeedup 2x1: %.3f\n2x1 / 1x2 (of the medians): %.3f\n", a / b, a / c, c / b}'
+printf '2x1 / 1x2 (median of the rounds'"'"' ratios: %s): %.3f\n' "$pairs" "$(median "$pairs")"
 same=yes
 for d in "$work"/*_*/; do
   diff -r -x '*.log' "$d" "$work/1x1_1/" >/dev/null || same=no

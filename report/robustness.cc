@@ -228,7 +228,8 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
       EncodeMetrics(TraceRun(job.plant, gains, sc, criteria.bands, &alpha, &e_x), out);
       EncodeTracePair(alpha, e_x, max_rows, out + kMetricsWidth);
     });
-    for (int k = 0; k < count; ++k) {
+    // Only rank 0 of an MPI job summarises and writes: the others keep nothing.
+    for (int k = 0; k < count && IsRootProcess(); ++k) {
       const int i = begin + k, j = i % n;
       ScenarioRobustness& r = results[static_cast<std::size_t>(i / n)];
       SampleRun& run = r.runs[static_cast<std::size_t>(j)];

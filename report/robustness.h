@@ -42,6 +42,7 @@ struct ScenarioRobustness {
 // and requirements.
 CostSpec RobustnessCriteria(const Job& job);
 
+// On ranks other than 0 of an MPI job the runs are evaluated but not kept.
 std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains, const CostSpec& criteria,
                                               const RobustnessOptions& options);
 

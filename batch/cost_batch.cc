@@ -1,5 +1,7 @@
 #include "batch/cost_batch.h"
 
+#include "batch/run_codec.h"
+
 namespace twbmr {
 namespace {
 
@@ -30,10 +32,34 @@ Evaluation Decode(const double* in, const Objective& objective) {
   return ev;
 }
 
+// Over plant samples, every run of every request is a task of its own (a
+// robust cost of 3 scenarios x 8 samples is 24 independent runs), combined
+// per request afterwards exactly as Objective::Evaluate combines them.
+std::vector<Evaluation> EvaluateRuns(const BatchEvaluator& evaluator, const Objective& objective,
+                                     const std::vector<CostRequest>& requests) {
+  const std::size_t runs = objective.scenarios().size();
+  const std::vector<double> flat =
+      evaluator.Map(static_cast<int>(requests.size() * runs), kMetricsWidth, [&](int t, double* out) {
+        const CostRequest& r = requests[static_cast<std::size_t>(t) / runs];
+        EncodeMetrics(objective.EvaluateRun(r.set, r.apply_options, static_cast<std::size_t>(t) % runs), out);
+      });
+  std::vector<Evaluation> out;
+  out.reserve(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    std::vector<RunMetrics> metrics;
+    for (std::size_t k = 0; k < runs; ++k) metrics.push_back(DecodeMetrics(flat.data() + (i * runs + k) * kMetricsWidth));
+    Evaluation ev = objective.FromRuns(metrics);
+    ev.metrics.clear();  // as the other costs of a batch: without per-scenario metrics
+    out.push_back(std::move(ev));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<Evaluation> EvaluateCosts(const BatchEvaluator& evaluator, const Objective& objective,
                                       const std::vector<CostRequest>& requests) {
+  if (objective.OverSamples()) return EvaluateRuns(evaluator, objective, requests);
   const std::vector<double> flat =
       evaluator.Map(static_cast<int>(requests.size()), kWidth, [&](int i, double* out) {
         const CostRequest& r = requests[static_cast<std::size_t>(i)];

@@ -19,7 +19,8 @@ struct CostRequest {
   double bound = std::numeric_limits<double>::infinity();
 };
 
-// Evaluations in request order, without per-scenario metrics.
+// Evaluations in request order, without per-scenario metrics. A cost over
+// plant samples is spread run by run, each request's runs combined after.
 std::vector<Evaluation> EvaluateCosts(const BatchEvaluator& evaluator, const Objective& objective,
                                       const std::vector<CostRequest>& requests);
 

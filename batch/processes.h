@@ -45,7 +45,7 @@ int ClaimTasks(int k);
 struct CollectiveTraffic {
   long batches = 0;
   double bytes = 0;    // gathered into each rank
-  double seconds = 0;  // in MPI calls on this rank, waiting for the slowest rank included
+  double seconds = 0;  // in MPI calls (claims and collectives) on this rank, waiting for the slowest rank included
 };
 CollectiveTraffic CollectiveTrafficSoFar();
 void CountCollective(double bytes, double seconds);

@@ -21,26 +21,30 @@ double Objective::Combine(double total, double part, std::size_t i) const {
   return total + spec_.scenario_weights[i] * part;
 }
 
-Evaluation Objective::EvaluateOverSamples(const Gains& gains) const {
+RunMetrics Objective::EvaluateRun(const GainSet& set, bool apply_options, std::size_t k) const {
+  const Scenario& sc = scenarios_[k];
+  return EvaluateScenario(nominal_, set.gains, apply_options ? WithOptions(sc, set) : sc, spec_.bands);
+}
+
+Evaluation Objective::FromRuns(const std::vector<RunMetrics>& runs) const {
   Evaluation ev;
   const std::size_t n = static_cast<std::size_t>(spec_.samples);
   double total = 0;
   for (std::size_t i = 0; i * n < scenarios_.size(); ++i) {
-    std::vector<RunMetrics> runs;
+    const std::vector<RunMetrics> of_scenario(runs.begin() + static_cast<std::ptrdiff_t>(i * n),
+                                              runs.begin() + static_cast<std::ptrdiff_t>((i + 1) * n));
     std::vector<double> costs;
     for (std::size_t j = 0; j < n; ++j) {
-      const Scenario& sc = scenarios_[i * n + j];
-      const RunMetrics m = EvaluateScenario(nominal_, gains, sc, spec_.bands);
+      const RunMetrics& m = of_scenario[j];
       if (Failed(m.outcome) && ev.worst == Outcome::kCompleted) {
         ev.worst = m.outcome;
-        ev.failed_scenario = sc.name;
+        ev.failed_scenario = scenarios_[i * n + j].name;
         ev.t_fail = m.t_end;
       }
       costs.push_back(ScenarioCost(spec_, m));
-      runs.push_back(m);
     }
-    total = Combine(total, AggregateCosts(spec_, costs) + ProbabilisticPenalty(spec_, runs), i);
-    ev.metrics.push_back(runs.front());  // plant sample 0 stands for the scenario
+    total = Combine(total, AggregateCosts(spec_, costs) + ProbabilisticPenalty(spec_, of_scenario), i);
+    ev.metrics.push_back(of_scenario.front());  // plant sample 0 stands for the scenario
   }
   ev.cost = total;
   return ev;
@@ -49,7 +53,11 @@ Evaluation Objective::EvaluateOverSamples(const Gains& gains) const {
 Evaluation Objective::Evaluate(const Gains& gains, double bound) const {
   // Over plant samples the cost is not a sum that only grows along one run:
   // no pruning there.
-  if (spec_.samples > 0) return EvaluateOverSamples(gains);
+  if (OverSamples()) {
+    std::vector<RunMetrics> runs;
+    for (std::size_t k = 0; k < scenarios_.size(); ++k) runs.push_back(EvaluateRun({gains}, false, k));
+    return FromRuns(runs);
+  }
   Evaluation ev;
   ev.metrics.reserve(scenarios_.size());
   double total = 0;

@@ -22,12 +22,19 @@ class Objective {
   // that frees boundary_layer or eps).
   Evaluation Evaluate(const GainSet& set, double bound = std::numeric_limits<double>::infinity()) const;
 
+  // Over plant samples (spec.samples > 0) an evaluation is its runs, one per
+  // resolved scenario, combined: the runs are independent, so a batch
+  // evaluator may spread them (batch/cost_batch.h). Run k of scenarios():
+  RunMetrics EvaluateRun(const GainSet& set, bool apply_options, std::size_t k) const;
+  // The evaluation of its runs, in scenarios() order: what Evaluate gives.
+  Evaluation FromRuns(const std::vector<RunMetrics>& runs) const;
+  bool OverSamples() const { return spec_.samples > 0; }
+
   const CostSpec& spec() const { return spec_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
 
  private:
   double Combine(double total, double part, std::size_t i) const;
-  Evaluation EvaluateOverSamples(const Gains& gains) const;
 
   PlantParams nominal_;
   CostSpec spec_;

@@ -51,6 +51,7 @@ twbmr_test(batch_evaluator_test twbmr::io batch/batch_evaluator_test.cc)
 target_link_libraries(batch_evaluator_test PRIVATE twbmr::batch)
 twbmr_test(tuner_test twbmr::tuner tuner/tuner_test.cc)
 twbmr_test(search_test twbmr::tuner tuner/search_test.cc)
+twbmr_test(checkpoint_test twbmr::tuner tuner/checkpoint_test.cc)
 twbmr_test(identify_test twbmr::identify identify/identify_test.cc)
 # Checks the residuals of objectives/ with Ceres' own differentiation.
 twbmr_test(identify_residuals_test twbmr::identify identify/identify_residuals_test.cc)
@@ -69,6 +70,15 @@ add_test(NAME PyYaml.ReadsEveryFileTwbmrWritesWithNumbersAsNumbers
 # robustness), survives a dead rank in its checkpoint, and resumes across
 # rank counts.
 if(TWBMR_MPI)
+  # The evaluator itself on 2 ranks (its own main starts MPI).
+  add_executable(mpi_evaluator_test batch/mpi_evaluator_test.cc)
+  target_link_libraries(mpi_evaluator_test PRIVATE twbmr::batch GTest::gtest)
+  target_include_directories(mpi_evaluator_test PRIVATE ${PROJECT_SOURCE_DIR})
+  twbmr_target_defaults(mpi_evaluator_test)
+  add_test(NAME Mpi.EvaluatorOnTwoRanks
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe -np 2 $<TARGET_FILE:mpi_evaluator_test>)
+  set_tests_properties(Mpi.EvaluatorOnTwoRanks PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   add_test(NAME Mpi.TwoRanksWriteTheFilesOfOneProcess
            COMMAND bash ${PROJECT_SOURCE_DIR}/tests/mpi/same_files_test.sh $<TARGET_FILE:twbmr> ${MPIEXEC_EXECUTABLE}
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi_work)

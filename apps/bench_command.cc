@@ -150,7 +150,7 @@ std::function<int()> AddBenchCommand(CLI::App& app) {
   sub->add_option("--search", o->search,
                   "Compare the search strategies FILE lists (bench/search.yaml) at equal budgets over seeds");
   sub->add_option("--out", o->out, "Where --search writes its tables and figures")->capture_default_str();
-  sub->add_option("--threads", o->threads, "Threads of --search (0: all cores)")->check(CLI::NonNegativeNumber);
+  AddThreadsOption(sub, &o->threads, "Threads of --search (0: all cores)");
   sub->add_option("--batches", o->batches, "Time this many empty batches through the batch evaluator (the MPI overhead "
                                           "of a batch under mpirun)")->check(CLI::PositiveNumber);
   sub->add_option("--batch-size", o->batch_size, "Tasks in each of --batches")->capture_default_str()->check(CLI::PositiveNumber);

@@ -7,6 +7,7 @@
 #include <new>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <yaml-cpp/exceptions.h>
@@ -57,6 +58,38 @@ int RunReportingErrors(const std::function<int()>& run) {
   }
 }
 
+// Edits (insertions, deletions, substitutions) from a to b.
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// "unknown command 'simualte'; did you mean 'simulate'?", or the list of
+// commands when none is near; empty when word names a command.
+std::string UnknownCommand(CLI::App& app, const std::string& word) {
+  std::string nearest, all;
+  std::size_t best = word.size();
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    const std::string& name = sub->get_name();
+    if (name == word) return "";
+    all += (all.empty() ? "" : ", ") + name;
+    const std::size_t d = EditDistance(word, name);
+    if (d < best) best = d, nearest = name;
+  }
+  if (!nearest.empty() && best <= 2) return "unknown command '" + word + "'; did you mean '" + nearest + "'?";
+  return "unknown command '" + word + "' (the commands: " + all + ")";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -79,15 +112,26 @@ int main(int argc, char** argv) {
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));
+  app.set_version_flag("--version", std::string("twbmr ") + TWBMR_VERSION);
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string unknown = UnknownCommand(app, argv[1]);
+    if (!unknown.empty()) {
+      if (twbmr::IsRootProcess()) std::cerr << "twbmr: error: " << unknown << "\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    if (twbmr::IsRootProcess()) app.exit(e);
-    return 2;  // usage errors share the bad-input status
+    // One line, as every other error: usage errors share the bad-input status.
+    if (twbmr::IsRootProcess()) std::cerr << "twbmr: error: " << e.what() << " (--help lists the options)\n";
+    return 2;
   }
   // Subcommands are listed in registration order, the order of runners.
   const std::vector<CLI::App*> subcommands = app.get_subcommands({});

@@ -30,22 +30,15 @@ struct RobustnessCommandOptions {
   bool quiet = false;
 };
 
-std::uint64_t ParseSeed(const std::string& text) {
-  std::uint64_t seed = 0;
-  if (!ParseUint64(text, &seed)) throw InputError("--seed: expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
-  return seed;
-}
-
 int RunRobustnessCommand(const RobustnessCommandOptions& o) {
   Job job = LoadJob(o.job, "", o.identified);
   RequireScenarios(job);
   if (!job.uncertainty) throw InputError(o.job + ": uncertainty: missing; robustness draws the plants it describes");
   if (o.samples < 0) throw InputError("--samples: must be >= 1");
-  if (o.threads < 0) throw InputError("--threads: must be >= 1");
   const Gains gains = ResolveGains(&job, o.gains);
   RobustnessOptions options;
   options.samples = o.samples > 0 ? o.samples : job.uncertainty->samples;
-  options.seed = o.seed.empty() ? job.uncertainty->seed + kVerificationSeedOffset : ParseSeed(o.seed);
+  options.seed = o.seed.empty() ? job.uncertainty->seed + kVerificationSeedOffset : ParseSeedOption(o.seed);
   options.threads = o.threads;
   options.out_dir = o.out;
   options.gains_file = o.gains.empty() ? "(the job's)" : o.gains;
@@ -81,7 +74,7 @@ std::function<int()> AddRobustnessCommand(CLI::App& app) {
   sub->add_option("--seed", o->seed,
                   "Plant seed (0 to 2^64-1); default: uncertainty.seed + 1000000, so that verification draws plants "
                   "the tuning did not see");
-  sub->add_option("--threads", o->threads, "Threads; default: OpenMP's (the result does not depend on it)");
+  AddThreadsOption(sub, &o->threads, "Threads; default: OpenMP's (the result does not depend on it)");
   sub->add_option("--out", o->out, "Write samples.csv, report.md and its figures here");
   sub->add_flag("--quiet", o->quiet, "No progress line");
   return [o] { return RunRobustnessCommand(*o); };

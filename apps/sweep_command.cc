@@ -251,7 +251,7 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
   sub->add_option("--budget", o->budget, "Fraction of the stage's evaluations per value")
       ->capture_default_str()->check(CLI::Range(0.01, 10.0));
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
-  sub->add_option("--threads", o->threads, "Threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  AddThreadsOption(sub, &o->threads, "Threads (0: all cores)");
   sub->add_flag("--quiet", o->quiet, "No progress lines");
   return [o] { return RunSweep(*o); };
 }

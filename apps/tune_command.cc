@@ -26,7 +26,7 @@ struct TuneCommandOptions {
   std::string identified;  // an identification result: nominal plant and uncertainty.identified
   std::string out = "tune_out";
   int threads = 0;
-  long seed = -1;
+  std::string seed;  // empty: the job's
   bool quiet = false;
   bool no_report = false;
   std::string resume;   // DIR of an interrupted run
@@ -41,7 +41,7 @@ int RunTune(const TuneCommandOptions& o) {
   const std::string job_hash = HashFile(o.job);
   TuneOptions options;
   options.threads = o.threads;
-  options.seed = o.seed >= 0 ? static_cast<unsigned long>(o.seed) : job.tuning->seed;
+  options.seed = o.seed.empty() ? job.tuning->seed : ParseSeedOption(o.seed);
   options.progress = !o.quiet;
   options.stop_after = o.stop_after;
   const std::string checkpoint = out + "/checkpoint.csv";
@@ -100,8 +100,8 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   sub->add_option("--plant", o->plant, "Nominal plant from this file's plant: mapping (e.g. twbmr identify's result)");
   AddIdentifiedOption(sub, &o->identified);
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
-  sub->add_option("--threads", o->threads, "Threads (0: all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
-  sub->add_option("--seed", o->seed, "Seed (default: the job's tuning.seed)")->check(CLI::NonNegativeNumber);
+  AddThreadsOption(sub, &o->threads, "Threads (0: all cores)")->capture_default_str();
+  sub->add_option("--seed", o->seed, "Seed, 0 to 2^64-1 (default: the job's tuning.seed)");
   sub->add_flag("--quiet", o->quiet, "No progress and no metrics table");
   sub->add_flag("--no-report", o->no_report, "Skip report.md and its figures");
   sub->add_option("--resume", o->resume, "Continue the interrupted run in DIR from DIR/checkpoint.csv (writes into DIR)");

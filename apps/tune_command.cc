@@ -24,7 +24,7 @@ struct TuneCommandOptions {
   std::string job;
   std::string plant;
   std::string identified;  // an identification result: nominal plant and uncertainty.identified
-  std::string out = "tune_out";
+  std::string out;  // empty: tune_out
   int threads = 0;
   std::string seed;  // empty: the job's
   bool quiet = false;
@@ -37,7 +37,12 @@ int RunTune(const TuneCommandOptions& o) {
   const Job job = LoadJob(o.job, o.plant, o.identified);
   if (!job.tuning) throw InputError(o.job + ": tuning: missing; the job has nothing to tune");
   if (!job.gains) throw InputError(o.job + ": gains: missing; tuning starts from the job's gains");
-  const std::string out = o.resume.empty() ? o.out : o.resume;
+  // A resumed run continues in its own folder: writing elsewhere would leave
+  // two half-stories, and the finished files belong beside their checkpoint.
+  if (!o.resume.empty() && !o.out.empty()) {
+    throw InputError("--out: --resume DIR writes into DIR; give --resume alone");
+  }
+  const std::string out = !o.resume.empty() ? o.resume : o.out.empty() ? "tune_out" : o.out;
   const std::string job_hash = HashFile(o.job);
   TuneOptions options;
   options.threads = o.threads;
@@ -99,7 +104,7 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   sub->add_option("JOB", o->job, "Job file (YAML) with a tuning: section")->required();
   sub->add_option("--plant", o->plant, "Nominal plant from this file's plant: mapping (e.g. twbmr identify's result)");
   AddIdentifiedOption(sub, &o->identified);
-  sub->add_option("--out", o->out, "Output directory")->capture_default_str();
+  sub->add_option("--out", o->out, "Output directory (default: tune_out)");
   AddThreadsOption(sub, &o->threads, "Threads (0: all cores)")->capture_default_str();
   sub->add_option("--seed", o->seed, "Seed, 0 to 2^64-1 (default: the job's tuning.seed)");
   sub->add_flag("--quiet", o->quiet, "No progress and no metrics table");

@@ -21,9 +21,7 @@ int g_claims = 0;  // one process's counter
 #ifdef TWBMR_MPI
 MPI_Win g_counter_window = MPI_WIN_NULL;
 int* g_counter = nullptr;
-#endif
 
-#ifdef TWBMR_MPI
 // Launchers set one of these in the environment of every rank they start; a
 // plain `twbmr ...` has none and does not initialise MPI (no singleton
 // start-up, no need for a launcher on a laptop).

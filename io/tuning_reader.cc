@@ -1,4 +1,5 @@
 // Reading of costs and of the `tuning:` section; see job_reader.h.
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -146,8 +147,13 @@ CostSpec ReadCost(MapReader r, const Job& job) {
   CostSpec c;
   if (!r.Has("scenarios")) r.FailMissing("scenarios");
   c.scenarios = ReadNameList(r, "scenarios");
-  for (const std::string& name : c.scenarios) {
+  for (std::size_t i = 0; i < c.scenarios.size(); ++i) {
+    const std::string& name = c.scenarios[i];
     if (!job.FindScenario(name)) r.Fail("scenarios", "no scenario named '" + name + "' in the job");
+    // Twice would weigh it twice without saying so: weights say that.
+    if (std::find(c.scenarios.begin(), c.scenarios.begin() + static_cast<std::ptrdiff_t>(i), name) != c.scenarios.begin() + static_cast<std::ptrdiff_t>(i)) {
+      r.Fail("scenarios", "scenario '" + name + "' is listed twice (give it a weight instead)");
+    }
   }
   if (r.Has("weights")) {
     const YAML::Node w = r.Node("weights");
@@ -210,7 +216,15 @@ TuningSpec ReadTuning(MapReader r, const Job& job) {
   const YAML::Node list = r.Node("stages");
   if (!list.IsSequence() || list.size() == 0) r.Fail("stages", "expected a non-empty list of stages, got " + Describe(list));
   for (std::size_t i = 0; i < list.size(); ++i) {
-    t.stages.push_back(ReadStage(MapReader(list[i], r.KeyPath(fmt::format("stages[{}]", i)), r.file()), job));
+    const MapReader stage(list[i], r.KeyPath(fmt::format("stages[{}]", i)), r.file());
+    t.stages.push_back(ReadStage(stage, job));
+    // Checkpoints, reports and sweeps (--stage) name stages: two of one name
+    // could not be told apart.
+    for (std::size_t j = 0; j < i; ++j) {
+      if (t.stages[j].name == t.stages[i].name) {
+        stage.Fail("name", fmt::format("a stage named '{}' is stages[{}] already", t.stages[i].name, j));
+      }
+    }
   }
   r.Finish();
   return t;

@@ -308,6 +308,9 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
       out.interrupted = out.interrupted || starts[i].interrupted;
     }
     out.evaluations += sr.evaluations;
+    // Stopped before this stage evaluated anything: the result is the last
+    // stage's (its finite cost), not an empty stage's.
+    if (out.interrupted && sr.evaluations == 0 && !out.stages.empty()) break;
     if (starts.empty()) {
       // Stopped while screening: the best screened point stands for the stage.
       StartResult s;

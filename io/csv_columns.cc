@@ -1,6 +1,9 @@
 #include "io/csv_columns.h"
 
+#include <algorithm>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <utility>
 
 #include <fmt/format.h>
@@ -56,9 +59,25 @@ std::vector<CsvRow<N>> ReadColumns(const std::string& path, const std::array<con
 
 }  // namespace
 
+void RejectNulBytes(const std::string& path, const std::string& text) {
+  const std::size_t at = text.find('\0');
+  if (at == std::string::npos) return;
+  const std::size_t line_start = text.rfind('\n', at);
+  const std::size_t line = static_cast<std::size_t>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n')) + 1;
+  const std::size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+  throw InputError(fmt::format("{}:{}:{}: a NUL byte (binary data in a text file)", path, line, column));
+}
+
+void RejectNulBytesInFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  RejectNulBytes(path, std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+}
+
 template <std::size_t N>
 std::vector<CsvRow<N>> ReadCsvColumns(const std::string& path, const std::array<const char*, N>& columns,
                                       int skip_lines, std::vector<std::string>* skipped) {
+  RejectNulBytesInFile(path);
   return ReadColumns(path, columns, skip_lines, skipped);
 }
 
@@ -66,6 +85,7 @@ template <std::size_t N>
 std::vector<CsvRow<N>> ReadCsvColumnsOfText(const std::string& path, const std::string& text,
                                             const std::array<const char*, N>& columns, int skip_lines,
                                             std::vector<std::string>* skipped) {
+  RejectNulBytes(path, text);
   return ReadColumns(path, columns, skip_lines, skipped, text.data(), text.data() + text.size());
 }
 

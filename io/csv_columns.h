@@ -27,6 +27,12 @@ std::vector<CsvRow<N>> ReadCsvColumnsOfText(const std::string& path, const std::
                                             const std::array<const char*, N>& columns, int skip_lines = 0,
                                             std::vector<std::string>* skipped = nullptr);
 
+// An InputError "path:line:column: a NUL byte ..." at the first NUL byte of
+// the text: the parser would end a field there and read the rest as nothing.
+void RejectNulBytes(const std::string& path, const std::string& text);
+// The same of the file at path (nothing when it cannot be read: the reader says so).
+void RejectNulBytesInFile(const std::string& path);
+
 // A cell as a double: decimal, hexadecimal (%a), nan or inf; an InputError
 // "path:line: column: ..." when it is anything else.
 double CsvNumber(const std::string& cell, const std::string& path, unsigned line, const char* column);

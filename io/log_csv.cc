@@ -1,5 +1,7 @@
 #include "io/log_csv.h"
 
+#include "io/csv_columns.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -58,6 +60,7 @@ void CheckTime(const LogData& log, int k, unsigned line, double Ts) {
 LogData ReadLog(const std::string& path, double Ts) {
   LogData log;
   log.file = path;
+  RejectNulBytesInFile(path);
   try {
     CsvReader in(path);
     in.read_header(io::ignore_extra_column | io::ignore_missing_column, "t", "x", "y", "beta", "alpha", "v",

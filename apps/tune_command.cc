@@ -9,6 +9,7 @@
 #include "batch/processes.h"
 #include "report/metrics_table.h"
 #include "io/atomic_file.h"
+#include "io/folder_lock.h"
 #include "tuner/checkpoint.h"
 #include "base/interrupt.h"
 #include "io/job_reader.h"
@@ -54,9 +55,11 @@ int RunTune(const TuneCommandOptions& o) {
   CheckTuning(job, *job.tuning);  // before any file is created
   // Every rank of an MPI job runs the search; rank 0 alone writes.
   const bool writes = IsRootProcess();
+  std::unique_ptr<FolderLock> folder;
   std::unique_ptr<CheckpointLog> log;
   if (writes) {
     MakeDirectories(out, "output");
+    folder = std::make_unique<FolderLock>(out);  // until the last file is written
     log = std::make_unique<CheckpointLog>(checkpoint, job_hash, options.seed, !o.resume.empty());
     options.on_record = [&log](const HistoryRow& row) { log->Append(row); };
   }

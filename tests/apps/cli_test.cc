@@ -221,6 +221,29 @@ TEST(Cli, SigintAndSigtermDuringTuneLeaveAValidInterruptedGainSet) {
   }
 }
 
+TEST(Cli, ASecondTuneIntoTheSameFolderIsRefusedAtOnceNamingTheFirst) {
+  const std::string out = testing::TempDir() + "tune_locked";
+  std::filesystem::remove_all(out);
+  const pid_t first = fork();
+  if (first == 0) {
+    freopen("/dev/null", "w", stderr);
+    execl(kExe.c_str(), kExe.c_str(), "tune", (kSource + "/configs/paper.yaml").c_str(), "--quiet", "--threads", "1",
+          "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 100 && !std::filesystem::exists(out + "/checkpoint.csv"); ++i) usleep(50000);
+  const Result second = RunTwbmr("tune " + kSource + "/configs/paper.yaml --quiet --out " + out);
+  kill(first, SIGINT);
+  int status = 0;
+  waitpid(first, &status, 0);
+  EXPECT_EQ(second.status, 2) << second.output;
+  EXPECT_NE(second.output.find("another twbmr run (process " + std::to_string(first) + ")"), std::string::npos)
+      << second.output;
+  // The first run's result is its own, and the lock is gone with it.
+  EXPECT_NE(ReadAll(out + "/gains.yaml").find("interrupted: true"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out + "/.twbmr.lock"));
+}
+
 // A regression file over a copy of the paper job, recorded with --update.
 std::string RecordedCopy(const std::string& dir, const std::string& job_text) {
   std::filesystem::create_directories(dir);

@@ -193,17 +193,23 @@ TEST(Cli, InfeasibleTuningSaysNoStabilisingSetAndExitsOne) {
   EXPECT_FALSE(std::filesystem::exists(out + "/gains.yaml"));
 }
 
-// Sends sig to a tune of the paper job after two seconds; returns its exit
-// status and leaves its output in out.
-int InterruptedTune(const std::string& out, int sig) {
+// A tune of the paper job into a fresh out, running in the background.
+pid_t StartPaperTune(const std::string& out, const char* threads) {
   std::filesystem::remove_all(out);
   const pid_t pid = fork();
   if (pid == 0) {
     freopen("/dev/null", "w", stderr);
-    execl(kExe.c_str(), kExe.c_str(), "tune", (kSource + "/configs/paper.yaml").c_str(), "--quiet", "--threads", "2",
+    execl(kExe.c_str(), kExe.c_str(), "tune", (kSource + "/configs/paper.yaml").c_str(), "--quiet", "--threads", threads,
           "--out", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
+  return pid;
+}
+
+// Sends sig to a tune of the paper job after two seconds; returns its exit
+// status and leaves its output in out.
+int InterruptedTune(const std::string& out, int sig) {
+  const pid_t pid = StartPaperTune(out, "2");
   sleep(2);
   kill(pid, sig);
   int status = 0;
@@ -223,14 +229,7 @@ TEST(Cli, SigintAndSigtermDuringTuneLeaveAValidInterruptedGainSet) {
 
 TEST(Cli, ASecondTuneIntoTheSameFolderIsRefusedAtOnceNamingTheFirst) {
   const std::string out = testing::TempDir() + "tune_locked";
-  std::filesystem::remove_all(out);
-  const pid_t first = fork();
-  if (first == 0) {
-    freopen("/dev/null", "w", stderr);
-    execl(kExe.c_str(), kExe.c_str(), "tune", (kSource + "/configs/paper.yaml").c_str(), "--quiet", "--threads", "1",
-          "--out", out.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t first = StartPaperTune(out, "1");
   for (int i = 0; i < 100 && !std::filesystem::exists(out + "/checkpoint.csv"); ++i) usleep(50000);
   const Result second = RunTwbmr("tune " + kSource + "/configs/paper.yaml --quiet --out " + out);
   kill(first, SIGINT);

@@ -10,6 +10,7 @@
 #        --gains reports/robot/gains.yaml --samples 10000
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source bench/timing.sh
 runs=$1
 shift
 work=$(mktemp -d)
@@ -25,17 +26,13 @@ for ((r = 1; r <= runs; r++)); do
       1x2) cmd=(build/twbmr "$@" --quiet --threads 2) ;;
       2x1) cmd=(mpirun -np 2 build/twbmr "$@" --quiet --threads 1) ;;
     esac
-    start=$(date +%s.%N)
-    "${cmd[@]}" --out "$work/${config}_$r" >"$work/${config}_$r.txt" 2>&1
-    end=$(date +%s.%N)
-    t=$(awk -v a="$start" -v b="$end" 'BEGIN {print b - a}')
+    t=$(wall_seconds "${cmd[@]}" --out "$work/${config}_$r")
     times[$config]+="$t "
     [ "$config" = 1x2 ] && t12=$t
     [ "$config" = 2x1 ] && pairs+="$(awk -v a="$t" -v b="$t12" 'BEGIN {print a / b}') "
     printf 'run %d, %s (ranks x threads): %.2f s\n' "$r" "$config" "$t"
   done
 done
-median() { tr ' ' '\n' <<<"$1" | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 m11=$(median "${times[1x1]}")
 m12=$(median "${times[1x2]}")
 m21=$(median "${times[2x1]}")

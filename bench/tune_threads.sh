@@ -5,6 +5,7 @@
 #   bash bench/tune_threads.sh [JOB] [RUNS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source bench/timing.sh
 job=${1:-configs/paper.yaml}
 runs=${2:-3}
 work=$(mktemp -d)
@@ -12,15 +13,11 @@ trap 'rm -rf "$work"' EXIT
 declare -A times
 for ((r = 1; r <= runs; r++)); do
   for threads in 1 2; do
-    start=$(date +%s.%N)
-    build/twbmr tune "$job" --threads "$threads" --no-report --out "$work/t${threads}_$r" >/dev/null 2>&1
-    end=$(date +%s.%N)
-    t=$(awk -v a="$start" -v b="$end" 'BEGIN {print b - a}')
+    t=$(wall_seconds build/twbmr tune "$job" --threads "$threads" --no-report --out "$work/t${threads}_$r")
     times[$threads]+="$t "
     printf 'run %d, %d thread(s): %.2f s\n' "$r" "$threads" "$t"
   done
 done
-median() { tr ' ' '\n' <<<"$1" | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 m1=$(median "${times[1]}")
 m2=$(median "${times[2]}")
 printf 'median 1 thread: %.2f s\nmedian 2 threads: %.2f s\nspeedup: %.3f\n' "$m1" "$m2" "$(awk -v a="$m1" -v b="$m2" 'BEGIN {print a / b}')"

@@ -20,6 +20,17 @@ void MakeDirectories(const std::string& dir, const std::string& what) {
   if (ec) throw InputError(dir + ": cannot create the " + what + " directory: " + ec.message());
 }
 
+bool WriteAll(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::write(fd, data, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);
@@ -27,19 +38,11 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
   std::string tmpl = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
   const int fd = mkstemp(tmpl.data());
   if (fd < 0) throw InputError(path + ": cannot write here: " + std::strerror(errno));
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmpl.c_str());
-      throw InputError(path + ": write failed: " + why);
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+  if (!WriteAll(fd, text.data(), text.size())) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    ::unlink(tmpl.c_str());
+    throw InputError(path + ": write failed: " + why);
   }
   // Make the file readable like one written by an ordinary open().
   ::fchmod(fd, 0644);

@@ -2,6 +2,7 @@
 // the same directory, which is renamed over the target only when complete.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace twbmr {
@@ -9,6 +10,10 @@ namespace twbmr {
 // Throws InputError (exit 2) naming the path when the directory cannot be
 // written, and leaves any earlier file at that path intact.
 void WriteFileAtomically(const std::string& path, const std::string& text);
+
+// Writes all of data to fd, again after EINTR (a signal arrived: SIGINT is
+// how a run stops); false with errno set when the system refuses.
+bool WriteAll(int fd, const char* data, std::size_t size);
 
 // Creates dir and its parents; InputError "dir: cannot create the <what>
 // directory: reason" when it cannot.

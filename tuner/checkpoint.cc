@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "io/atomic_file.h"
 #include "io/csv_columns.h"
 
 namespace twbmr {
@@ -52,17 +53,6 @@ long WholeLinesSize(const std::string& path) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t last = text.rfind('\n');
   return last == std::string::npos ? 0 : static_cast<long>(last + 1);
-}
-
-bool WriteAll(int fd, const char* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::write(fd, data, size);
-    if (n < 0 && errno == EINTR) continue;  // a signal arrived (SIGINT is how a run stops)
-    if (n <= 0) return false;
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ std::function<int()> AddSweepCommand(CLI::App& app);
 std::function<int()> AddPolesCommand(CLI::App& app);
 std::function<int()> AddRobustnessCommand(CLI::App& app);
 std::function<int()> AddExportCommand(CLI::App& app);
+std::function<int()> AddTemplateCommand(CLI::App& app);
 
 // More threads than this is a mistake, not a machine: OpenMP fails to create
 // them (or the run thrashes) long before.

@@ -14,6 +14,8 @@
 
 #include "apps/command.h"
 #include "base/input_error.h"
+#include "base/interrupt.h"
+#include "base/spelling.h"
 #include "batch/processes.h"
 
 namespace {
@@ -45,6 +47,10 @@ int Fail(const std::string& message, int status) {
 int RunReportingErrors(const std::function<int()>& run) {
   try {
     return run();
+  } catch (const twbmr::RunInterrupted&) {
+    // Every file is written whole or not at all: what was written stands.
+    return Fail("interrupted; the files written before the signal stand, none is half-written",
+                twbmr::InterruptExitStatus());
   } catch (const twbmr::InputError& e) {
     return Fail(e.what(), 2);
   } catch (const YAML::Exception& e) {
@@ -58,35 +64,16 @@ int RunReportingErrors(const std::function<int()>& run) {
   }
 }
 
-// Edits (insertions, deletions, substitutions) from a to b.
-std::size_t EditDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 // "unknown command 'simualte'; did you mean 'simulate'?", or the list of
 // commands when none is near; empty when word names a command.
 std::string UnknownCommand(CLI::App& app, const std::string& word) {
-  std::string nearest, all;
-  std::size_t best = word.size();
-  for (const CLI::App* sub : app.get_subcommands({})) {
-    const std::string& name = sub->get_name();
-    if (name == word) return "";
-    all += (all.empty() ? "" : ", ") + name;
-    const std::size_t d = EditDistance(word, name);
-    if (d < best) best = d, nearest = name;
-  }
-  if (!nearest.empty() && best <= 2) return "unknown command '" + word + "'; did you mean '" + nearest + "'?";
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  if (std::find(names.begin(), names.end(), word) != names.end()) return "";
+  const std::string nearest = twbmr::NearestWord(word, names);
+  if (!nearest.empty()) return "unknown command '" + word + "'; did you mean '" + nearest + "'?";
+  std::string all;
+  for (const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
   return "unknown command '" + word + "' (the commands: " + all + ")";
 }
 
@@ -109,6 +96,7 @@ int main(int argc, char** argv) {
       twbmr::AddPolesCommand,
       twbmr::AddRobustnessCommand,
       twbmr::AddExportCommand,
+      twbmr::AddTemplateCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));
@@ -142,6 +130,10 @@ int main(int argc, char** argv) {
       return Fail("'" + name + "' runs in one process; of the commands only tune, sweep, robustness (and bench "
                   "--batches) spread over MPI ranks (run it without mpirun)", 2);
     }
+    // SIGINT/SIGTERM raise a flag that every long loop and every run looks
+    // at (a run throws RunInterrupted): each command stops within a fraction
+    // of a second and leaves no temporary file.
+    twbmr::InstallInterruptHandlers();
     return RunReportingErrors(runners[i]);
   }
   return 2;

@@ -10,6 +10,7 @@
 // and the larger ones how the nonlinearity of a 1 rad start costs settling.
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -94,6 +95,21 @@ Design PlacedDesign(const Job& job, const Gains& base, const ScaledCase& c, doub
   if (!(d.gains.c3 > 0 && d.gains.kx > 0 && d.gains.gamma > 0)) return d;
   MeasureDesign(job, c, &d);
   return d;
+}
+
+// The most designs a scan may ask for (README, "Limits"): n rates give
+// n^2 (n + 1) designs, each a simulated run.
+constexpr double kMaxPoleDesigns = 200000;
+
+// Refuses a grid beyond the limit before anything is simulated.
+void CheckGrid(const PolesOptions& o) {
+  const double n = std::floor((o.max_rate + 1e-9) / o.step);
+  const double designs = n * n * (n + 1);
+  if (!(designs <= kMaxPoleDesigns)) {
+    throw InputError(fmt::format("--step: {} /s up to --max-rate {} /s is {:.4g} designs; a scan may simulate at most {:.0f} "
+                                 "(a coarser --step or a lower --max-rate)",
+                                 o.step, o.max_rate, designs, kMaxPoleDesigns));
+  }
 }
 
 // The grid's fastest design with the overshoot bound met; not up if none is.
@@ -208,6 +224,7 @@ int RunTilts(const Job& job, const Gains& base, const Scenario& sc, const PolesO
 }
 
 int RunPoles(const PolesOptions& o) {
+  CheckGrid(o);
   Job job = LoadJob(o.job);
   Gains base = ResolveGains(&job, o.gains);
   base.k1 = o.k1;

@@ -1,5 +1,7 @@
 // twbmr simulate JOB [--gains FILE] [--scenario NAME] [--out FILE.csv]
 #include <iostream>
+
+#include <fmt/format.h>
 #include <memory>
 
 #include "apps/command.h"
@@ -8,6 +10,7 @@
 #include "io/atomic_file.h"
 #include "io/job_reader.h"
 #include "io/run_csv.h"
+#include "objectives/metrics.h"
 
 namespace twbmr {
 namespace {
@@ -20,17 +23,48 @@ struct SimulateOptions {
   std::string out;
 };
 
+// What happened, first: a run that failed says how and when.
+std::string OutcomeLine(const RunSummary& s) {
+  switch (s.outcome) {
+    case Outcome::kFell: return fmt::format("THE ROBOT FELL at t = {} s (|alpha| reached pi/2)", s.t_end);
+    case Outcome::kNonFinite: return fmt::format("the run BROKE DOWN at t = {} s (a state or torque was not finite)", s.t_end);
+    case Outcome::kSingular: return fmt::format("the control law was SINGULAR at t = {} s", s.t_end);
+    default: return fmt::format("{} at t = {} s", OutcomeName(s.outcome), s.t_end);
+  }
+}
+
+// The CSV goes out in pieces of this size as the run goes: memory stays flat
+// however long the run.
+constexpr std::size_t kCsvChunk = 1 << 20;
+
 int RunSimulate(const SimulateOptions& o) {
   Job job = LoadJob(o.job, o.plant);
   const Gains gains = ResolveGains(&job, o.gains);
   const Scenario& sc = SelectScenario(job, o.scenario);
-  RunSummary summary;
-  const std::vector<Sample> rows = RecordRun(job.plant, gains, sc, &summary);
-  if (!o.out.empty()) WriteFileAtomically(o.out, FormatRunCsv(rows));
-
-  const RunMetrics m = MetricsOfRows(rows, sc, summary);
-  std::cout << "scenario " << sc.name << ": " << OutcomeName(summary.outcome) << " at t = " << summary.t_end
-            << " s, " << summary.rows << " rows" << (o.out.empty() ? "" : " written to " + o.out) << "\n";
+  std::unique_ptr<AtomicFile> csv;
+  std::string pending;
+  if (!o.out.empty()) {
+    csv = std::make_unique<AtomicFile>(o.out);
+    pending = RunCsvHeader();
+  }
+  MetricsAccumulator metrics(sc.duration, sc.controller.Ts);
+  const RunSummary summary = Simulate(job.plant, gains, sc, [&](const Sample& row) {
+    metrics.Observe(row);
+    if (!csv) return true;
+    AppendRunCsvLine(row, &pending);
+    if (pending.size() >= kCsvChunk) {
+      csv->Append(pending);
+      pending.clear();
+    }
+    return true;
+  });
+  if (csv) {
+    csv->Append(pending);
+    csv->Commit();
+  }
+  const RunMetrics m = metrics.Current(&summary);
+  std::cout << "scenario " << sc.name << ": " << OutcomeLine(summary) << ", " << summary.rows << " rows"
+            << (o.out.empty() ? "" : " written to " + o.out) << "\n";
   std::cout << FormatMetricsTable({sc.name}, {m});
   return 0;
 }

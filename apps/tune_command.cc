@@ -65,7 +65,8 @@ int RunTune(const TuneCommandOptions& o) {
   }
   InstallInterruptHandlers();
   const TuneResult r = Tune(job, *job.tuning, options);
-  if (!writes) return r.interrupted ? InterruptExitStatus() : 0;
+  const int status = r.interrupted ? InterruptExitStatus() : 0;
+  if (!writes) return status;
   log->Close();
   // Always: an interrupted run resumes from it, a finished one documents itself.
   WriteFileAtomically(checkpoint, FormatCheckpointCsv(r, job_hash, options.seed));
@@ -84,19 +85,27 @@ int RunTune(const TuneCommandOptions& o) {
   }
   std::vector<RunMetrics> metrics;
   std::vector<std::string> names;
+  // The search has honoured a stop: the best set is written at once. Its
+  // metrics and report (more runs, as long as the job's scenarios) are left
+  // to `twbmr report`, so that no stop waits for them.
   for (const Scenario& sc : tuned.scenarios) {
+    if (r.interrupted) break;
     metrics.push_back(EvaluateScenario(tuned.plant, r.best, sc));
     names.push_back(sc.name);
   }
   const Provenance p{o.job, job_hash, options.seed, o.threads};
   WriteFileAtomically(out + "/gains.yaml", FormatGainsYaml(r, p, tuned, metrics));
   WriteFileAtomically(out + "/history.csv", FormatHistoryCsv(r));
-  if (!o.no_report) WriteReport(tuned, r.best, {out, out + "/gains.yaml", out + "/history.csv"});
+  if (!o.no_report && !r.interrupted) WriteReport(tuned, r.best, {out, out + "/gains.yaml", out + "/history.csv"});
   std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
-  if (!o.quiet) std::cout << FormatMetricsTable(names, metrics);
+  if (!o.quiet && !metrics.empty()) std::cout << FormatMetricsTable(names, metrics);
   if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
-  return r.interrupted ? InterruptExitStatus() : 0;
+  if (r.interrupted) {
+    std::cout << fmt::format("no metrics or report for an interrupted run: `twbmr tune {} --resume {}` finishes it, "
+                             "`twbmr report {} --gains {}/gains.yaml` reports this set\n", o.job, out, o.job, out);
+  }
+  return status;
 }
 
 }  // namespace

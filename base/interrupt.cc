@@ -25,6 +25,10 @@ void ClearStop() { g_signal.store(0, std::memory_order_relaxed); }
 
 bool Interrupted() { return g_signal.load(std::memory_order_relaxed) != 0; }
 
+void ThrowIfInterrupted() {
+  if (Interrupted()) throw RunInterrupted();
+}
+
 int InterruptExitStatus() {
   const int sig = g_signal.load(std::memory_order_relaxed);
   return sig == 0 ? 0 : 128 + sig;

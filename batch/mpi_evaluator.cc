@@ -8,6 +8,7 @@
 
 #include <mpi.h>
 
+#include "base/interrupt.h"
 #include "batch/processes.h"
 
 namespace twbmr {
@@ -53,29 +54,41 @@ std::vector<double> MpiEvaluator::Map(int n, int width, const Task& task) const 
   // This rank's claims, each as [start, count, results of the count tasks].
   std::vector<double> mine;
   std::exception_ptr error;
-  for (int start = claim(); start < n && !error; start = claim()) {
+  bool cut = false;  // a signal cut a run here
+  for (int start = claim(); start < n && !error && !cut; start = claim()) {
     const int count = std::min(threads, n - start);
     try {
       const std::vector<double> r = inner_->Map(count, width, [&](int k, double* out) { task(start + k, out); });
       mine.push_back(start);
       mine.push_back(count);
       mine.insert(mine.end(), r.begin(), r.end());
+    } catch (const RunInterrupted&) {
+      cut = true;
     } catch (...) {
       error = std::current_exception();
     }
   }
-  // Sizes and failures, then the claims of every rank.
+  // Sizes and failures (1 an error, 2 a signal), then the claims of every rank.
   const int ranks = ProcessCount();
-  int head[2] = {CheckedCount(mine.size()), error ? 1 : 0};
+  int head[2] = {CheckedCount(mine.size()), error ? 1 : cut ? 2 : 0};
   std::vector<int> heads(2 * static_cast<std::size_t>(ranks));
   timed([&] { MPI_Allgather(head, 2, MPI_INT, heads.data(), 2, MPI_INT, MPI_COMM_WORLD); });
-  std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
-  std::size_t total = 0;
   for (int r = 0; r < ranks; ++r) {
-    if (heads[2 * r + 1]) {
+    if (heads[2 * r + 1] == 1) {
       if (error) std::rethrow_exception(error);
       throw std::runtime_error("a task of this batch failed on rank " + std::to_string(r));
     }
+  }
+  for (int r = 0; r < ranks; ++r) {
+    if (heads[2 * r + 1] == 2) {
+      // Every rank gives the batch up alike, and stops as the one cut did.
+      RequestStop();
+      throw RunInterrupted();
+    }
+  }
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
+  std::size_t total = 0;
+  for (int r = 0; r < ranks; ++r) {
     counts[r] = heads[2 * r];
     offsets[r] = CheckedCount(total);
     total += static_cast<std::size_t>(counts[r]);

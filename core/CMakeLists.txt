@@ -1,5 +1,5 @@
 add_library(twbmr_core controller.cc simulator.cc uncertainty.cc)
 add_library(twbmr::core ALIAS twbmr_core)
 target_include_directories(twbmr_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(twbmr_core PUBLIC Eigen3::Eigen)
+target_link_libraries(twbmr_core PUBLIC Eigen3::Eigen twbmr::base)
 twbmr_target_defaults(twbmr_core)

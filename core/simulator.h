@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/interrupt.h"
 #include "core/controller.h"
 #include "core/plant_model.h"
 #include "core/rk4.h"
@@ -46,6 +47,14 @@ struct RunSummary {
   double t_end = 0;   // time of the last row
 };
 
+// The most work one run may ask for (README, "Limits"). A job beyond them is
+// refused when it is read, before it can exhaust memory (a recorded row is
+// about 600 B) or keep a stop waiting.
+inline constexpr double kMaxSamplesPerRun = 1e6;    // round(duration / Ts) + 1
+inline constexpr double kMaxRk4StepsPerRun = 1e8;   // samples x substeps
+// How often a run looks for SIGINT/SIGTERM, in samples.
+inline constexpr int kInterruptCheckSamples = 256;
+
 // Number of samples of a run of the given duration: round(T / Ts) + 1.
 inline int SampleCount(double duration, double Ts) { return static_cast<int>(std::lround(duration / Ts)) + 1; }
 
@@ -62,7 +71,8 @@ struct DisturbedInputs {
 
 // Runs the scenario; sink(const Sample&) is called on every row and returns
 // false to stop the run early. No allocation per step (the sensors' delay
-// line is allocated once per run), no virtual call.
+// line is allocated once per run), no virtual call. Throws RunInterrupted
+// once SIGINT or SIGTERM has arrived.
 template <class Sink>
 RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenario& sc, Sink&& sink) {
   const ControllerOptions& opt = sc.controller;
@@ -76,6 +86,7 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
   std::optional<Sensors> sensors;
   if (sc.sensors.present) sensors.emplace(sc.sensors);
   for (int k = 0; k < n; ++k) {
+    if (k % kInterruptCheckSamples == kInterruptCheckSamples - 1) ThrowIfInterrupted();
     row.k = k;
     row.t = k * opt.Ts;
     row.ref = sc.reference.Evaluate(row.t);

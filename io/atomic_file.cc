@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -31,31 +32,55 @@ bool WriteAll(int fd, const char* data, std::size_t size) {
   return true;
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& text) {
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
+  const fs::path target(path_);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
-  const int fd = mkstemp(tmpl.data());
-  if (fd < 0) throw InputError(path + ": cannot write here: " + std::strerror(errno));
-  if (!WriteAll(fd, text.data(), text.size())) {
-    const std::string why = std::strerror(errno);
-    ::close(fd);
-    ::unlink(tmpl.c_str());
-    throw InputError(path + ": write failed: " + why);
+  tmp_ = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+  fd_ = mkstemp(tmp_.data());
+  if (fd_ < 0) throw InputError(path_ + ": cannot write here: " + std::strerror(errno));
+  // Readable like a file written by an ordinary open().
+  ::fchmod(fd_, 0644);
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(tmp_.c_str());
   }
-  // Make the file readable like one written by an ordinary open().
-  ::fchmod(fd, 0644);
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmpl.c_str());
-    throw InputError(path + ": write failed: " + why);
+}
+
+void AtomicFile::Abandon(const std::string& problem) {
+  const std::string why = std::strerror(errno);
+  ::close(fd_);
+  fd_ = -1;
+  ::unlink(tmp_.c_str());
+  throw InputError(path_ + ": " + problem + ": " + why);
+}
+
+void AtomicFile::Append(const char* data, std::size_t size) {
+  if (!WriteAll(fd_, data, size)) Abandon("write failed");
+}
+
+void AtomicFile::Commit() {
+  if (::fsync(fd_) != 0) Abandon("write failed");
+  if (::close(fd_) != 0) {
+    fd_ = -1;
+    ::unlink(tmp_.c_str());
+    throw InputError(path_ + ": write failed: " + std::strerror(errno));
   }
-  if (std::rename(tmpl.c_str(), path.c_str()) != 0) {
+  fd_ = -1;
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     const std::string why = std::strerror(errno);
-    ::unlink(tmpl.c_str());
-    throw InputError(path + ": cannot replace the file: " + why);
+    ::unlink(tmp_.c_str());
+    throw InputError(path_ + ": cannot replace the file: " + why);
   }
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  AtomicFile file(path);
+  file.Append(text);
+  file.Commit();
 }
 
 }  // namespace twbmr

@@ -11,6 +11,29 @@ namespace twbmr {
 // written, and leaves any earlier file at that path intact.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
+// The same written piece by piece, for files too long to hold in memory (a
+// run's CSV, written as it is simulated). The temporary file is removed
+// unless Commit() ran: on an error, and on any other way out of the
+// writer's scope (a run cut by SIGINT throws RunInterrupted through it).
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void Append(const char* data, std::size_t size);
+  void Append(const std::string& text) { Append(text.data(), text.size()); }
+  // fsync, then rename over the path.
+  void Commit();
+
+ private:
+  [[noreturn]] void Abandon(const std::string& problem);
+
+  std::string path_, tmp_;
+  int fd_ = -1;
+};
+
 // Writes all of data to fd, again after EINTR (a signal arrived: SIGINT is
 // how a run stops); false with errno set when the system refuses.
 bool WriteAll(int fd, const char* data, std::size_t size);

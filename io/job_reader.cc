@@ -1,10 +1,12 @@
 #include "io/job_reader.h"
 
 #include <array>
+#include <cmath>
 #include <set>
 
 #include <fmt/format.h>
 
+#include "core/simulator.h"
 #include "io/identify_reader.h"
 #include "io/uncertainty_reader.h"
 
@@ -107,6 +109,23 @@ std::array<double, kStateSize> ReadChannels(MapReader r, bool non_negative) {
   return a;
 }
 
+// The limits of core/simulator.h, said where the job asks for more.
+void RequireBoundedWork(MapReader& r, const Scenario& sc) {
+  const ControllerOptions& c = sc.controller;
+  const double samples = std::round(sc.duration / c.Ts) + 1;
+  const std::string key = r.Has("duration") ? "duration" : r.Has("controller") ? "controller" : "name";
+  if (!(samples <= kMaxSamplesPerRun)) {
+    r.Fail(key, fmt::format("{} s at Ts = {} s is {:.4g} samples; a run may have at most {:.0f} "
+                            "(lengthen Ts or shorten the run)",
+                            sc.duration, c.Ts, samples, kMaxSamplesPerRun));
+  }
+  if (!(samples * c.substeps <= kMaxRk4StepsPerRun)) {
+    r.Fail(key, fmt::format("{:.0f} samples x {} substeps is {:.4g} integration steps; a run may have at most {:.0f} "
+                            "(fewer substeps or a shorter run)",
+                            samples, c.substeps, samples * c.substeps, kMaxRk4StepsPerRun));
+  }
+}
+
 }  // namespace
 
 SensorModel ReadSensors(MapReader r) {
@@ -158,11 +177,24 @@ ControllerOptions ReadController(MapReader r, ControllerOptions c) {
 
 Gains ReadGains(MapReader r) {
   std::array<double, kNumGains> a{};
+  std::vector<std::string> missing;
   for (int i = 0; i < kNumGains; ++i) {
-    if (!r.Read(kGainNames[i], &a[i])) r.FailMissing(kGainNames[i]);
-    RequireNonNegative(r, kGainNames[i], a[i]);
+    if (r.Read(kGainNames[i], &a[i])) {
+      RequireNonNegative(r, kGainNames[i], a[i]);
+    } else {
+      missing.push_back(kGainNames[i]);
+    }
   }
+  // A misspelt gain first (its message names the one it resembles), then
+  // every missing one in one message.
   r.Finish();
+  if (missing.size() == 1) r.FailMissing(missing[0]);
+  if (!missing.empty()) {
+    std::string names;
+    for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
+    throw InputError(Where(r.file(), r.node()) + ": " + r.path() + ": missing " + std::to_string(missing.size()) +
+                     " of the 13 gains: " + names);
+  }
   return Gains::FromArray(a);
 }
 
@@ -178,6 +210,7 @@ Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerO
   if (r.Read("duration", &sc.duration) && !(sc.duration >= sc.controller.Ts)) {
     r.Fail("duration", fmt::format("must be at least one sample period ({} s), got {}", sc.controller.Ts, sc.duration));
   }
+  RequireBoundedWork(r, sc);
   if (r.Has("initial")) sc.initial = ReadInitialState(r.Map("initial"));
   if (r.Has("reference")) sc.reference = ReadReference(r.Map("reference"));
   if (r.Has("disturbance")) sc.disturbance = ReadDisturbance(r.Map("disturbance"));

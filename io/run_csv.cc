@@ -13,13 +13,16 @@ std::array<double, kRunCsvColumns> RunCsvRow(const Sample& r) {
           c.u2, c.T_L,   c.T_R,   c.e_x,      c.e_y,       c.e_beta, r.ref.x_d,       r.ref.y_d,      r.ref.beta_d};
 }
 
+std::string RunCsvHeader() { return fmt::format("{}\n", fmt::join(kRunCsvNames, ",")); }
+
+void AppendRunCsvLine(const Sample& r, std::string* out) {
+  fmt::format_to(std::back_inserter(*out), "{}\n", fmt::join(RunCsvRow(r), ","));
+}
+
 std::string FormatRunCsv(const std::vector<Sample>& rows) {
-  fmt::memory_buffer out;
-  fmt::format_to(std::back_inserter(out), "{}\n", fmt::join(kRunCsvNames, ","));
-  for (const Sample& r : rows) {
-    fmt::format_to(std::back_inserter(out), "{}\n", fmt::join(RunCsvRow(r), ","));
-  }
-  return fmt::to_string(out);
+  std::string out = RunCsvHeader();
+  for (const Sample& r : rows) AppendRunCsvLine(r, &out);
+  return out;
 }
 
 }  // namespace twbmr

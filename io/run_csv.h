@@ -17,7 +17,12 @@ inline constexpr const char* kRunCsvNames[kRunCsvColumns] = {
 // One row's values, in the order of kRunCsvNames.
 std::array<double, kRunCsvColumns> RunCsvRow(const Sample& r);
 
-// The rows as CSV text, numbers printed shortest-round-trip (exact).
+// The header line and one row's line of the CSV, numbers printed
+// shortest-round-trip (exact).
+std::string RunCsvHeader();
+void AppendRunCsvLine(const Sample& r, std::string* out);
+
+// The rows as CSV text.
 std::string FormatRunCsv(const std::vector<Sample>& rows);
 
 }  // namespace twbmr

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "base/spelling.h"
+
 namespace twbmr {
 
 YAML::Node LoadYamlFile(const std::string& path) {
@@ -62,7 +64,35 @@ std::vector<std::string> MapReader::Keys() const {
   return keys;
 }
 
-bool MapReader::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+namespace {
+
+KeyObserver g_key_observer = nullptr;
+
+// "scenarios[2].reference" -> "scenarios[].reference".
+std::string Place(const std::string& path) {
+  std::string place;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    place += path[i];
+    if (path[i] == '[') {
+      while (i + 1 < path.size() && path[i + 1] != ']') ++i;
+    }
+  }
+  return place;
+}
+
+}  // namespace
+
+void SetKeyObserver(KeyObserver observer) { g_key_observer = observer; }
+
+void MapReader::Asked(const std::string& key) const {
+  if (std::find(asked_.begin(), asked_.end(), key) == asked_.end()) asked_.push_back(key);
+  if (g_key_observer) g_key_observer(file_, Place(path_), key);
+}
+
+bool MapReader::Has(const std::string& key) const {
+  Asked(key);
+  return static_cast<bool>(node_[key]);
+}
 
 std::string MapReader::Locate(const std::string& key) const {
   // Point at the key's value when it exists, else at the mapping.
@@ -161,11 +191,13 @@ bool MapReader::Read(const std::string& key, std::optional<double>* out) {
 }
 
 MapReader MapReader::Map(const std::string& key) {
+  Asked(key);
   used_.insert(key);
   return MapReader(node_[key], KeyPath(key), file_);
 }
 
 YAML::Node MapReader::Node(const std::string& key) {
+  Asked(key);
   used_.insert(key);
   return node_[key];
 }
@@ -173,7 +205,13 @@ YAML::Node MapReader::Node(const std::string& key) {
 void MapReader::Finish() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
-    if (!used_.count(key)) throw InputError(Where(file_, kv.first) + ": " + KeyPath(key) + ": unknown key");
+    if (used_.count(key)) continue;
+    const std::string nearest = NearestWord(key, asked_);
+    std::string known;
+    for (const std::string& k : asked_) known += (known.empty() ? "" : ", ") + k;
+    throw InputError(Where(file_, kv.first) + ": " + KeyPath(key) + ": unknown key" +
+                     (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
+                     (known.empty() ? " (nothing is read here)" : " (the keys here: " + known + ")"));
   }
 }
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -43,7 +44,9 @@ class MapReader {
   // A nested node of any kind; marks the key as used.
   YAML::Node Node(const std::string& key);
 
-  // Throws if any key was never read: it is unknown here.
+  // Throws if any key was never read: it is unknown here. The message
+  // lists the keys this place asked for (those of this mapping's kind, as
+  // the reader read it) with the nearest as "did you mean".
   void Finish() const;
 
   [[noreturn]] void Fail(const std::string& key, const std::string& problem) const;
@@ -61,11 +64,22 @@ class MapReader {
  private:
   YAML::Node Scalar(const std::string& key);
 
+  // Every key looked for, present or not, in the order asked.
+  void Asked(const std::string& key) const;
+
   YAML::Node node_;
   std::string path_;
   std::string file_;
   std::set<std::string> used_;
+  mutable std::vector<std::string> asked_;
 };
+
+// Called with (file, place, key) for every key any reader looks for,
+// present or not; the place is the key path with list indices dropped
+// ("scenarios[].reference"). The job reference's test watches with it that
+// the documented keys are the keys read. Not for concurrent readers.
+using KeyObserver = void (*)(const std::string& file, const std::string& place, const std::string& key);
+void SetKeyObserver(KeyObserver observer);
 
 // A whole number 0 .. 2^64 - 1 written in decimal digits, exactly (seeds
 // in files and on the command line); false for anything else.

@@ -35,7 +35,7 @@ RunMetrics TraceRun(const PlantParams& nominal, const Gains& gains, const Scenar
       e_x->push_back(static_cast<float>(row.control.e_x));
       if (t) t->push_back(static_cast<float>(row.t));
     }
-    return !Interrupted();
+    return true;
   });
   return acc.Current(&summary);
 }
@@ -220,14 +220,19 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
   const bool progress = options.progress && IsRootProcess();
   for (int begin = 0; begin < total && !AgreeStop(); begin += chunk) {
     const int count = std::min(chunk, total - begin);
-    const std::vector<double> rows = evaluator->Map(count, width, [&](int k, double* out) {
-      const int i = begin + k;
-      const int j = i % n;
-      const Scenario sc = SampleScenario(*job.FindScenario(results[static_cast<std::size_t>(i / n)].scenario), drawn[j], j);
-      std::vector<float> alpha, e_x;
-      EncodeMetrics(TraceRun(job.plant, gains, sc, criteria.bands, &alpha, &e_x), out);
-      EncodeTracePair(alpha, e_x, max_rows, out + kMetricsWidth);
-    });
+    std::vector<double> rows;
+    try {
+      rows = evaluator->Map(count, width, [&](int k, double* out) {
+        const int i = begin + k;
+        const int j = i % n;
+        const Scenario sc = SampleScenario(*job.FindScenario(results[static_cast<std::size_t>(i / n)].scenario), drawn[j], j);
+        std::vector<float> alpha, e_x;
+        EncodeMetrics(TraceRun(job.plant, gains, sc, criteria.bands, &alpha, &e_x), out);
+        EncodeTracePair(alpha, e_x, max_rows, out + kMetricsWidth);
+      });
+    } catch (const RunInterrupted&) {
+      break;  // a signal cut the chunk (on every rank alike): the caller writes nothing
+    }
     // Only rank 0 of an MPI job summarises and writes: the others keep nothing.
     for (int k = 0; k < count && IsRootProcess(); ++k) {
       const int i = begin + k, j = i % n;

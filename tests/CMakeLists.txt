@@ -27,6 +27,7 @@ twbmr_test(sliding_linearisation_test twbmr::objectives core/sliding_linearisati
 twbmr_test(robust_cost_test twbmr::objectives objectives/robust_cost_test.cc)
 twbmr_test(golden_test twbmr::io io/golden_test.cc)
 twbmr_test(job_reader_test twbmr::io io/job_reader_test.cc)
+twbmr_test(job_reference_test twbmr::io io/job_reference_test.cc)
 twbmr_test(yaml_writer_test twbmr::io io/yaml_writer_test.cc)
 # Under the sanitizer build GCC 12 warns -Wmaybe-uninitialized inside
 # libstdc++'s <regex> (std::function moves in its NFA), a false positive of

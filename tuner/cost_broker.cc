@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <exception>
 
+#include "base/interrupt.h"
+
 namespace twbmr {
 
 CostBroker::CostBroker(int searchers) : slots_(static_cast<std::size_t>(searchers)) {}
@@ -27,6 +29,14 @@ std::vector<Evaluation> CostBroker::AskWhenReady(std::vector<CostRequest> points
   std::vector<Evaluation> costs;
   try {
     costs = direct_(points);
+  } catch (const RunInterrupted&) {
+    // A signal cut the runs: this searcher ends with its best so far, as
+    // the others do at their next point.
+    std::lock_guard<std::mutex> lock(mu_);
+    ++free_workers_;
+    stopping_ = true;
+    wake_searchers_.notify_all();
+    throw SearchStopped();
   } catch (...) {
     std::lock_guard<std::mutex> lock(mu_);
     ++free_workers_;
@@ -101,8 +111,11 @@ void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()
       }
     }
     std::vector<Evaluation> costs;
+    bool cut = false;  // by a signal: the batch is lost, the searchers stop
     try {
       costs = evaluate(batch);
+    } catch (const RunInterrupted&) {
+      cut = true;
     } catch (...) {
       error = std::current_exception();
     }
@@ -110,7 +123,7 @@ void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()
     std::size_t next = 0;
     for (std::size_t i : asking) {
       Slot& slot = slots_[i];
-      if (error) {
+      if (error || cut) {
         slot.stopped = true;
       } else {
         slot.answer.assign(costs.begin() + static_cast<std::ptrdiff_t>(next),

@@ -130,7 +130,12 @@ std::vector<double> Screen(const std::vector<std::vector<double>>& design, const
         asked.push_back(i);
       }
     }
-    const std::vector<Evaluation> answers = evaluate(ask);
+    std::vector<Evaluation> answers;
+    try {
+      answers = evaluate(ask);
+    } catch (const RunInterrupted&) {
+      break;  // a signal cut the chunk: the screened points so far stand
+    }
     std::size_t next = 0;
     for (std::size_t i = begin; i < end; ++i) {
       HistoryRow row{stage, -1, static_cast<int>(i), 0, "", design[i]};

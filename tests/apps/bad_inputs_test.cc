@@ -1,6 +1,8 @@
 // Runs the whole bad-input corpus (tests/bad_inputs/cases.txt) through the
-// twbmr executable: every case exits 2 with one message naming file, line and
-// key or column, leaves earlier results untouched, and dies of no signal.
+// twbmr executable, each case under `ulimit -v` and `timeout`: every case
+// exits 2 within its bounds with one message naming file, line and key or
+// column, leaves earlier results untouched and no temporary file, and dies
+// of no signal.
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -49,6 +51,10 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
   return s;
 }
 
+// Every case ends well within these: 2 GiB of address space, 60 s.
+constexpr long kMemoryBoundKiB = 2L << 20;
+constexpr int kSecondsBound = 60;
+
 class BadInput : public testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, ExitsTwoWithOneMessageAndLeavesEarlierResults) {
@@ -61,9 +67,14 @@ TEST_P(BadInput, ExitsTwoWithOneMessageAndLeavesEarlierResults) {
   std::ofstream(tmp / "dir" / "gains.yaml") << earlier;
   const std::string args = Replace(Replace(c.args, "{OUT}", (tmp / "out").string()), "{DIR}", (tmp / "dir").string());
 
-  const std::string cmd = "cd '" + kSource + "' && " + kExe + " " + args + " 2>'" + (tmp / "stderr").string() + "' >/dev/null";
+  // Hostile input: under a bound on memory and on time, so that a case
+  // that would allocate without limit or run on fails here, not the machine.
+  const std::string cmd = "cd '" + kSource + "' && ulimit -v " + std::to_string(kMemoryBoundKiB) + " && timeout -s KILL " +
+                          std::to_string(kSecondsBound) + " " + kExe + " " + args + " 2>'" + (tmp / "stderr").string() +
+                          "' >/dev/null";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc)) << c.name << " died of a signal";
+  ASSERT_NE(WEXITSTATUS(rc), 137) << c.name << " ran past " << kSecondsBound << " s";
   EXPECT_EQ(WEXITSTATUS(rc), 2) << c.name;
   const std::string err = ReadAll(tmp / "stderr");
   EXPECT_NE(err.find(c.expected), std::string::npos) << c.name << ": " << err;

@@ -36,6 +36,21 @@ TEST(Cli, SimulateWritesTheCsvAndPrintsMetrics) {
   EXPECT_EQ(lines, 10002);
 }
 
+// The template is a job: it simulates, and its stage tunes.
+TEST(Cli, TheTemplateIsAJobThatSimulatesAndTunes) {
+  const std::string dir = FreshDir("template_job");
+  std::filesystem::create_directories(dir);
+  const Result t = RunTwbmr("template");
+  ASSERT_EQ(t.status, 0) << t.output;
+  std::ofstream(dir + "/job.yaml") << t.output;
+  const Result sim = RunTwbmr("simulate " + dir + "/job.yaml");
+  EXPECT_EQ(sim.status, 0) << sim.output;
+  EXPECT_NE(sim.output.find("scenario balance: completed"), std::string::npos) << sim.output;
+  const Result tune = RunTwbmr("tune " + dir + "/job.yaml --quiet --no-report --stop-after 30 --out " + dir + "/out");
+  EXPECT_EQ(tune.status, 130) << tune.output;
+  EXPECT_NE(ReadAll(dir + "/out/gains.yaml").find("interrupted: true"), std::string::npos);
+}
+
 TEST(Cli, BadJobExitsTwoNamesTheLineAndWritesNothing) {
   const std::string job = testing::TempDir() + "cli_bad.yaml";
   std::ofstream(job) << "plant: {m_p: -1}\nscenarios:\n  - {name: a}\n";
@@ -225,6 +240,65 @@ TEST(Cli, SigintAndSigtermDuringTuneLeaveAValidInterruptedGainSet) {
     EXPECT_NE(g.find("interrupted: true"), std::string::npos) << g;
     EXPECT_EQ(RunTwbmr("simulate " + kSource + "/configs/paper.yaml --gains " + out + "/gains.yaml").status, 0);
   }
+}
+
+// A job whose every run is 900 s of 100 substeps a sample (about a minute
+// and a half of work): a stop must not wait for the end of one.
+std::string LongRunJob(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::string job = ReadAll(kSource + "/tests/data/tune_small.yaml");
+  job.replace(job.find("duration: 4"), 11, "duration: 900\n    controller: {substeps: 100}");
+  std::ofstream(dir + "/job.yaml") << job;
+  return dir + "/job.yaml";
+}
+
+// Starts `twbmr ARGS...` in the background, sends sig after `after_ms`, and
+// returns its exit status, or -1 when it had not ended `bound_s` seconds
+// after the signal (it is then killed).
+int StatusAfterSignal(const std::vector<std::string>& args, int sig, int after_ms, int bound_s) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    freopen("/dev/null", "w", stdout);
+    freopen("/dev/null", "w", stderr);
+    std::vector<char*> argv = {const_cast<char*>(kExe.c_str())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(kExe.c_str(), argv.data());
+    _exit(127);
+  }
+  usleep(after_ms * 1000);
+  kill(pid, sig);
+  int status = 0;
+  for (int waited_ms = 0; waited_ms < bound_s * 1000; waited_ms += 10) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    usleep(10000);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return -1;
+}
+
+int FilesIn(const std::string& dir) {
+  int n = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) n += e.is_regular_file();
+  return n;
+}
+
+TEST(Cli, SigintInsideALongSimulateEndsItAtOnceLeavingNoTemporaryFile) {
+  const std::string dir = FreshDir("simulate_long_sigint");
+  const std::string job = LongRunJob(dir);
+  std::filesystem::create_directories(dir + "/out");
+  EXPECT_EQ(StatusAfterSignal({"simulate", job, "--out", dir + "/out/run.csv"}, SIGINT, 500, 1), 130);
+  EXPECT_EQ(FilesIn(dir + "/out"), 0) << "the partial CSV went with the run";
+}
+
+TEST(Cli, SigtermInsideALongEvaluationStopsTheTuneAtOnceWithItsResult) {
+  const std::string dir = FreshDir("tune_long_sigterm");
+  const std::string job = LongRunJob(dir);
+  EXPECT_EQ(StatusAfterSignal({"tune", job, "--quiet", "--threads", "2", "--out", dir + "/out"}, SIGTERM, 1000, 1), 143);
+  EXPECT_NE(ReadAll(dir + "/out/gains.yaml").find("interrupted: true"), std::string::npos);
+  EXPECT_NE(ReadAll(dir + "/out/checkpoint.csv").find("stage,"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/report.md"));
 }
 
 TEST(Cli, ASecondTuneIntoTheSameFolderIsRefusedAtOnceNamingTheFirst) {

@@ -94,7 +94,8 @@ std::string CaseName(const ::testing::TestParamInfo<BadCase>& info) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadJob,
     ::testing::Values(
-        BadCase{"unknown key", Replace(kGood, "m_p: 27", "m_p: 27, mass: 3"), "^JOB:1:18: plant.mass: unknown key$"},
+        BadCase{"unknown key", Replace(kGood, "m_p: 27", "m_p: 27, mass: 3"), "^JOB:1:18: plant.mass: unknown key \\(the keys here: D, L, R, m_p, m_w, J, K, I_A, I_B, I_C, g, c\\)$"},
+        BadCase{"misspelt key", Replace(kGood, "m_p: 27", "m_p: 27, m_pp: 3"), "^JOB:1:18: plant.m_pp: unknown key; did you mean 'm_p'\\? \\(the keys"},
         BadCase{"negative mass", Replace(kGood, "m_p: 27", "m_p: -27"), "^JOB:1:14: plant.m_p: must be > 0, got -27$"},
         BadCase{"even q", Replace(kGood, "Ts: 0.001", "q1: 4"), "^JOB:2:18: controller.q1: must be a positive odd"},
         BadCase{"q >= p", Replace(kGood, "Ts: 0.001", "q2: 9"), "^JOB:2:18: controller.q2: needs q2 < p2"},
@@ -119,7 +120,10 @@ TEST(GainsFile, NeedsAllThirteenGains) {
     LoadGainsFile(path);
     FAIL() << "loaded";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":2:8: gains.kbeta: missing required key"), std::string::npos) << e.what();
+    // All twelve at once, not one error at a time.
+    EXPECT_NE(std::string(e.what()).find(":2:8: gains: missing 12 of the 13 gains: kbeta, c1, c2, c3, c4, c5, k1, k2, k3, k4, gamma, zeta"),
+              std::string::npos)
+        << e.what();
   }
   std::remove(path.c_str());
 }

@@ -88,7 +88,7 @@ Point MeasurePoint(const Job& job, const TuneResult& r, double value, const std:
   for (const std::string& name : job.tuning->stages[0].cost.scenarios) {
     const RunMetrics m = EvaluateScenario(job.plant, r.best, *job.FindScenario(name));
     p.up = p.up && !Failed(m.outcome);
-    p.settle = std::max(p.settle, m.settle_all);
+    p.settle = std::max(p.settle, ReportedMetric(m, "settle_all"));
     p.overshoot = std::max(p.overshoot, m.overshoot_alpha);
     p.peak = std::max(p.peak, m.peak_torque);
     if (!swept.empty()) p.swept = std::max(p.swept, MetricByName(m, swept));
@@ -126,8 +126,9 @@ std::vector<Point> PointsInOrder(const std::vector<double>& rows) {
 }
 
 void PrintPoint(const Point& p, bool torque, const std::string& requirement) {
-  std::cout << fmt::format("{} {:>8.4g}: settle {:.3f} s, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
-                           torque ? "torque limit" : requirement, p.value, p.settle, p.overshoot, p.peak,
+  const std::string settle = std::isinf(p.settle) ? "never settles" : fmt::format("settle {:.3f} s", p.settle);
+  std::cout << fmt::format("{} {:>8.4g}: {}, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
+                           torque ? "torque limit" : requirement, p.value, settle, p.overshoot, p.peak,
                            p.up ? "" : " (falls)");
 }
 
@@ -151,19 +152,47 @@ std::string SweepCsv(const std::vector<Point>& points, const std::string& what) 
   return s;
 }
 
-std::string SweepScript(bool torque, double settle) {
+// What the sweep's figure says about its runs: the tilt they start from and
+// where never-settled points are drawn (at the end of the longest run).
+struct SweepFigure {
+  double alpha0 = 0;  // rad
+  double run_end = 0; // s
+};
+
+SweepFigure FigureOf(const Job& job, const StageSpec& stage) {
+  SweepFigure f;
+  for (const std::string& name : stage.cost.scenarios) {
+    const Scenario& sc = *job.FindScenario(name);
+    if (f.run_end == 0) f.alpha0 = sc.initial[kAlpha];
+    f.run_end = std::max(f.run_end, sc.duration);
+  }
+  return f;
+}
+
+std::string SweepScript(bool torque, double settle, const SweepFigure& f) {
+  // settle_all (column 4) is "inf" for a set that never settles: drawn apart,
+  // at the end of the run, as an open red circle.
+  const std::string settled = "(strcol(4) eq 'inf' ? 1/0 : $4)";
+  const std::string never = fmt::format("(strcol(4) eq 'inf' ? {} : 1/0)", f.run_end);
+  const std::string never_title = fmt::format("never settles (drawn at the end of the run, {} s)", f.run_end);
   std::string s = GnuplotPreamble() + "set output 'sweep.png'\n";
   if (torque) {
     s += fmt::format("set logscale x\nset xlabel 'per-wheel torque limit (N m)'\nset ylabel 'settling time (s)'\n"
-                     "set title 'Re-tuned at each torque limit: settling from alpha(0) = 1 rad'\n"
-                     "plot 'sweep.csv' using 1:4 with linespoints lw 2 pt 7 title 'settle_all', {} with lines dt 2 title 'target'\n",
-                     settle);
+                     "set title 'Re-tuned at each torque limit: settling from alpha(0) = {} rad'\n"
+                     "plot 'sweep.csv' using 1:{} with linespoints lw 2 pt 7 title 'settle_all', "
+                     "'' using 1:{} with points pt 6 ps 2 lc rgb 'red' title '{}', {} with lines dt 2 title 'target'\n",
+                     f.alpha0, settled, never, never_title, settle);
   } else {
-    s += "set xlabel 'alpha overshoot (rad)'\nset ylabel 'settling time (s)'\nset offsets 0, 0.1, 0, 0\n"
-         "set title 'Trade-off found by re-tuning with each overshoot bound'\n"
-         "plot 'sweep.csv' using 5:4 with points pt 7 ps 1.5 title 'the set tuned for each bound (labelled)', "
-         "'' using 5:4:(sprintf('%.2f', $1)) with labels offset 1,1 notitle, "
-         "'' using 1:7 with steps lw 2 title 'front: fastest set of the sweep within the bound'\n";
+    // Neighbouring bounds land close together: labels alternate above and below.
+    const std::string y = fmt::format("(strcol(4) eq 'inf' ? {} : $4)", f.run_end);
+    s += fmt::format("set xlabel 'alpha overshoot (rad)'\nset ylabel 'settling time (s)'\nset offsets 0, 0.1, 0.5, 0.5\n"
+                     "set title 'Trade-off found by re-tuning with each overshoot bound, from alpha(0) = {} rad'\n"
+                     "plot 'sweep.csv' using 5:{} with points pt 7 ps 1.5 title 'the set tuned for each bound (labelled)', "
+                     "'' using 5:{} with points pt 6 ps 2 lc rgb 'red' title '{}', "
+                     "'' using 5:{}:(int($0) % 2 ? '' : sprintf('%.2f', $1)) with labels offset 1,1 notitle, "
+                     "'' using 5:{}:(int($0) % 2 ? sprintf('%.2f', $1) : '') with labels offset 1,-1 notitle, "
+                     "'' using 1:7 with steps lw 2 title 'front: fastest set of the sweep within the bound'\n",
+                     f.alpha0, settled, never, never_title, y, y);
   }
   return s;
 }
@@ -215,7 +244,7 @@ int RunSweep(const SweepOptions& o) {
     }
   }
   WriteFileAtomically(o.out + "/sweep.csv", SweepCsv(points, torque ? "torque_limit" : o.requirement + "_max"));
-  RunGnuplot(o.out, SweepScript(torque, o.settle));
+  RunGnuplot(o.out, SweepScript(torque, o.settle, FigureOf(base, stage)));
   if (torque) {
     const Point* best = nullptr;
     for (const Point& p : points) {

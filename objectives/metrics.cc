@@ -1,5 +1,7 @@
 #include "objectives/metrics.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -52,6 +54,12 @@ double MetricByName(const RunMetrics& m, const std::string& name) {
     if (name == f.name) return f.get(m);
   }
   return std::nan("");
+}
+
+double ReportedMetric(const RunMetrics& m, const std::string& name) {
+  const double value = MetricByName(m, name);
+  const bool settling = name.rfind("settle_", 0) == 0;
+  return settling && NeverSettled(m, value) ? std::numeric_limits<double>::infinity() : value;
 }
 
 bool IsMetricName(const std::string& name) {

@@ -56,6 +56,15 @@ std::vector<std::string> MetricNames();
 double MetricByName(const RunMetrics& m, const std::string& name);
 bool IsMetricName(const std::string& name);
 
+// A settling time that never came: the run failed, or the signal was still
+// outside its band at the last sample.
+inline bool NeverSettled(const RunMetrics& m, double settle) { return Failed(m.outcome) || settle >= m.t_end; }
+
+// The metric as files and tables report it: a settling time that never
+// came is +inf ("never"). Costs keep MetricByName's finite value, the run's
+// length, which still ranks such sets against each other.
+double ReportedMetric(const RunMetrics& m, const std::string& name);
+
 // Integrals use the left rectangle rule over the samples (the zero-order-hold
 // integral of the sampled signal over [0, T]).
 class MetricsAccumulator {

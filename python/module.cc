@@ -75,7 +75,7 @@ Run RunScenario(Job job, const py::handle& gains, const py::handle& scenario) {
     }
   }
   Run r{sc.name, OutcomeName(summary.outcome), summary.t_end, std::move(columns), {}};
-  for (const std::string& name : MetricNames()) r.metrics[name.c_str()] = MetricByName(m, name);
+  for (const std::string& name : MetricNames()) r.metrics[name.c_str()] = ReportedMetric(m, name);
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "report/metrics_table.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 
 #include <fmt/format.h>
@@ -17,7 +18,10 @@ std::vector<std::vector<std::string>> Cells(const std::vector<std::string>& titl
   for (const RunMetrics& m : runs) rows.back().push_back(OutcomeName(m.outcome));
   for (const std::string& name : MetricNames()) {
     rows.push_back({name});
-    for (const RunMetrics& m : runs) rows.back().push_back(fmt::format("{:.6g}", MetricByName(m, name)));
+    for (const RunMetrics& m : runs) {
+      const double v = ReportedMetric(m, name);
+      rows.back().push_back(std::isinf(v) ? "never" : fmt::format("{:.6g}", v));
+    }
   }
   return rows;
 }

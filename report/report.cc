@@ -37,6 +37,46 @@ std::string Line(const std::string& sc, int col, const std::string& title) {
   return fmt::format("{} using {}:{} with lines lw 2 title '{}'", Csv(sc), static_cast<int>(cT), col, title);
 }
 
+// Torques chatter: thin lines, so that the band they fill reads as a band.
+std::string ThinLine(const std::string& sc, int col, const std::string& title) {
+  return fmt::format("{} using {}:{} with lines lw 0.5 title '{}'", Csv(sc), static_cast<int>(cT), col, title);
+}
+
+// The wheel torques of a scenario: the whole run, and its first half second
+// where the reaching phase is.
+std::string TorquePanels(const std::string& sc) {
+  const std::string both = ThinLine(sc, cTL, "T_L") + ", " + ThinLine(sc, cTR, "T_R");
+  return "set ylabel 'torque (N m)'\nset title '" + sc + "'\nplot " + both + "\n" +
+         "set title '" + sc + ", first 0.5 s'\nset xrange [0:0.5]\nplot " + both + "\nset xrange [*:*]\n";
+}
+
+// A scenario no figure of the paper's draws: its errors, tilt and speed,
+// and torques, under its own name.
+std::string ScenarioFigure(const std::string& sc) {
+  return "set multiplot layout 3,1 title 'Scenario " + sc + "'\n"
+         "set ylabel 'error (m, rad)'\nplot " + Line(sc, cEx, "e_x (m)") + ", " + Line(sc, cEy, "e_y (m)") + ", " +
+         Line(sc, cEbeta, "e_beta (rad)") + "\n"
+         "set ylabel 'v (m/s), alpha (rad)'\nplot " + Line(sc, cV, "v (m/s)") + ", " + Line(sc, cAlpha, "alpha (rad)") + "\n"
+         "set ylabel 'torque (N m)'\nplot " + ThinLine(sc, cTL, "T_L") + ", " + ThinLine(sc, cTR, "T_R") + "\n"
+         "unset multiplot\n";
+}
+
+// Dashed lines where each stage of the tuning history begins, named.
+std::string StageMarks(const std::string& history_file) {
+  std::string marks;
+  std::string stage;
+  int n = 0;
+  for (const auto& row : ReadCsvColumns<2>(history_file, {"evaluation", "stage"})) {
+    if (row.cells[1] == stage) continue;
+    stage = row.cells[1];
+    // Short stages sit close together: their names step down the graph.
+    marks += fmt::format("set arrow from {0}, graph 0 to {0}, graph 1 nohead dt 2 lc rgb 'gray40'\n"
+                         "set label '{1}' at {0}, graph {2} offset 0.5, 0 font ',9'\n",
+                         row.cells[0], stage, 0.96 - 0.06 * (n++ % 4));
+  }
+  return marks;
+}
+
 // "Balancing from alpha(0) = 0.5 rad", "Tracking a 1 m/s line from (-1, -1)":
 // the titles say what the job's scenario of that name does.
 std::string BalanceTitle(const Job& job) {
@@ -51,7 +91,8 @@ std::string TrackTitle(const Job& job) {
             : "";
 }
 
-std::vector<Figure> PaperFigures(const Job& job, bool have_history) {
+// history_file: the tuning history in the report folder, or empty.
+std::vector<Figure> PaperFigures(const Job& job, const std::string& history_file) {
   std::vector<Figure> f;
   const std::string balance = BalanceTitle(job), track = TrackTitle(job);
   f.push_back({"fig3_balance.png", "Fig. 3: " + balance,
@@ -84,16 +125,16 @@ std::vector<Figure> PaperFigures(const Job& job, bool have_history) {
                "set title 'd = 0.5 sin(20 t)'\nplot " + Line("compare_dist", cBeta, "FTSMC") + ", " + Line("compare_dist_hsmc", cBeta, "HSMC") + "\n"
                "unset multiplot\n", {"compare", "compare_hsmc", "compare_dist", "compare_dist_hsmc"}});
   f.push_back({"torques.png", "Wheel torques",
-               "set multiplot layout 2,1 title 'Wheel torques'\n"
-               "set ylabel 'torque (N m)'\nset title 'balance'\nplot " + Line("balance", cTL, "T_L") + ", " + Line("balance", cTR, "T_R") + "\n"
-               "set title 'track'\nplot " + Line("track", cTL, "T_L") + ", " + Line("track", cTR, "T_R") + "\n"
-               "unset multiplot\n", {"balance", "track"}});
-  if (have_history) {
+               "set multiplot layout 2,2 title 'Wheel torques'\n" + TorquePanels("balance") + TorquePanels("track") +
+                   "unset multiplot\n",
+               {"balance", "track"}});
+  if (!history_file.empty()) {
     f.push_back({"convergence.png", "Tuning convergence",
                  "set datafile separator ','\nset logscale y\nset xlabel 'evaluation'\nset ylabel 'best cost so far'\n"
-                 "set title 'Tuning convergence, stage by stage'\n"
-                 "plot 'history.csv' using 1:5 every ::1 with lines lw 2 title 'best so far (resets at each stage)'\n"
-                 "unset logscale y\n", {}});
+                 "set title 'Tuning convergence, stage by stage'\n" + StageMarks(history_file) +
+                     "plot 'history.csv' using 1:5 every ::1 with lines lw 2 title 'best so far (resets at each stage)'\n"
+                     "unset logscale y\nunset arrow\nunset label\n",
+                 {}});
   }
   return f;
 }
@@ -296,9 +337,16 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
     fs::copy_file(options.history_file, options.out_dir + "/history.csv", fs::copy_options::overwrite_existing, ec);
   }
   std::vector<Figure> figures;
-  for (const Figure& f : PaperFigures(job, have_history)) {
+  for (const Figure& f : PaperFigures(job, have_history ? options.out_dir + "/history.csv" : "")) {
     const bool all = std::all_of(f.needs.begin(), f.needs.end(), [&](const std::string& n) { return job.FindScenario(n); });
     if (all) figures.push_back(f);
+  }
+  // Every scenario is drawn: those no figure of the paper's draws get one of their own.
+  for (const Scenario& sc : job.scenarios) {
+    const bool drawn = std::any_of(figures.begin(), figures.end(), [&](const Figure& f) {
+      return std::find(f.needs.begin(), f.needs.end(), sc.name) != f.needs.end();
+    });
+    if (!drawn) figures.push_back({"scenario_" + sc.name + ".png", "Scenario " + sc.name, ScenarioFigure(sc.name), {sc.name}});
   }
   std::string script = GnuplotPreamble();
   for (const Figure& f : figures) script += "set output '" + f.file + "'\nset xlabel 't (s)'\nunset title\n" + f.script;

@@ -47,7 +47,10 @@ double Quantile(std::vector<double> values, double q) {
   const double at = q * static_cast<double>(values.size() - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(at));
   const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (at - static_cast<double>(lo)) * (values[hi] - values[lo]);
+  const double fraction = at - static_cast<double>(lo);
+  // Exact order statistics stay exact, and "never" (+inf) stays never.
+  if (fraction == 0 || values[hi] == values[lo]) return values[lo];
+  return values[lo] + fraction * (values[hi] - values[lo]);
 }
 
 bool Meets(const RunMetrics& m, const Requirement& q) {
@@ -79,7 +82,7 @@ std::string SamplesCsv(const std::vector<ScenarioRobustness>& results, const std
         fmt::format_to(o, ",{}", at->second);
       }
       fmt::format_to(o, ",{},{}", s.noise_seed, OutcomeName(s.metrics.outcome));
-      for (const std::string& m : MetricNames()) fmt::format_to(o, ",{}", MetricByName(s.metrics, m));
+      for (const std::string& m : MetricNames()) fmt::format_to(o, ",{}", ReportedMetric(s.metrics, m));
       fmt::format_to(o, "\n");
     }
   }
@@ -117,7 +120,7 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
         ++falls;
         continue;
       }
-      settle.push_back(s.metrics.settle_all);
+      settle.push_back(ReportedMetric(s.metrics, "settle_all"));
       peak.push_back(s.metrics.peak_torque);
       chatter.push_back(s.metrics.chatter_u1);
     }
@@ -285,7 +288,7 @@ std::string SummariseRobustness(const Job& job, const Uncertainty& u, const Cost
     for (const std::string& m : quoted) {
       std::vector<double> v;
       for (const SampleRun& s : r.runs) {
-        if (!Failed(s.metrics.outcome)) v.push_back(MetricByName(s.metrics, m));
+        if (!Failed(s.metrics.outcome)) v.push_back(ReportedMetric(s.metrics, m));
       }
       fmt::format_to(o, "| {} | {:.4g} | {:.4g} | {:.4g} |\n", m, Quantile(v, 0.05), Quantile(v, 0.5), Quantile(v, 0.95));
     }

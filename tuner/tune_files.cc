@@ -31,7 +31,7 @@ void EmitMetrics(YAML::Emitter& out, const Job& job, const std::vector<RunMetric
   for (std::size_t i = 0; i < metrics.size(); ++i) {
     out << YAML::Key << job.scenarios[i].name << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "outcome" << YAML::Value << OutcomeName(metrics[i].outcome);
-    for (const std::string& name : MetricNames()) EmitKeyFloat(out, name.c_str(), MetricByName(metrics[i], name));
+    for (const std::string& name : MetricNames()) EmitKeyFloat(out, name.c_str(), ReportedMetric(metrics[i], name));
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

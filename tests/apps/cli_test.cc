@@ -51,6 +51,28 @@ TEST(Cli, TheTemplateIsAJobThatSimulatesAndTunes) {
   EXPECT_NE(ReadAll(dir + "/out/gains.yaml").find("interrupted: true"), std::string::npos);
 }
 
+// Half a second from 1 rad is too short to settle: every settling time of
+// such a run is "never", in tables, in sweep's lines and as inf in its CSV.
+TEST(Cli, ASettlingTimeThatNeverCameIsNever) {
+  const std::string dir = FreshDir("never_settles");
+  std::filesystem::create_directories(dir);
+  std::string job = ReadAll(kSource + "/tests/data/tune_small.yaml");
+  job.replace(job.find("duration: 4"), 11, "duration: 0.5");
+  std::ofstream(dir + "/job.yaml") << job;
+  const Result sim = RunTwbmr("simulate " + dir + "/job.yaml");
+  ASSERT_EQ(sim.status, 0) << sim.output;
+  EXPECT_NE(sim.output.find("scenario balance: completed"), std::string::npos) << sim.output;
+  for (const char* metric : {"settle_alpha", "settle_all"}) {
+    const auto at = sim.output.find(std::string(metric) + " ");
+    ASSERT_NE(at, std::string::npos) << sim.output;
+    EXPECT_EQ(sim.output.substr(at, sim.output.find('\n', at) - at).find("never") != std::string::npos, true) << sim.output;
+  }
+  const Result sweep = RunTwbmr("sweep " + dir + "/job.yaml --stage balancing --requirement overshoot_alpha --values 0.3 --quiet --out " + dir + "/sweep");
+  ASSERT_EQ(sweep.status, 0) << sweep.output;
+  EXPECT_NE(sweep.output.find("0.3: never settles"), std::string::npos) << sweep.output;
+  EXPECT_NE(ReadAll(dir + "/sweep/sweep.csv").find(",1,inf,"), std::string::npos);
+}
+
 TEST(Cli, BadJobExitsTwoNamesTheLineAndWritesNothing) {
   const std::string job = testing::TempDir() + "cli_bad.yaml";
   std::ofstream(job) << "plant: {m_p: -1}\nscenarios:\n  - {name: a}\n";

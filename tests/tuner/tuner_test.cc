@@ -1,9 +1,11 @@
 #include "tuner/tuner.h"
 
+#include <cmath>
 #include <map>
 
 #include <gtest/gtest.h>
 
+#include "base/interrupt.h"
 #include "objectives/objective.h"
 #include "io/job_reader.h"
 
@@ -146,6 +148,55 @@ TEST(Tuner, AStageThatFreesTheBoundaryLayerTunesItAndLaterStagesKeepIt) {
   EXPECT_DOUBLE_EQ(objective.Evaluate(r.best_set).cost, r.stages.back().cost);
   // Without its layer the same gains are another controller.
   EXPECT_NE(objective.Evaluate(r.best).cost, r.stages.back().cost);
+}
+
+}  // namespace
+}  // namespace twbmr
+
+namespace twbmr {
+namespace {
+
+// Each global method, NLopt's and pagmo's, spends exactly its budget, with
+// a screening design before it and a population that does not divide it:
+// the stage's evaluations are StageBudget's, never more (DIRECT and CRS2
+// may overrun NLopt's own maxeval; pagmo's generations overrun a budget
+// that is not a multiple of the population).
+TEST(Tuner, AStageSpendsExactlyItsEvaluationBudget) {
+  for (const char* algorithm : {"GN_CRS2_LM", "GN_DIRECT_L", "GN_ISRES", "cmaes", "sade", "pso_gen"}) {
+    Job job = SmallJob();
+    StageSpec& stage = job.tuning->stages[0];
+    stage.optimizers.resize(1);
+    stage.optimizers[0].algorithm = algorithm;
+    stage.optimizers[0].max_evals = 37;
+    stage.optimizers[0].population = 8;
+    stage.starts = 3;
+    stage.screen = 11;
+    const TuneResult r = TuneWith(job, 2);
+    ASSERT_EQ(r.stages.size(), 1u);
+    EXPECT_EQ(StageBudget(stage), 11 + 3 * 37);
+    EXPECT_EQ(r.stages[0].evaluations, StageBudget(stage)) << algorithm;
+    EXPECT_EQ(static_cast<long>(r.history.size()), StageBudget(stage)) << algorithm;
+  }
+}
+
+// Stopped exactly at a stage boundary: the result is the finished stage's,
+// with its finite cost, not an empty next stage's inf.
+TEST(Tuner, AStopAtAStageBoundaryKeepsTheFinishedStagesFiniteCost) {
+  Job job = SmallJob();
+  StageSpec again = job.tuning->stages[0];
+  again.name = "again";
+  job.tuning->stages.push_back(again);
+  TuneOptions o;
+  o.threads = 1;
+  o.seed = job.tuning->seed;
+  o.stop_after = StageBudget(job.tuning->stages[0]);
+  const TuneResult r = Tune(job, *job.tuning, o);
+  ClearStop();
+  EXPECT_TRUE(r.interrupted);
+  ASSERT_EQ(r.stages.size(), 1u);
+  EXPECT_TRUE(std::isfinite(r.final_cost));
+  EXPECT_EQ(r.final_cost, r.stages[0].cost);
+  EXPECT_EQ(r.evaluations, StageBudget(job.tuning->stages[0]));
 }
 
 }  // namespace

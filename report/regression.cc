@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "base/input_error.h"
 #include "objectives/objective.h"
 #include "io/job_reader.h"
 #include "io/yaml_writer.h"
@@ -17,6 +18,8 @@ std::string RelativeTo(const std::string& file, const std::string& path) {
   if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
   return (std::filesystem::path(file).parent_path() / path).string();
 }
+
+void ReadRecorded(MapReader rr, RegressionRecord* out);
 
 RegressionRecord ReadRecord(MapReader r, const std::string& file) {
   RegressionRecord rec;
@@ -34,8 +37,25 @@ RegressionRecord ReadRecord(MapReader r, const std::string& file) {
   if (!r.Has("cost")) r.FailMissing("cost");
   rec.cost_yaml = r.node()["cost"];
   rec.cost = ReadCost(r.Map("cost"), rec.loaded_job);
-  if (!r.Has("recorded")) r.FailMissing("recorded");
-  MapReader rr = r.Map("recorded");
+  rec.recorded = r.Has("recorded");
+  if (!rec.recorded) {
+    for (const std::string& sc : rec.cost.scenarios) {
+      for (const char* m : kDefaultMetrics) rec.recorded_metrics.emplace_back(sc + "." + m, 0.0);
+    }
+  }
+  if (rec.recorded) ReadRecorded(r.Map("recorded"), &rec);
+  if (r.Has("tolerance")) {
+    MapReader t = r.Map("tolerance");
+    if (t.Read("rel", &rec.tolerance.rel)) RequireNonNegative(t, "rel", rec.tolerance.rel);
+    if (t.Read("abs", &rec.tolerance.abs)) RequireNonNegative(t, "abs", rec.tolerance.abs);
+    t.Finish();
+  }
+  r.Finish();
+  return rec;
+}
+
+void ReadRecorded(MapReader rr, RegressionRecord* out) {
+  RegressionRecord& rec = *out;
   if (!rr.Read("cost", &rec.recorded_cost)) rr.FailMissing("cost");
   if (rr.Has("metrics")) {
     MapReader m = rr.Map("metrics");
@@ -55,14 +75,6 @@ RegressionRecord ReadRecord(MapReader r, const std::string& file) {
     m.Finish();
   }
   rr.Finish();
-  if (r.Has("tolerance")) {
-    MapReader t = r.Map("tolerance");
-    if (t.Read("rel", &rec.tolerance.rel)) RequireNonNegative(t, "rel", rec.tolerance.rel);
-    if (t.Read("abs", &rec.tolerance.abs)) RequireNonNegative(t, "abs", rec.tolerance.abs);
-    t.Finish();
-  }
-  r.Finish();
-  return rec;
 }
 
 
@@ -87,12 +99,12 @@ std::vector<CheckRow> RunChecks(const RegressionFile& file) {
   for (const RegressionRecord& rec : file.records) {
     const Objective objective(rec.loaded_job.plant, rec.cost, ResolveScenarios(rec.loaded_job, rec.cost));
     const Evaluation ev = objective.Evaluate(rec.loaded_gains);
-    rows.push_back({rec.name, "cost", rec.recorded_cost, ev.cost, rec.tolerance});
+    rows.push_back({rec.name, "cost", rec.recorded_cost, ev.cost, rec.tolerance, !rec.recorded});
     for (const auto& [key, recorded] : rec.recorded_metrics) {
       const auto dot = key.find('.');
       const auto at = std::find(rec.cost.scenarios.begin(), rec.cost.scenarios.end(), key.substr(0, dot));
       const RunMetrics& m = ev.metrics[static_cast<std::size_t>(at - rec.cost.scenarios.begin())];
-      rows.push_back({rec.name, key, recorded, MetricByName(m, key.substr(dot + 1)), rec.tolerance});
+      rows.push_back({rec.name, key, recorded, MetricByName(m, key.substr(dot + 1)), rec.tolerance, !rec.recorded});
     }
   }
   return rows;
@@ -127,6 +139,46 @@ std::string FormatRegressionFile(const RegressionFile& file, const std::vector<C
   }
   out << YAML::EndSeq << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
+}
+
+RegressionRecord NewRecord(const std::string& name, const std::string& job_path, const std::string& gains_path,
+                           const std::string& file_path) {
+  namespace fs = std::filesystem;
+  const fs::path base = fs::absolute(file_path).parent_path();
+  RegressionRecord rec;
+  rec.name = name;
+  rec.job = fs::absolute(job_path).lexically_normal().lexically_relative(base).string();
+  rec.gains = gains_path.empty() ? "" : fs::absolute(gains_path).lexically_normal().lexically_relative(base).string();
+  rec.loaded_job = LoadJob(job_path);
+  if (!gains_path.empty()) {
+    rec.loaded_gains = LoadGainsFile(gains_path, &rec.loaded_job);
+  } else if (rec.loaded_job.gains) {
+    rec.loaded_gains = *rec.loaded_job.gains;
+  } else {
+    throw InputError(job_path + ": gains: missing; name a gain file with --gains");
+  }
+  YAML::Node cost;
+  for (const Scenario& sc : rec.loaded_job.scenarios) cost["scenarios"].push_back(sc.name);
+  cost["terms"]["settle_all"] = 1;
+  cost["terms"]["overshoot_alpha"] = 1;
+  cost["terms"]["itae_alpha"] = 1;
+  rec.cost_yaml = cost;
+  // Read as a file would give it back, so that check finds what init wrote.
+  rec.cost = ReadCost(MapReader(cost, "cost", file_path), rec.loaded_job);
+  rec.recorded = false;
+  for (const std::string& sc : rec.cost.scenarios) {
+    for (const char* m : kDefaultMetrics) rec.recorded_metrics.emplace_back(sc + "." + m, 0.0);
+  }
+  return rec;
+}
+
+std::vector<CheckRow> RecordedRows(const RegressionFile& file) {
+  std::vector<CheckRow> rows;
+  for (const RegressionRecord& rec : file.records) {
+    rows.push_back({rec.name, "cost", rec.recorded_cost, rec.recorded_cost, rec.tolerance});
+    for (const auto& [key, v] : rec.recorded_metrics) rows.push_back({rec.name, key, v, v, rec.tolerance});
+  }
+  return rows;
 }
 
 }  // namespace twbmr

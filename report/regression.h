@@ -32,7 +32,13 @@ struct RegressionRecord {
   double recorded_cost = 0;
   std::vector<std::pair<std::string, double>> recorded_metrics;  // "scenario.metric" -> value
   Tolerance tolerance;
+  // false: the record has no `recorded:` yet; check fails it, --update
+  // records the cost and kDefaultMetrics of each scenario.
+  bool recorded = true;
 };
+
+// What a new record keeps of each of its scenarios.
+inline const char* const kDefaultMetrics[] = {"settle_all", "overshoot_alpha", "peak_torque"};
 
 struct RegressionFile {
   std::string path;
@@ -45,7 +51,8 @@ struct CheckRow {
   std::string record, quantity;
   double recorded = 0, now = 0;
   Tolerance tolerance;
-  bool ok() const { return tolerance.Holds(recorded, now); }
+  bool never_recorded = false;
+  bool ok() const { return !never_recorded && tolerance.Holds(recorded, now); }
 };
 
 // Recomputes every record; one row per recorded quantity.
@@ -53,5 +60,16 @@ std::vector<CheckRow> RunChecks(const RegressionFile& file);
 
 // The file's text with every recorded value replaced by its value now.
 std::string FormatRegressionFile(const RegressionFile& file, const std::vector<CheckRow>& rows);
+
+// A record of the job (and gain file, empty: the job's gains) as the
+// regression file at file_path names them, over every scenario of the job
+// with the cost {settle_all: 1, overshoot_alpha: 1, itae_alpha: 1}; not
+// recorded yet.
+RegressionRecord NewRecord(const std::string& name, const std::string& job_path, const std::string& gains_path,
+                           const std::string& file_path);
+
+// Rows that keep every record's recorded values as they are (for writing a
+// file back with a record added).
+std::vector<CheckRow> RecordedRows(const RegressionFile& file);
 
 }  // namespace twbmr

@@ -339,6 +339,39 @@ TEST(Cli, ASecondTuneIntoTheSameFolderIsRefusedAtOnceNamingTheFirst) {
   EXPECT_FALSE(std::filesystem::exists(out + "/.twbmr.lock"));
 }
 
+// check --init starts a regression file for a user's own job: the record
+// passes as written, drifts when the robot changes, and a record written by
+// hand without recorded: fails until --update records it.
+TEST(Cli, CheckInitRecordsAJobThatCheckThenHoldsItTo) {
+  const std::string dir = FreshDir("check_init");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/job.yaml") << ReadAll(kSource + "/tests/data/tune_small.yaml");
+  const std::string file = dir + "/regression.yaml";
+  const Result init = RunTwbmr("check " + file + " --init " + dir + "/job.yaml");
+  ASSERT_EQ(init.status, 0) << init.output;
+  EXPECT_NE(ReadAll(file).find("job: job.yaml"), std::string::npos) << ReadAll(file);
+  EXPECT_EQ(RunTwbmr("check " + file).status, 0);
+  const Result again = RunTwbmr("check " + file + " --init " + dir + "/job.yaml");
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_NE(again.output.find("a record named 'job' is there already"), std::string::npos) << again.output;
+
+  std::string job = ReadAll(dir + "/job.yaml");
+  job.replace(job.find("gains: {kx: 0.72"), 16, "plant: {c: 0.8}\ngains: {kx: 0.72");
+  std::ofstream(dir + "/job.yaml") << job;
+  const Result drift = RunTwbmr("check " + file);
+  EXPECT_EQ(drift.status, 1) << drift.output;
+  EXPECT_NE(drift.output.find("DRIFTED"), std::string::npos) << drift.output;
+
+  std::ofstream(dir + "/by_hand.yaml") << "records:\n  - name: mine\n    job: job.yaml\n"
+                                          "    cost: {scenarios: [balance], terms: {settle_all: 1}}\n";
+  const Result unrecorded = RunTwbmr("check " + dir + "/by_hand.yaml");
+  EXPECT_EQ(unrecorded.status, 1) << unrecorded.output;
+  EXPECT_NE(unrecorded.output.find("NOT RECORDED (run --update)"), std::string::npos) << unrecorded.output;
+  EXPECT_EQ(RunTwbmr("check " + dir + "/by_hand.yaml --update").status, 0);
+  EXPECT_EQ(RunTwbmr("check " + dir + "/by_hand.yaml").status, 0);
+  EXPECT_NE(ReadAll(dir + "/by_hand.yaml").find("balance.peak_torque:"), std::string::npos);
+}
+
 // A regression file over a copy of the paper job, recorded with --update.
 std::string RecordedCopy(const std::string& dir, const std::string& job_text) {
   std::filesystem::create_directories(dir);

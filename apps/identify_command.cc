@@ -24,6 +24,7 @@ struct IdentifyOptions {
   std::string log;
   std::string out = "identified.yaml";
   std::string report;
+  bool quiet = false;
 };
 
 void Print(const IdentifyResult& r, const std::string& out) {
@@ -45,7 +46,7 @@ int RunIdentify(const IdentifyOptions& o) {
   InstallInterruptHandlers();
   IdentifyResult result;
   try {
-    result = Identify(job.plant, spec, log);
+    result = Identify(job.plant, spec, log, !o.quiet);
   } catch (const NotIdentifiable& e) {
     std::cerr << "twbmr: cannot identify: " << e.what() << "\n";
     return 1;
@@ -68,6 +69,7 @@ std::function<int()> AddIdentifyCommand(CLI::App& app) {
   sub->add_option("--log", o->log, "Log to identify from (CSV); default: identify.log");
   sub->add_option("--out", o->out, "Write the identification result here (YAML)");
   sub->add_option("--report", o->report, "Also write a report with the fit figure into this directory");
+  sub->add_flag("--quiet", o->quiet, "No progress line on stderr");
   return [o] { return RunIdentify(*o); };
 }
 

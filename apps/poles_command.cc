@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "base/progress.h"
 #include "batch/batch_evaluator.h"
 #include "apps/job_gains.h"
 #include "core/sliding_linearisation.h"
@@ -38,6 +39,7 @@ struct PolesOptions {
   double max_rate = 8;         // 1/s, the fastest pole tried
   double k1 = 1, k2 = 500;     // a fast reaching law: the linearisation assumes S stays at 0
   std::vector<double> tilts;   // rad: rerun the grid from each initial tilt
+  bool quiet = false;
 };
 
 struct Design {
@@ -119,10 +121,13 @@ Design FastestDesign(const Job& job, const Gains& base, const ScaledCase& c, con
   const int n = static_cast<int>(grid.size());
   const int total = n * n * (n + 1);  // omega also takes 0
   std::vector<Design> designs(static_cast<std::size_t>(total));
+  ProgressLine progress(!o.quiet, fmt::format("poles from {:.3g} x the tilt", c.scale), "designs", total);
   MakeEvaluator(0)->Map(total, 0, [&](int i, double*) {
     const int a = i / (n * (n + 1)), b = (i / (n + 1)) % n, k = i % (n + 1);
     designs[static_cast<std::size_t>(i)] = PlacedDesign(job, base, c, grid[a], grid[b], k == 0 ? 0.0 : grid[k - 1]);
+    progress.Count();
   });
+  progress.Finish();
   // Reduced in grid order: the answer does not depend on the threads.
   Design best;
   for (const Design& d : designs) {
@@ -249,6 +254,7 @@ std::function<int()> AddPolesCommand(CLI::App& app) {
   sub->add_option("--tilts", o->tilts, "Initial tilts (rad) to rerun the grid from, comma separated; bands and bound scale with them")
       ->delimiter(',')->check(CLI::PositiveNumber);
   sub->add_option("--out", o->out, "With --tilts: write DIR/tilt.csv and DIR/tilt.png");
+  sub->add_flag("--quiet", o->quiet, "No progress line on stderr");
   return [o] { return RunPoles(*o); };
 }
 

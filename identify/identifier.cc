@@ -12,6 +12,7 @@
 #include "objectives/identify_residuals.h"
 #include "base/input_error.h"
 #include "base/interrupt.h"
+#include "base/progress.h"
 #include "objectives/savitzky_golay.h"
 
 namespace twbmr {
@@ -134,15 +135,22 @@ void BuildMultipleShooting(IdentifyProblem* b, const IdentifySpec& spec, const L
       b->segment_states.back().data()));
 }
 
-// Stops the solver at the next iteration after SIGINT or SIGTERM.
-class InterruptCallback : public ceres::IterationCallback {
+// Shows each iteration's cost, and stops the solver at the next iteration
+// after SIGINT or SIGTERM.
+class IterationWatch : public ceres::IterationCallback {
  public:
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+  IterationWatch(bool progress, int max_iterations) : line_(progress, "identify", "iterations", max_iterations) {}
+  ~IterationWatch() override { line_.Finish(); }
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (s.iteration > 0) line_.Count(s.cost);
     return Interrupted() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
   }
+
+ private:
+  ProgressLine line_;
 };
 
-ceres::Solver::Summary Solve(IdentifyProblem* b, const IdentifySpec& spec, bool* interrupted) {
+ceres::Solver::Summary Solve(IdentifyProblem* b, const IdentifySpec& spec, bool progress, bool* interrupted) {
   ceres::Solver::Options o;
   o.minimizer_type = ceres::TRUST_REGION;
   o.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -156,7 +164,7 @@ ceres::Solver::Summary Solve(IdentifyProblem* b, const IdentifySpec& spec, bool*
   o.logging_type = ceres::SILENT;
   o.function_tolerance = 1e-10;
   o.parameter_tolerance = 1e-10;
-  InterruptCallback callback;
+  IterationWatch callback(progress, spec.max_iterations);
   o.callbacks.push_back(&callback);
   ceres::Solver::Summary summary;
   ceres::Solve(o, b->problem.get(), &summary);
@@ -351,7 +359,7 @@ std::string ParameterEstimate::RelativeStd() const {
   return fmt::format("{:.2g} %", 100 * std_dev / std::abs(value));
 }
 
-IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log) {
+IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log, bool progress) {
   static std::once_flag glog_ready;  // Ceres logs through glog, which wants one initialisation
   std::call_once(glog_ready, [] { google::InitGoogleLogging("twbmr"); });
   const auto t0 = std::chrono::steady_clock::now();
@@ -366,7 +374,7 @@ IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, co
 
   IdentifyResult res;
   res.method = spec.method;
-  const ceres::Solver::Summary summary = Solve(&b, spec, &res.interrupted);
+  const ceres::Solver::Summary summary = Solve(&b, spec, progress, &res.interrupted);
   res.iterations = static_cast<int>(summary.iterations.size()) - 1;
   res.termination = ceres::TerminationTypeToString(summary.termination_type);
   res.initial_cost = summary.initial_cost;

@@ -49,7 +49,8 @@ class NotIdentifiable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log);
+// progress: a line on stderr with the solver's iterations and cost.
+IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log, bool progress = false);
 
 // Open-loop re-simulation of the log in segments of `segment` seconds, each
 // started from the (smoothed) logged state, with the logged torques held: what a fit

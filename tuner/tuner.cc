@@ -15,6 +15,7 @@
 
 #include "base/input_error.h"
 #include "base/interrupt.h"
+#include "base/progress.h"
 #include "batch/cost_batch.h"
 #include "batch/processes.h"
 #include "core/random.h"
@@ -33,42 +34,6 @@ std::vector<double> UnitPoint(unsigned long seed, int stage, int start, int n) {
   for (double& x : u) x = rng.Uniform();
   return u;
 }
-
-// Progress on stderr, at most twice a second, from whichever thread.
-class Progress {
- public:
-  Progress(bool enabled, std::string stage, long budget)
-      : enabled_(enabled), stage_(std::move(stage)), budget_(budget), t0_(std::chrono::steady_clock::now()) {}
-
-  void Count(double cost) {
-    const long done = ++done_;
-    if (!enabled_) return;
-    std::unique_lock<std::mutex> lock(mu_, std::try_to_lock);
-    if (!lock.owns_lock()) return;
-    if (cost < best_) best_ = cost;
-    const double t = Elapsed();
-    if (t - last_print_ < 0.5) return;
-    last_print_ = t;
-    const double eta = done > 0 ? t * (static_cast<double>(budget_) / done - 1.0) : 0.0;
-    std::cerr << fmt::format("\r{}: {}/{} evaluations, best {:.6g}, {:.1f} s elapsed, ETA {:.0f} s   ", stage_, done,
-                             budget_, best_, t, std::max(0.0, eta))
-              << std::flush;
-  }
-  void Finish() {
-    if (enabled_) std::cerr << fmt::format("\r{}: {} evaluations in {:.1f} s{:30}\n", stage_, done_.load(), Elapsed(), "");
-  }
-
- private:
-  double Elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
-  bool enabled_;
-  std::string stage_;
-  long budget_;
-  std::chrono::steady_clock::time_point t0_;
-  std::atomic<long> done_{0};
-  std::mutex mu_;
-  double best_ = std::numeric_limits<double>::infinity();
-  double last_print_ = -1;
-};
 
 // The replayed rows of each (stage, start), in evaluation order.
 std::map<std::pair<int, int>, std::vector<HistoryRow>> GroupReplay(const std::vector<HistoryRow>& rows) {
@@ -260,8 +225,9 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     const int stage_index = static_cast<int>(si);
     const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
     const SearchSpace space(stage.free, current, options_tuned);
-    Progress progress(options.progress && IsRootProcess(), fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name),
-                      StageBudget(stage));
+    ProgressLine progress(options.progress && IsRootProcess(),
+                          fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name), "evaluations",
+                          StageBudget(stage));
     std::mutex counting;
     const auto count = [&](const std::vector<Evaluation>& costs) {
       const std::lock_guard<std::mutex> lock(counting);

@@ -84,6 +84,26 @@ std::string BalanceTitle(const Job& job) {
   return sc ? fmt::format("Balancing from alpha(0) = {} rad", sc->initial[kAlpha]) : "";
 }
 
+std::string CompareTitle(const Job& job) {
+  const Scenario* sc = job.FindScenario("compare");
+  if (!sc) return "";
+  return fmt::format("FTSMC against HSMC, alpha(0) = {:.4g} rad, beta(0) = {:.4g} rad", sc->initial[kAlpha], sc->initial[kBeta]);
+}
+
+// The disturbance of a scenario as its panel title: "d = 0.5 sin(20 t)".
+std::string DisturbanceTitle(const Job& job, const std::string& name) {
+  const Scenario* sc = job.FindScenario(name);
+  if (!sc || sc->disturbance.amplitude == 0) return "no disturbance";
+  return fmt::format("d = {:.4g} sin({:.4g} t) on {}", sc->disturbance.amplitude, sc->disturbance.frequency,
+                     sc->disturbance.channel == Channel::kU1 ? "u1" : "u2");
+}
+
+// The true plant's body mass of a scenario: "m_p = 33 kg".
+std::string PayloadTitle(const Job& job, const std::string& name) {
+  const Scenario* sc = job.FindScenario(name);
+  return sc ? fmt::format("m_p = {:.4g} kg", sc->plant.m_p) : "";
+}
+
 std::string TrackTitle(const Job& job) {
   const Scenario* sc = job.FindScenario("track");
   return sc ? fmt::format("Tracking a {} m/s line from ({}, {})", sc->reference.Evaluate(0).V_d, sc->initial[kX],
@@ -109,8 +129,9 @@ std::vector<Figure> PaperFigures(const Job& job, const std::string& history_file
                "set ylabel 'alpha (rad)'\nset title 'tilt'\nplot " + Line("track", cAlpha, "alpha") + "\n"
                "unset multiplot\n", {"track"}});
   for (const auto& [file, title, sc] : std::vector<std::tuple<std::string, std::string, std::string>>{
-           {"fig5_disturbance.png", "Fig. 5: tracking under d = sin(40 t)", "robust_dist"},
-           {"fig6_payload.png", "Fig. 6: d = sin(40 t) and m_p = 33 kg", "robust_payload"}}) {
+           {"fig5_disturbance.png", "Fig. 5: tracking under " + DisturbanceTitle(job, "robust_dist"), "robust_dist"},
+           {"fig6_payload.png", "Fig. 6: " + DisturbanceTitle(job, "robust_payload") + " and " + PayloadTitle(job, "robust_payload"),
+            "robust_payload"}}) {
     f.push_back({file, title,
                  "set multiplot layout 2,1 title '" + title + "'\n"
                  "set ylabel 'alpha (rad)'\nplot " + Line(sc, cAlpha, "alpha, " + sc) + ", " + Line("track", cAlpha, "alpha, nominal") + "\n"
@@ -118,11 +139,11 @@ std::vector<Figure> PaperFigures(const Job& job, const std::string& history_file
                  "unset multiplot\n", {sc, "track"}});
   }
   f.push_back({"fig7_compare.png", "Fig. 7: FTSMC against HSMC with the same gains",
-               "set multiplot layout 2,2 title 'FTSMC against HSMC, alpha(0) = 1 rad, beta(0) = pi/6'\n"
-               "set ylabel 'alpha (rad)'\nset title 'no disturbance'\nplot " + Line("compare", cAlpha, "FTSMC") + ", " + Line("compare_hsmc", cAlpha, "HSMC") + "\n"
-               "set title 'd = 0.5 sin(20 t)'\nplot " + Line("compare_dist", cAlpha, "FTSMC") + ", " + Line("compare_dist_hsmc", cAlpha, "HSMC") + "\n"
-               "set ylabel 'beta (rad)'\nset title 'no disturbance'\nplot " + Line("compare", cBeta, "FTSMC") + ", " + Line("compare_hsmc", cBeta, "HSMC") + "\n"
-               "set title 'd = 0.5 sin(20 t)'\nplot " + Line("compare_dist", cBeta, "FTSMC") + ", " + Line("compare_dist_hsmc", cBeta, "HSMC") + "\n"
+               "set multiplot layout 2,2 title '" + CompareTitle(job) + "'\n"
+               "set ylabel 'alpha (rad)'\nset title '" + DisturbanceTitle(job, "compare") + "'\nplot " + Line("compare", cAlpha, "FTSMC") + ", " + Line("compare_hsmc", cAlpha, "HSMC") + "\n"
+               "set title '" + DisturbanceTitle(job, "compare_dist") + "'\nplot " + Line("compare_dist", cAlpha, "FTSMC") + ", " + Line("compare_dist_hsmc", cAlpha, "HSMC") + "\n"
+               "set ylabel 'beta (rad)'\nset title '" + DisturbanceTitle(job, "compare") + "'\nplot " + Line("compare", cBeta, "FTSMC") + ", " + Line("compare_hsmc", cBeta, "HSMC") + "\n"
+               "set title '" + DisturbanceTitle(job, "compare_dist") + "'\nplot " + Line("compare_dist", cBeta, "FTSMC") + ", " + Line("compare_dist_hsmc", cBeta, "HSMC") + "\n"
                "unset multiplot\n", {"compare", "compare_hsmc", "compare_dist", "compare_dist_hsmc"}});
   f.push_back({"torques.png", "Wheel torques",
                "set multiplot layout 2,2 title 'Wheel torques'\n" + TorquePanels("balance") + TorquePanels("track") +

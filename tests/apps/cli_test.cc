@@ -222,6 +222,19 @@ TEST(Cli, ResumedTuneReplaysTheCheckpointAndEndsWithTheUninterruptedGains) {
   EXPECT_NE(other.output.find("checkpoint.csv:1: the checkpoint is of another job or seed"), std::string::npos) << other.output;
 }
 
+// Resuming a finished run replays all of it: even with --stop-after, the
+// finished result is written again, never a worse interrupted one.
+TEST(Cli, AResumeOfAFinishedRunNeverMakesItWorse) {
+  const std::string out = FreshDir("tune_finished_resume");
+  const std::string job = kSource + "/tests/data/tune_small.yaml";
+  ASSERT_EQ(RunTwbmr("tune " + job + " --quiet --no-report --out " + out).status, 0);
+  const std::string finished = ReadAll(out + "/gains.yaml");
+  const Result again = RunTwbmr("tune " + job + " --quiet --no-report --resume " + out + " --stop-after 5");
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("(400 replayed from the checkpoint)"), std::string::npos) << again.output;
+  EXPECT_EQ(ReadAll(out + "/gains.yaml"), finished);
+}
+
 TEST(Cli, InfeasibleTuningSaysNoStabilisingSetAndExitsOne) {
   const std::string out = FreshDir("tune_infeasible");
   const Result r = RunTwbmr("tune " + kSource + "/tests/data/tune_infeasible.yaml --quiet --out " + out);

@@ -180,6 +180,7 @@ void AddTuning(std::vector<JobKey>* t) {
       {"tuning.stages[].optimizers[]", "xtol_rel", "number >= 0", "", Num(o.xtol_rel), "local algorithms: relative step tolerance"},
       {"tuning.stages[].optimizers[]", "population", "integer >= 1", "", "the method's", "pagmo methods: individuals per generation"},
       {"tuning.stages[].optimizers[]", "sigma", "number in (0, 1]", "", Num(o.sigma), "cmaes, xnes: initial step, a fraction of each range"},
+      {"tuning.stages[].optimizers[]", "initial_step", "number in (0, 1]", "", "NLopt's", "NLopt's local methods: first step, a fraction of each range"},
   });
 }
 

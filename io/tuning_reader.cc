@@ -69,6 +69,9 @@ OptimizerSpec ReadOptimizer(MapReader r) {
     r.Fail("population", fmt::format("must be >= 1, got {}", o.population));
   }
   if (r.Read("sigma", &o.sigma) && !(o.sigma > 0 && o.sigma <= 1)) r.Fail("sigma", fmt::format("must be in (0, 1], got {}", o.sigma));
+  if (r.Read("initial_step", &o.initial_step) && !(o.initial_step > 0 && o.initial_step <= 1)) {
+    r.Fail("initial_step", fmt::format("must be in (0, 1], got {}", o.initial_step));
+  }
   r.Finish();
   return o;
 }

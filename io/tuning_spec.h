@@ -23,6 +23,9 @@ struct OptimizerSpec {
   int max_evals = 1000;    // per start, spent exactly by pagmo's methods
   int population = 0;      // pagmo's methods: individuals per generation (0: the method's default)
   double sigma = 0.2;      // cmaes, xnes: initial step, a fraction of each coordinate's range
+  // NLopt's local methods: their first step, a fraction of each
+  // coordinate's range (0: NLopt's own choice, a quarter of the range or so).
+  double initial_step = 0;
   double max_time = 0;     // s per start; 0: no limit
   double xtol_rel = 1e-6;  // local algorithms only (global ones ignore tolerances)
   std::string where;       // "file:line:col: key.path" of the algorithm, for NLopt's refusals

@@ -39,6 +39,12 @@ nlopt::opt Configure(const OptimizerSpec& spec, const SearchSpace& space) {
   opt.set_maxeval(spec.max_evals);
   if (spec.max_time > 0) opt.set_maxtime(spec.max_time);
   if (spec.algorithm[0] == 'L') opt.set_xtol_rel(spec.xtol_rel);
+  if (spec.initial_step > 0) {
+    const std::vector<double> lower = space.Lower(), upper = space.Upper();
+    std::vector<double> step(lower.size());
+    for (std::size_t i = 0; i < step.size(); ++i) step[i] = spec.initial_step * (upper[i] - lower[i]);
+    opt.set_initial_step(step);
+  }
   return opt;
 }
 

@@ -56,6 +56,7 @@ tuning:
         cvar_alpha: 0.5
       optimizers:
         - {algorithm: cmaes, max_evals: 20, max_time: 0, xtol_rel: 1e-6, population: 6, sigma: 0.2}
+        - {algorithm: LN_SBPLX, max_evals: 20, initial_step: 0.05}
       starts: 2
       start_spread: 0.5
       screen: 4

@@ -38,6 +38,7 @@ struct BenchOptions {
   bool identify = false;
   std::string search;  // a search benchmark file
   std::string out = "search_bench";
+  std::vector<std::string> problems, strategies;  // of --search: a subset
   int threads = 0;
   int batches = 0;     // time this many empty batches through the batch evaluator
   int batch_size = 8;  // tasks in each
@@ -112,7 +113,7 @@ int RunBatchBench(const BenchOptions& o) {
 int RunBench(const BenchOptions& o) {
   if (o.batches > 0) return RunBatchBench(o);
   if (ProcessCount() > 1) throw InputError("bench: under MPI only --batches runs (the others time one process)");
-  if (!o.search.empty()) return RunSearchBench(o.search, o.out, o.threads, false);
+  if (!o.search.empty()) return RunSearchBench(o.search, o.out, o.threads, false, o.problems, o.strategies);
   Job job = LoadJob(o.job);
   if (o.tune) return RunTuneBench(job);
   if (o.identify) return RunIdentifyBench(job);
@@ -150,6 +151,8 @@ std::function<int()> AddBenchCommand(CLI::App& app) {
   sub->add_option("--search", o->search,
                   "Compare the search strategies FILE lists (bench/search.yaml) at equal budgets over seeds");
   sub->add_option("--out", o->out, "Where --search writes its tables and figures")->capture_default_str();
+  sub->add_option("--problems", o->problems, "With --search: only these problems of FILE, comma separated")->delimiter(',');
+  sub->add_option("--strategies", o->strategies, "With --search: only these strategies of FILE, comma separated")->delimiter(',');
   AddThreadsOption(sub, &o->threads, "Threads of --search (0: all cores)");
   sub->add_option("--batches", o->batches, "Time this many empty batches through the batch evaluator (the MPI overhead "
                                           "of a batch under mpirun)")->check(CLI::PositiveNumber);

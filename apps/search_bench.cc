@@ -161,8 +161,24 @@ std::string ConvergenceScript(const BenchSpec& b, const Problem& p) {
 
 }  // namespace
 
-int RunSearchBench(const std::string& file, const std::string& out, int threads, bool progress) {
-  const BenchSpec b = ReadBench(file);
+// Keeps the items named (all when none is); an unknown name is bad input.
+template <class T>
+std::vector<T> Only(std::vector<T> items, const std::vector<std::string>& names, const std::string& file, const char* what) {
+  if (names.empty()) return items;
+  std::vector<T> kept;
+  for (const std::string& n : names) {
+    const auto it = std::find_if(items.begin(), items.end(), [&](const T& i) { return i.name == n; });
+    if (it == items.end()) throw InputError(fmt::format("{}: {}: none named '{}'", file, what, n));
+    kept.push_back(*it);
+  }
+  return kept;
+}
+
+int RunSearchBench(const std::string& file, const std::string& out, int threads, bool progress,
+                   const std::vector<std::string>& problems, const std::vector<std::string>& strategies) {
+  BenchSpec b = ReadBench(file);
+  b.problems = Only(b.problems, problems, file, "problems");
+  b.strategies = Only(b.strategies, strategies, file, "strategies");
   MakeDirectories(out, "output");
   InstallInterruptHandlers();
   fmt::memory_buffer runs_csv, curve_csv, summary_csv, table;

@@ -3,9 +3,12 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace twbmr {
 
-int RunSearchBench(const std::string& file, const std::string& out, int threads, bool progress);
+// problems, strategies: run only those of FILE's (empty: all).
+int RunSearchBench(const std::string& file, const std::string& out, int threads, bool progress,
+                   const std::vector<std::string>& problems = {}, const std::vector<std::string>& strategies = {});
 
 }  // namespace twbmr

@@ -1,5 +1,7 @@
 #include "apps/search_strategy.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace twbmr {
@@ -10,6 +12,7 @@ Strategy ReadStrategy(MapReader r) {
   if (r.Read("screen", &s.screen) && !(s.screen >= 0 && s.screen < 1)) r.Fail("screen", "must be a fraction in [0, 1)");
   if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", "must be >= 1");
   if (r.Has("free")) s.free = ReadFree(r.Map("free"));
+  if (r.Has("hold")) s.hold = ReadHold(r.Map("hold"));
   const YAML::Node list = r.Node("optimizers");
   if (!list.IsSequence() || list.size() == 0) r.Fail("optimizers", "expected a non-empty list");
   double total = 0;
@@ -51,6 +54,12 @@ StageSpec Posed(const StageSpec& stage, const Strategy& s, long budget) {
       if (own.gain_index == b.gain_index) own = b, replaced = true;
     }
     if (!replaced) posed.free.push_back(b);
+  }
+  for (const GainHold& h : s.hold) {
+    posed.free.erase(std::remove_if(posed.free.begin(), posed.free.end(),
+                                    [&](const GainBound& b) { return b.gain_index == h.gain_index; }),
+                     posed.free.end());
+    posed.hold.push_back(h);
   }
   posed.starts = s.starts;
   const long screen = static_cast<long>(s.screen * budget);

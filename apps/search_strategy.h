@@ -22,6 +22,7 @@ struct Strategy {
   int starts = 1;
   std::vector<StrategyOptimizer> optimizers;
   std::vector<GainBound> free;  // bounds replacing or adding to the stage's (empty: the stage's box)
+  std::vector<GainHold> hold;   // gains set and kept out of the search (removed from the box)
 };
 
 Strategy ReadStrategy(MapReader r);

@@ -44,3 +44,21 @@ strategies:
       c4: {lower: 1.0e-05, upper: 20, scale: log}
       k1: {lower: 1.0e-05, upper: 300, scale: log}
       k2: {lower: 0.01, upper: 5000, scale: log}
+  # The balancing loop as a linear sliding surface: the terminal terms held
+  # at 0, its poles placed by kx, gamma/zeta and c3, the reaching law by k1
+  # and k2, in wide bounds; many short subplex runs from the best points of
+  # a large screening design. The wide searches above drove c1, c2 and c4
+  # to their lower bounds at the overshoot bounds, and searching them costs
+  # screening points that the six others need.
+  - name: screen_sbplx_linear
+    screen: 0.303
+    starts: 24
+    optimizers: [{algorithm: LN_SBPLX}]
+    hold: {c1: 0, c2: 0, c4: 0}
+    free:
+      kx: {lower: 0.1, upper: 5, scale: log}
+      c3: {lower: 0.5, upper: 50, scale: log}
+      k1: {lower: 1.0e-04, upper: 100, scale: log}
+      k2: {lower: 0.01, upper: 5000, scale: log}
+      gamma: {lower: 0.01, upper: 5, scale: log}
+      zeta: {lower: 0.01, upper: 5, scale: log}

@@ -165,6 +165,8 @@ void AddTuning(std::vector<JobKey>* t) {
       {"tuning", "stages", "list", "", "required", "stages run in order, each from the best of the one before"},
       {"tuning.stages[]", "name", "text", "", "required", "the stage's name (sweep --stage), unique"},
       {"tuning.stages[]", "free", "mapping", "", "required", "the gains this stage searches, with their bounds"},
+      {"tuning.stages[]", "hold", "mapping", "", "{}", "gains this stage sets to a value before it searches, and keeps there (not free)"},
+      {"tuning.stages[].hold", "<gain>", "number >= 0", "the gain's", "", "the value"},
       {"tuning.stages[]", "cost", "mapping", "", "required", "what this stage minimises"},
       {"tuning.stages[]", "optimizers", "list", "", "required", "run in sequence, each from the previous best (a global method, then a local polish)"},
       {"tuning.stages[]", "starts", "integer >= 1", "", Num(s.starts), "independent multistarts: start 0 from the current gains"},

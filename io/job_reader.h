@@ -40,6 +40,8 @@ CostSpec ReadCost(MapReader r, const Job& job);
 TuningSpec ReadTuning(MapReader r, const Job& job);
 // A stage's `free:` mapping: gain (or boundary_layer, eps) -> {lower, upper, scale}.
 std::vector<GainBound> ReadFree(MapReader free);
+// A stage's (or a strategy's) `hold:`: gains and the values they are set to.
+std::vector<GainHold> ReadHold(MapReader hold);
 
 // The job's scenarios named by a cost, in its order.
 std::vector<Scenario> ResolveScenarios(const Job& job, const CostSpec& cost);

@@ -94,6 +94,20 @@ std::vector<GainBound> ReadFree(MapReader free) {
   return bounds;
 }
 
+std::vector<GainHold> ReadHold(MapReader r) {
+  std::vector<GainHold> hold;
+  for (const std::string& name : r.Keys()) {
+    const int g = GainIndex(name);
+    if (g < 0) r.Fail(name, "not a gain (the gains are kx kbeta c1 c2 c3 c4 c5 k1 k2 k3 k4 gamma zeta)");
+    GainHold h{g, 0};
+    r.Read(name, &h.value);
+    RequireNonNegative(r, name, h.value);
+    hold.push_back(h);
+  }
+  r.Finish();
+  return hold;
+}
+
 namespace {
 
 StageSpec ReadStage(MapReader r, const Job& job) {
@@ -101,6 +115,15 @@ StageSpec ReadStage(MapReader r, const Job& job) {
   if (!r.Read("name", &s.name)) r.FailMissing("name");
   if (!r.Has("free")) r.FailMissing("free");
   s.free = ReadFree(r.Map("free"));
+  if (r.Has("hold")) {
+    MapReader held = r.Map("hold");
+    s.hold = ReadHold(held);
+    for (const GainHold& h : s.hold) {
+      for (const GainBound& b : s.free) {
+        if (b.gain_index == h.gain_index) held.Fail(kGainNames[h.gain_index], "is free in this stage too: hold it or free it");
+      }
+    }
+  }
   if (!r.Has("cost")) r.FailMissing("cost");
   s.cost = ReadCost(r.Map("cost"), job);
   if (!r.Has("optimizers")) r.FailMissing("optimizers");

@@ -18,6 +18,13 @@ struct GainBound {
   bool log_scale = false;
 };
 
+// A gain a stage sets before it searches and keeps there (e.g. the terminal
+// terms at 0 for a linear sliding surface).
+struct GainHold {
+  int gain_index = 0;  // into kGainNames
+  double value = 0;
+};
+
 struct OptimizerSpec {
   std::string algorithm;   // NLopt's name (GN_CRS2_LM, LN_SBPLX, ...) or pagmo's (cmaes, xnes, sade, de1220, pso_gen)
   int max_evals = 1000;    // per start, spent exactly by pagmo's methods
@@ -34,6 +41,7 @@ struct OptimizerSpec {
 struct StageSpec {
   std::string name;
   std::vector<GainBound> free;
+  std::vector<GainHold> hold;  // set before the search, not free
   CostSpec cost;
   std::vector<OptimizerSpec> optimizers;  // run in sequence, each from the previous best
   int starts = 4;  // independent multistarts: start 0 from the current gains, the others drawn at random

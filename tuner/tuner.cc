@@ -1,6 +1,7 @@
 #include "tuner/tuner.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <map>
 #include <chrono>
@@ -191,6 +192,13 @@ std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& s
 
 }  // namespace
 
+GainSet WithHolds(GainSet set, const std::vector<GainHold>& hold) {
+  std::array<double, kNumGains> g = set.gains.ToArray();
+  for (const GainHold& h : hold) g[static_cast<std::size_t>(h.gain_index)] = h.value;
+  set.gains = Gains::FromArray(g);
+  return set;
+}
+
 long StageBudget(const StageSpec& stage) {
   long per_start = 0;
   for (const OptimizerSpec& o : stage.optimizers) per_start += o.max_evals;
@@ -224,6 +232,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
     const StageSpec& stage = spec.stages[si];
     const int stage_index = static_cast<int>(si);
     const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
+    current = WithHolds(current, stage.hold);
     const SearchSpace space(stage.free, current, options_tuned);
     ProgressLine progress(options.progress && IsRootProcess(),
                           fmt::format("stage {}/{} {}", si + 1, spec.stages.size(), stage.name), "evaluations",

@@ -67,6 +67,9 @@ struct TuneResult {
 // A stage's evaluation budget: screen + starts x its optimizers' evaluations.
 long StageBudget(const StageSpec& stage);
 
+// The set with a stage's held gains set to their values.
+GainSet WithHolds(GainSet set, const std::vector<GainHold>& hold);
+
 // The job's gains with its controller options: where tuning starts.
 GainSet JobGainSet(const Job& job);
 

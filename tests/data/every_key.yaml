@@ -43,6 +43,7 @@ tuning:
       free:
         c3: {lower: 0.5, upper: 20, scale: log}
         eps: {lower: 0.0001, upper: 0.01}
+      hold: {c1: 0, c2: 0}
       cost:
         scenarios: [balance, track]
         weights: [1, 0.5]

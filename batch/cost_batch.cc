@@ -2,8 +2,6 @@
 
 #include "batch/run_codec.h"
 
-#include <algorithm>
-
 namespace twbmr {
 namespace {
 
@@ -57,51 +55,11 @@ std::vector<Evaluation> EvaluateRuns(const BatchEvaluator& evaluator, const Obje
   return out;
 }
 
-// Too few candidates for the workers: each scenario of each candidate is a
-// task of its own, and the candidates' evaluations are rebuilt from the
-// scenarios' traces exactly as Objective::Evaluate makes them.
-std::vector<Evaluation> EvaluateScenarios(const BatchEvaluator& evaluator, const Objective& objective,
-                                          const std::vector<CostRequest>& requests) {
-  const std::size_t n = objective.scenarios().size();
-  const int checks = objective.MaxChecks();
-  const int width = kMetricsWidth + 2 + checks;
-  const std::vector<double> flat =
-      evaluator.Map(static_cast<int>(requests.size() * n), width, [&](int task, double* out) {
-        const CostRequest& r = requests[static_cast<std::size_t>(task) / n];
-        const Objective::ScenarioTrace t =
-            objective.TraceScenario(r.set, r.apply_options, static_cast<std::size_t>(task) % n, r.bound);
-        EncodeMetrics(t.metrics, out);
-        out[kMetricsWidth] = t.stopped ? 1 : 0;
-        out[kMetricsWidth + 1] = static_cast<double>(t.partial.size());
-        std::copy(t.partial.begin(), t.partial.end(), out + kMetricsWidth + 2);
-      });
-  std::vector<Evaluation> out;
-  out.reserve(requests.size());
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    std::vector<Objective::ScenarioTrace> traces(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double* row = flat.data() + (i * n + k) * static_cast<std::size_t>(width);
-      traces[k].metrics = DecodeMetrics(row);
-      traces[k].stopped = row[kMetricsWidth] != 0;
-      traces[k].partial.assign(row + kMetricsWidth + 2, row + kMetricsWidth + 2 + static_cast<std::size_t>(row[kMetricsWidth + 1]));
-    }
-    Evaluation ev = objective.FromTraces(traces, requests[i].bound);
-    ev.metrics.clear();
-    out.push_back(std::move(ev));
-  }
-  return out;
-}
-
 }  // namespace
-
-bool SplitsScenarios(const Objective& objective, std::size_t candidates, int workers) {
-  return workers > 1 && objective.SplitsExactly() && candidates < 2 * static_cast<std::size_t>(workers);
-}
 
 std::vector<Evaluation> EvaluateCosts(const BatchEvaluator& evaluator, const Objective& objective,
                                       const std::vector<CostRequest>& requests) {
   if (objective.OverSamples()) return EvaluateRuns(evaluator, objective, requests);
-  if (SplitsScenarios(objective, requests.size(), evaluator.workers())) return EvaluateScenarios(evaluator, objective, requests);
   const std::vector<double> flat =
       evaluator.Map(static_cast<int>(requests.size()), kWidth, [&](int i, double* out) {
         const CostRequest& r = requests[static_cast<std::size_t>(i)];

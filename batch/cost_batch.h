@@ -20,13 +20,7 @@ struct CostRequest {
 };
 
 // Evaluations in request order, without per-scenario metrics. A cost over
-// plant samples is spread run by run, each request's runs combined after;
-// when the candidates are fewer than twice the workers, a cost over several
-// scenarios is spread scenario by scenario (SplitsScenarios), with the same
-// results bit for bit.
-// Whether EvaluateCosts spreads this many candidates' scenarios over workers.
-bool SplitsScenarios(const Objective& objective, std::size_t candidates, int workers);
-
+// plant samples is spread run by run, each request's runs combined after.
 std::vector<Evaluation> EvaluateCosts(const BatchEvaluator& evaluator, const Objective& objective,
                                       const std::vector<CostRequest>& requests);
 

@@ -1,7 +1,6 @@
 #include "objectives/objective.h"
 
 #include <algorithm>
-#include <stdexcept>
 
 namespace twbmr {
 namespace {
@@ -86,71 +85,6 @@ Evaluation Objective::Evaluate(const Gains& gains, double bound) const {
       ev.t_fail = m.t_end;
     }
     total = Combine(total, ScenarioCost(spec_, m), i);
-    ev.metrics.push_back(m);
-  }
-  ev.cost = total;
-  return ev;
-}
-
-bool Objective::SplitsExactly() const {
-  if (OverSamples() || scenarios_.size() < 2) return false;
-  for (double w : spec_.scenario_weights) {
-    if (!(w >= 0)) return false;
-  }
-  for (const CostTerm& t : spec_.terms) {
-    if (!(t.weight >= 0)) return false;
-  }
-  return true;
-}
-
-int Objective::MaxChecks() const {
-  int most = 0;
-  for (const Scenario& sc : scenarios_) most = std::max(most, SampleCount(sc.duration, sc.controller.Ts) / kPruneEvery + 1);
-  return most;
-}
-
-Objective::ScenarioTrace Objective::TraceScenario(const GainSet& set, bool apply_options, std::size_t i, double bound) const {
-  const Scenario sc = apply_options ? WithOptions(scenarios_[i], set) : scenarios_[i];
-  MetricsAccumulator acc(sc.duration, sc.controller.Ts, spec_.bands);
-  ScenarioTrace t;
-  const RunSummary summary = Simulate(nominal_, set.gains, sc, [&](const Sample& row) {
-    acc.Observe(row);
-    if (row.k % kPruneEvery != 0 || row.k == 0) return true;
-    t.partial.push_back(ScenarioCost(spec_, acc.Current()));
-    return Combine(0, t.partial.back(), i) <= bound;
-  });
-  t.stopped = summary.outcome == Outcome::kStopped;
-  // A run that fails on a check row ends as failed, not pruned (Simulate's
-  // failure wins over the sink's stop): that check prunes nothing.
-  const bool failed_on_check = Failed(summary.outcome) && (summary.rows - 1) % kPruneEvery == 0 && summary.rows > 1;
-  if (failed_on_check) t.partial.pop_back();
-  t.metrics = acc.Current(&summary);
-  return t;
-}
-
-Evaluation Objective::FromTraces(const std::vector<ScenarioTrace>& traces, double bound) const {
-  Evaluation ev;
-  double total = 0;
-  for (std::size_t i = 0; i < scenarios_.size(); ++i) {
-    const ScenarioTrace& t = traces[i];
-    for (double p : t.partial) {
-      const double partial = Combine(total, p, i);
-      if (!(partial <= bound)) {
-        ev.pruned = true;
-        ev.cost = partial;
-        ev.metrics.clear();
-        return ev;
-      }
-    }
-    const RunMetrics& m = t.metrics;
-    if (Failed(m.outcome) && ev.worst == Outcome::kCompleted) {
-      ev.worst = m.outcome;
-      ev.failed_scenario = scenarios_[i].name;
-      ev.t_fail = m.t_end;
-    }
-    total = Combine(total, ScenarioCost(spec_, m), i);
-    // A trace stops only where the sequential evaluation has stopped before.
-    if (t.stopped) throw std::logic_error("Objective::FromTraces: a stopped scenario that prunes nothing");
     ev.metrics.push_back(m);
   }
   ev.cost = total;

@@ -30,25 +30,6 @@ class Objective {
   Evaluation FromRuns(const std::vector<RunMetrics>& runs) const;
   bool OverSamples() const { return spec_.samples > 0; }
 
-  // One scenario of a candidate run alone, so that a candidate's scenarios
-  // may run at once: its metrics and its cost at each of Evaluate's pruning
-  // checks. It stops once its own share of the cost passes the bound, where
-  // the sequential evaluation, whose total only adds to that share, would
-  // have stopped already.
-  struct ScenarioTrace {
-    RunMetrics metrics;
-    bool stopped = false;          // by its own share
-    std::vector<double> partial;   // ScenarioCost at each check that could prune
-  };
-  ScenarioTrace TraceScenario(const GainSet& set, bool apply_options, std::size_t i, double bound) const;
-  // Evaluate's result, bit for bit, from the traces of every scenario.
-  Evaluation FromTraces(const std::vector<ScenarioTrace>& traces, double bound) const;
-  // Whether FromTraces reproduces Evaluate: the total only grows from
-  // scenario to scenario (no negative weight), and no plant samples.
-  bool SplitsExactly() const;
-  // Pruning checks of the longest scenario: the most partial costs a trace holds.
-  int MaxChecks() const;
-
   const CostSpec& spec() const { return spec_; }
   const std::vector<Scenario>& scenarios() const { return scenarios_; }
 

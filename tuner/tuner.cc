@@ -258,10 +258,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
       count(costs);
       return costs;
     };
-    // A stage of fewer starts than can keep the workers busy, over several
-    // scenarios, goes in lockstep: its batches are spread scenario by scenario.
-    const bool split = SplitsScenarios(objective, static_cast<std::size_t>(stage.starts), evaluator->workers());
-    const bool as_ready = !shared && evaluator->workers() > 1 && !options.on_batch && !options.lockstep && !split;
+    const bool as_ready = !shared && evaluator->workers() > 1 && !options.on_batch && !options.lockstep;
     const int direct_workers = as_ready ? evaluator->workers() : 0;
 
     const std::vector<std::vector<double>> design =

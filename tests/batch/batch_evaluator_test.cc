@@ -1,7 +1,6 @@
 #include "batch/batch_evaluator.h"
 
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -66,46 +65,6 @@ TEST(CostBatch, EvaluatesEachCandidateAsTheObjectiveDoesAlone) {
   }
   EXPECT_TRUE(got[2].pruned);
   EXPECT_GT(got[2].cost, 1e-3);
-}
-
-// One or two candidates over the six weighted scenarios of the paper job's
-// robust_polish stage: each scenario is a task of its own, and the
-// evaluations rebuilt from their traces are Objective::Evaluate's, bit for
-// bit, whether the candidate completes, falls in one scenario (on a pruning
-// check row or not), or is pruned at any point of any scenario.
-TEST(CostBatch, ScenariosSpreadOverWorkersGiveTheSequentialEvaluationExactly) {
-  const Job job = LoadJob(std::string(TWBMR_SOURCE_DIR) + "/configs/paper.yaml");
-  const StageSpec& stage = job.tuning->stages.back();
-  const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
-  ASSERT_EQ(objective.scenarios().size(), 6u);
-  ASSERT_TRUE(SplitsScenarios(objective, 1, 2));
-  ASSERT_FALSE(SplitsScenarios(objective, 4, 2));  // enough candidates: one task each
-  const double full = objective.Evaluate(*job.gains).cost;
-  int pruned = 0, failed = 0, completed = 0;
-  for (double k2 : {0.05, 1.04, 30.0, 400.0}) {
-    for (double c3 : {0.2, 3.4, 40.0}) {
-      // Bounds that prune in the first, a middle and the last scenario, and none.
-      for (double bound : {1.0, 0.3 * full, 0.9 * full, 1.2 * full, std::numeric_limits<double>::infinity()}) {
-        CostRequest r;
-        r.set.gains = *job.gains;
-        r.set.gains.k2 = k2;
-        r.set.gains.c3 = c3;
-        r.bound = bound;
-        const Evaluation got = EvaluateCosts(OpenMpEvaluator(2), objective, {r}).front();
-        const Evaluation alone = objective.Evaluate(r.set.gains, bound);
-        EXPECT_EQ(got.cost, alone.cost) << k2 << " " << c3 << " " << bound;
-        EXPECT_EQ(got.pruned, alone.pruned);
-        EXPECT_EQ(got.Describe(), alone.Describe());
-        pruned += alone.pruned;
-        failed += !alone.pruned && alone.worst != Outcome::kCompleted;
-        completed += !alone.pruned && alone.worst == Outcome::kCompleted;
-      }
-    }
-  }
-  // The cases above cover each way an evaluation ends.
-  EXPECT_GT(pruned, 0);
-  EXPECT_GT(failed, 0);
-  EXPECT_GT(completed, 0);
 }
 
 }  // namespace

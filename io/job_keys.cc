@@ -343,6 +343,17 @@ const JobKey* FindJobKey(const std::string& place, const std::string& key) {
   return nullptr;
 }
 
+namespace {
+
+// A table cell: "hold | line" would end the cell at its bar.
+std::string Cell(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
 std::string FormatJobReference() {
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
@@ -362,7 +373,7 @@ std::string FormatJobReference() {
       fmt::format_to(o, "\n## {}\n\n| key | type | unit | default | meaning |\n|---|---|---|---|---|\n",
                      place.empty() ? "the top level" : "`" + place + ":`");
     }
-    fmt::format_to(o, "| `{}` | {} | {} | {} | {} |\n", k.key, k.type, k.unit, k.fallback, k.meaning);
+    fmt::format_to(o, "| `{}` | {} | {} | {} | {} |\n", k.key, Cell(k.type), Cell(k.unit), Cell(k.fallback), Cell(k.meaning));
   }
   return fmt::to_string(out);
 }

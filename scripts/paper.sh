@@ -10,10 +10,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build/twbmr identify configs/identify.yaml --out reports/paper/identify/identified.yaml --report reports/paper/identify
-# The fronts are searched with the stage's own strategy (CRS2 + subplex),
-# which won the bounded problems of `twbmr bench --search bench/search.yaml`
-# (reports/search/); `--strategy NAME` would search them with another.
-front=(--stage balancing --requirement overshoot_alpha)
+# The fronts are searched with screen_sbplx_linear, which won the bounded
+# problems (overshoot 0.40 and 0.60 rad) of `twbmr bench --search
+# bench/search.yaml` (reports/search/linear/); the tuning below keeps the
+# stage's own CRS2 + subplex, which won the stage's own problem.
+front=(--stage balancing --requirement overshoot_alpha --strategy screen_sbplx_linear)
 build/twbmr sweep configs/paper.yaml "${front[@]}" \
   --values 0.3,0.35,0.4,0.45,0.5,0.55,0.6,0.8,1,1.2 --budget 1 --quiet --out reports/paper/pareto
 # The same front re-tuned under per-wheel torque limits a motor can deliver.

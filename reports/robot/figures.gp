@@ -34,12 +34,21 @@ unset multiplot
 set output 'torques.png'
 set xlabel 't (s)'
 unset title
-set multiplot layout 2,1 title 'Wheel torques'
+set multiplot layout 2,2 title 'Wheel torques'
 set ylabel 'torque (N m)'
 set title 'balance'
-plot 'data/balance.csv' using 1:11 with lines lw 2 title 'T_L', 'data/balance.csv' using 1:12 with lines lw 2 title 'T_R'
+plot 'data/balance.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/balance.csv' using 1:12 with lines lw 0.5 title 'T_R'
+set title 'balance, first 0.5 s'
+set xrange [0:0.5]
+plot 'data/balance.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/balance.csv' using 1:12 with lines lw 0.5 title 'T_R'
+set xrange [*:*]
+set ylabel 'torque (N m)'
 set title 'track'
-plot 'data/track.csv' using 1:11 with lines lw 2 title 'T_L', 'data/track.csv' using 1:12 with lines lw 2 title 'T_R'
+plot 'data/track.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/track.csv' using 1:12 with lines lw 0.5 title 'T_R'
+set title 'track, first 0.5 s'
+set xrange [0:0.5]
+plot 'data/track.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/track.csv' using 1:12 with lines lw 0.5 title 'T_R'
+set xrange [*:*]
 unset multiplot
 set output 'convergence.png'
 set xlabel 't (s)'
@@ -49,5 +58,20 @@ set logscale y
 set xlabel 'evaluation'
 set ylabel 'best cost so far'
 set title 'Tuning convergence, stage by stage'
+set arrow from 0, graph 0 to 0, graph 1 nohead dt 2 lc rgb 'gray40'
+set label 'robust' at 0, graph 0.96 offset 0.5, 0 font ',9'
 plot 'history.csv' using 1:5 every ::1 with lines lw 2 title 'best so far (resets at each stage)'
 unset logscale y
+unset arrow
+unset label
+set output 'scenario_disturbed.png'
+set xlabel 't (s)'
+unset title
+set multiplot layout 3,1 title 'Scenario disturbed'
+set ylabel 'error (m, rad)'
+plot 'data/disturbed.csv' using 1:13 with lines lw 2 title 'e_x (m)', 'data/disturbed.csv' using 1:14 with lines lw 2 title 'e_y (m)', 'data/disturbed.csv' using 1:15 with lines lw 2 title 'e_beta (rad)'
+set ylabel 'v (m/s), alpha (rad)'
+plot 'data/disturbed.csv' using 1:6 with lines lw 2 title 'v (m/s)', 'data/disturbed.csv' using 1:5 with lines lw 2 title 'alpha (rad)'
+set ylabel 'torque (N m)'
+plot 'data/disturbed.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/disturbed.csv' using 1:12 with lines lw 0.5 title 'T_R'
+unset multiplot

@@ -171,7 +171,10 @@ def test_the_gil_is_released_while_simulating(source):
 
     def worker():
         inside.set()
-        twbmr.simulate(job, scenario="balance")
+        # Long enough (about 50 ms) for this thread to be scheduled on a busy
+        # machine; between the calls the worker holds the GIL.
+        for _ in range(20):
+            twbmr.simulate(job, scenario="balance")
         done.set()
 
     # With a switch interval of minutes, a thread that holds the GIL keeps it

@@ -134,7 +134,7 @@ Run RunOnce(const Problem& p, const Strategy& s, unsigned long seed, int threads
   for (const Scenario& sc : scenarios) {
     const RunMetrics m = EvaluateScenario(job.plant, r.best_set.gains, WithOptions(sc, r.best_set));
     run.up = run.up && !Failed(m.outcome);
-    run.settle = std::max(run.settle, m.settle_all);
+    run.settle = std::max(run.settle, ReportedMetric(m, "settle_all"));
     if (!p.bound_metric.empty()) run.swept = std::max(run.swept, MetricByName(m, p.bound_metric));
   }
   return run;

@@ -1,8 +1,8 @@
 // twbmr simulate JOB [--gains FILE] [--scenario NAME] [--out FILE.csv]
 #include <iostream>
+#include <memory>
 
 #include <fmt/format.h>
-#include <memory>
 
 #include "apps/command.h"
 #include "apps/job_gains.h"

@@ -85,13 +85,14 @@ int RunTune(const TuneCommandOptions& o) {
   }
   std::vector<RunMetrics> metrics;
   std::vector<std::string> names;
-  // The search has honoured a stop: the best set is written at once. Its
-  // metrics and report (more runs, as long as the job's scenarios) are left
-  // to `twbmr report`, so that no stop waits for them.
-  for (const Scenario& sc : tuned.scenarios) {
-    if (r.interrupted) break;
-    metrics.push_back(EvaluateScenario(tuned.plant, r.best, sc));
-    names.push_back(sc.name);
+  // After a stop the best set is written at once. Its metrics and report
+  // (more runs, as long as the job's scenarios) are left to `twbmr report`,
+  // so that no stop waits for them.
+  if (!r.interrupted) {
+    for (const Scenario& sc : tuned.scenarios) {
+      metrics.push_back(EvaluateScenario(tuned.plant, r.best, sc));
+      names.push_back(sc.name);
+    }
   }
   const Provenance p{o.job, job_hash, options.seed, o.threads};
   WriteFileAtomically(out + "/gains.yaml", FormatGainsYaml(r, p, tuned, metrics));

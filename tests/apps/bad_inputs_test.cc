@@ -55,6 +55,26 @@ std::string Replace(std::string s, const std::string& from, const std::string& t
 constexpr long kMemoryBoundKiB = 2L << 20;
 constexpr int kSecondsBound = 60;
 
+// AddressSanitizer reserves terabytes of address space for its shadow
+// memory at start-up: under it (scripts/sanitize.sh) only the time bound
+// holds; the memory bound is the normal build's.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kBoundAddressSpace = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kBoundAddressSpace = false;
+#else
+constexpr bool kBoundAddressSpace = true;
+#endif
+#else
+constexpr bool kBoundAddressSpace = true;
+#endif
+
+std::string Bounds() {
+  const std::string time = "timeout -s KILL " + std::to_string(kSecondsBound) + " ";
+  return kBoundAddressSpace ? "ulimit -v " + std::to_string(kMemoryBoundKiB) + " && " + time : time;
+}
+
 class BadInput : public testing::TestWithParam<Case> {};
 
 TEST_P(BadInput, ExitsTwoWithOneMessageAndLeavesEarlierResults) {
@@ -69,8 +89,7 @@ TEST_P(BadInput, ExitsTwoWithOneMessageAndLeavesEarlierResults) {
 
   // Hostile input: under a bound on memory and on time, so that a case
   // that would allocate without limit or run on fails here, not the machine.
-  const std::string cmd = "cd '" + kSource + "' && ulimit -v " + std::to_string(kMemoryBoundKiB) + " && timeout -s KILL " +
-                          std::to_string(kSecondsBound) + " " + kExe + " " + args + " 2>'" + (tmp / "stderr").string() +
+  const std::string cmd = "cd '" + kSource + "' && " + Bounds() + kExe + " " + args + " 2>'" + (tmp / "stderr").string() +
                           "' >/dev/null";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc)) << c.name << " died of a signal";

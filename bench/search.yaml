@@ -15,6 +15,8 @@ problems:
   # (3 scenarios x 8 plants), and the benchmark runs 12 of them.
   - {name: robot_robust, job: ../configs/robot.yaml, identified: ../configs/robot_identified.yaml, stage: robust,
      budget: 1800}
+  # The same at the stage's own budget (3600), for the two that lead at half of it.
+  - {name: robot_robust_full, job: ../configs/robot.yaml, identified: ../configs/robot_identified.yaml, stage: robust}
 strategies:
   # The shipped jobs' search: CRS2 then a subplex polish.
   - name: crs2_sbplx

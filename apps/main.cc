@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/exceptions.h>
 
 #include "apps/command.h"
@@ -72,9 +74,7 @@ std::string UnknownCommand(CLI::App& app, const std::string& word) {
   if (std::find(names.begin(), names.end(), word) != names.end()) return "";
   const std::string nearest = twbmr::NearestWord(word, names);
   if (!nearest.empty()) return "unknown command '" + word + "'; did you mean '" + nearest + "'?";
-  std::string all;
-  for (const std::string& n : names) all += (all.empty() ? "" : ", ") + n;
-  return "unknown command '" + word + "' (the commands: " + all + ")";
+  return fmt::format("unknown command '{}' (the commands: {})", word, fmt::join(names, ", "));
 }
 
 }  // namespace

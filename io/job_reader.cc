@@ -5,6 +5,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/simulator.h"
 #include "io/identify_reader.h"
@@ -190,10 +191,8 @@ Gains ReadGains(MapReader r) {
   r.Finish();
   if (missing.size() == 1) r.FailMissing(missing[0]);
   if (!missing.empty()) {
-    std::string names;
-    for (const std::string& m : missing) names += (names.empty() ? "" : ", ") + m;
-    throw InputError(Where(r.file(), r.node()) + ": " + r.path() + ": missing " + std::to_string(missing.size()) +
-                     " of the 13 gains: " + names);
+    throw InputError(fmt::format("{}: {}: missing {} of the 13 gains: {}", Where(r.file(), r.node()), r.path(),
+                                 missing.size(), fmt::join(missing, ", ")));
   }
   return Gains::FromArray(a);
 }

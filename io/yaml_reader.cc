@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "base/spelling.h"
 
@@ -207,8 +208,7 @@ void MapReader::Finish() const {
     const std::string key = kv.first.Scalar();
     if (used_.count(key)) continue;
     const std::string nearest = NearestWord(key, asked_);
-    std::string known;
-    for (const std::string& k : asked_) known += (known.empty() ? "" : ", ") + k;
+    const std::string known = fmt::format("{}", fmt::join(asked_, ", "));
     throw InputError(Where(file_, kv.first) + ": " + KeyPath(key) + ": unknown key" +
                      (nearest.empty() ? "" : "; did you mean '" + nearest + "'?") +
                      (known.empty() ? " (nothing is read here)" : " (the keys here: " + known + ")"));

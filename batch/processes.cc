@@ -15,10 +15,10 @@ namespace {
 
 int g_rank = 0;
 int g_count = 1;
-bool g_mpi = false;
 CollectiveTraffic g_traffic;
 int g_claims = 0;  // one process's counter
 #ifdef TWBMR_MPI
+bool g_mpi = false;  // this process initialised MPI
 MPI_Win g_counter_window = MPI_WIN_NULL;
 int* g_counter = nullptr;
 

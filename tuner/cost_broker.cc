@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <exception>
+#include <system_error>
+#include <thread>
+#include <utility>
 
 #include "base/interrupt.h"
 
@@ -11,50 +14,88 @@ CostBroker::CostBroker(int searchers) : slots_(static_cast<std::size_t>(searcher
 
 CostBroker::CostBroker(int searchers, int workers, EvaluateBatch evaluate, std::function<bool()> stop)
     : slots_(static_cast<std::size_t>(searchers)),
-      free_workers_(workers),
+      workers_(workers),
       direct_(std::move(evaluate)),
       stop_(std::move(stop)) {}
 
-std::vector<Evaluation> CostBroker::AskWhenReady(std::vector<CostRequest> points) {
-  {
-    std::unique_lock<std::mutex> lock(mu_);
-    wake_searchers_.wait(lock, [&] { return free_workers_ > 0 || stopping_; });
-    if (!stopping_ && stop_()) stopping_ = true;
-    if (stopping_) {
-      wake_searchers_.notify_all();
-      throw SearchStopped();
-    }
-    --free_workers_;
-  }
-  std::vector<Evaluation> costs;
+std::vector<Evaluation> CostBroker::EvaluateOrStop(const std::vector<CostRequest>& points, bool* stopped,
+                                                   std::exception_ptr* error) {
   try {
-    costs = direct_(points);
+    return direct_(points);
   } catch (const RunInterrupted&) {
-    // A signal cut the runs: this searcher ends with its best so far, as
-    // the others do at their next point.
-    std::lock_guard<std::mutex> lock(mu_);
-    ++free_workers_;
-    stopping_ = true;
-    wake_searchers_.notify_all();
-    throw SearchStopped();
+    // A signal cut the runs: the searchers end with their best so far.
+    *stopped = true;
   } catch (...) {
-    std::lock_guard<std::mutex> lock(mu_);
-    ++free_workers_;
-    stopping_ = true;  // the others stop; this error goes up through its searcher
-    wake_searchers_.notify_all();
-    throw;
+    *error = std::current_exception();  // goes up through its searcher; the others stop
   }
   std::lock_guard<std::mutex> lock(mu_);
-  ++free_workers_;
-  wake_searchers_.notify_one();
+  stopping_ = true;
+  return {};
+}
+
+std::vector<Evaluation> CostBroker::EvaluateOwn(std::vector<CostRequest> points) {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (!stopping_ && stop_()) stopping_ = true;
+    if (stopping_) throw SearchStopped();
+  }
+  bool stopped = false;
+  std::exception_ptr error;
+  std::vector<Evaluation> costs = EvaluateOrStop(points, &stopped, &error);
+  if (error) std::rethrow_exception(error);
+  if (stopped) throw SearchStopped();
   return costs;
+}
+
+std::vector<Evaluation> CostBroker::AskWorker(Slot& slot, std::vector<CostRequest> points) {
+  std::unique_lock<std::mutex> lock(mu_);
+  slot.points = std::move(points);
+  slot.state = State::kWaiting;
+  queue_.push_back(static_cast<std::size_t>(&slot - slots_.data()));
+  wake_workers_.notify_one();
+  slot.ready.wait(lock, [&] { return slot.state == State::kAnswered; });
+  slot.state = State::kRunning;
+  if (slot.error) std::rethrow_exception(std::exchange(slot.error, nullptr));
+  if (slot.stopped) throw SearchStopped();
+  return std::move(slot.answer);
+}
+
+void CostBroker::Work() {
+  std::unique_lock<std::mutex> lock(mu_);
+  for (;;) {
+    wake_workers_.wait(lock, [&] { return !queue_.empty() || AllDone(); });
+    if (queue_.empty()) return;
+    Slot& slot = slots_[queue_.front()];
+    queue_.pop_front();
+    if (!stopping_ && stop_()) stopping_ = true;
+    bool stopped = stopping_;
+    if (!stopped) {
+      const std::vector<CostRequest> points = std::move(slot.points);
+      lock.unlock();
+      std::exception_ptr error;
+      std::vector<Evaluation> costs = EvaluateOrStop(points, &stopped, &error);
+      lock.lock();
+      slot.answer = std::move(costs);
+      slot.error = error;
+    }
+    slot.stopped = stopped;
+    slot.state = State::kAnswered;
+    slot.ready.notify_one();
+  }
+}
+
+bool CostBroker::AllDone() const {
+  return std::all_of(slots_.begin(), slots_.end(), [](const Slot& s) { return s.state == State::kDone; });
 }
 
 std::vector<Evaluation> CostBroker::Ask(int s, std::vector<CostRequest> points) {
   if (points.empty()) return {};
-  if (direct_) return AskWhenReady(std::move(points));
-  std::unique_lock<std::mutex> lock(mu_);
   Slot& slot = slots_[static_cast<std::size_t>(s)];
+  if (direct_) {
+    return slots_.size() <= static_cast<std::size_t>(workers_) ? EvaluateOwn(std::move(points))
+                                                               : AskWorker(slot, std::move(points));
+  }
+  std::unique_lock<std::mutex> lock(mu_);
   slot.points = std::move(points);
   slot.state = State::kWaiting;
   wake_driver_.notify_one();
@@ -68,15 +109,26 @@ void CostBroker::Done(int s) {
   std::lock_guard<std::mutex> lock(mu_);
   slots_[static_cast<std::size_t>(s)].state = State::kDone;
   wake_driver_.notify_one();
+  wake_workers_.notify_all();
 }
 
 void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()>& stop) {
   if (direct_) {
+    if (slots_.size() > static_cast<std::size_t>(workers_)) {
+      // This thread is one of the workers.
+      std::vector<std::thread> others;
+      try {
+        for (int w = 1; w < workers_; ++w) others.emplace_back([this] { Work(); });
+      } catch (const std::system_error&) {
+        // No thread to be had: the workers started serve all the same.
+      }
+      Work();
+      for (std::thread& t : others) t.join();
+      return;
+    }
     // The searchers evaluate for themselves: wait for them all to end.
     std::unique_lock<std::mutex> lock(mu_);
-    wake_driver_.wait(lock, [&] {
-      return std::all_of(slots_.begin(), slots_.end(), [](const Slot& s) { return s.state == State::kDone; });
-    });
+    wake_driver_.wait(lock, [&] { return AllDone(); });
     return;
   }
   std::exception_ptr error;

@@ -7,11 +7,18 @@
 //   has the batch evaluator evaluate all their points at once (what an
 //   evaluator that ships batches elsewhere needs, and what gives the search
 //   benchmark its evaluation order);
-// - as ready: a searcher evaluates its own points as soon as one of the
-//   workers is free, so that no worker waits for the slowest run of a batch.
+// - as ready: no worker waits for the slowest run of a batch. With no more
+//   searchers than workers, each searcher evaluates its own points on its
+//   own thread. With more, `workers` threads take the searchers' requests in
+//   the order they come, one after another without sleeping between two:
+//   a worker that handed its place to a woken searcher instead would leave
+//   its core idle for the wake-up, about a tenth of a balancing stage's time
+//   on this project's 2-core virtual machines.
 #pragma once
 
 #include <condition_variable>
+#include <deque>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <stdexcept>
@@ -35,9 +42,8 @@ class CostBroker {
 
   // Lockstep over the searchers.
   explicit CostBroker(int searchers);
-  // As ready: at most `workers` evaluations at once, each by `evaluate` on
-  // the asking searcher's thread (it must be safe to call concurrently);
-  // stop is asked before each.
+  // As ready: at most `workers` evaluations at once, each by `evaluate`
+  // (it must be safe to call concurrently); stop is asked before each.
   CostBroker(int searchers, int workers, EvaluateBatch evaluate, std::function<bool()> stop);
 
   // From searcher s: the costs of its points, once the batch holding them
@@ -47,8 +53,9 @@ class CostBroker {
   void Done(int s);
 
   // On the driving thread, while the searchers run: serves batches until
-  // every searcher is done (as ready: only waits for that). Rethrows the
-  // first error of an evaluation.
+  // every searcher is done (as ready: is one of the workers, or only waits
+  // for the searchers to end). Rethrows the first error of an evaluation
+  // (as ready: the searcher that asked for it rethrows it).
   void Serve(const EvaluateBatch& evaluate, const std::function<bool()>& stop);
 
  private:
@@ -58,15 +65,26 @@ class CostBroker {
     std::vector<CostRequest> points;
     std::vector<Evaluation> answer;
     bool stopped = false;
+    std::exception_ptr error;       // as ready: the error of its evaluation
+    std::condition_variable ready;  // as ready, from a worker: answered
   };
 
-  std::vector<Evaluation> AskWhenReady(std::vector<CostRequest> points);
+  std::vector<Evaluation> EvaluateOwn(std::vector<CostRequest> points);
+  std::vector<Evaluation> AskWorker(Slot& slot, std::vector<CostRequest> points);
+  void Work();
+  bool AllDone() const;
+  // Evaluates, telling how it ended: an error, a signal's cut (stopped) or
+  // costs. Marks the run stopping unless costs came.
+  std::vector<Evaluation> EvaluateOrStop(const std::vector<CostRequest>& points, bool* stopped,
+                                         std::exception_ptr* error);
 
   std::mutex mu_;
-  std::condition_variable wake_driver_, wake_searchers_;
+  std::condition_variable wake_driver_, wake_searchers_, wake_workers_;
   std::vector<Slot> slots_;
-  // As ready: free workers, the evaluation, and whether the run stops.
-  int free_workers_ = 0;
+  // As ready: the workers, the searchers waiting for one (in the order they
+  // asked), the evaluation, and whether the run stops.
+  int workers_ = 0;
+  std::deque<std::size_t> queue_;
   EvaluateBatch direct_;
   std::function<bool()> stop_;
   bool stopping_ = false;

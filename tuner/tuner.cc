@@ -258,7 +258,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
       count(costs);
       return costs;
     };
-    const bool as_ready = !shared && evaluator->workers() > 1 && !options.on_batch && !options.lockstep;
+    const bool as_ready = !shared && !options.on_batch && !options.lockstep;
     const int direct_workers = as_ready ? evaluator->workers() : 0;
 
     const std::vector<std::vector<double>> design =

@@ -45,6 +45,24 @@ TEST(Tuner, SameSeedGivesIdenticalGainsWithOneAndTwoThreads) {
   for (std::size_t i = 0; i < one.history.size(); ++i) ASSERT_EQ(one.history[i].cost, two.history[i].cost) << i;
 }
 
+// The job's 4 starts served by fewer workers than starts (3: the workers
+// take the requests in turn) and by as many (4: each start evaluates its
+// own) give the one thread's result, history and all.
+TEST(Tuner, SameSeedGivesIdenticalHistoriesWithFewerAndAsManyWorkersAsStarts) {
+  const Job job = SmallJob();
+  ASSERT_EQ(job.tuning->stages[0].starts, 4);
+  const TuneResult one = TuneWith(job, 1);
+  for (int threads : {3, 4}) {
+    const TuneResult r = TuneWith(job, threads);
+    EXPECT_EQ(one.best.ToArray(), r.best.ToArray()) << threads;
+    ASSERT_EQ(one.history.size(), r.history.size()) << threads;
+    for (std::size_t i = 0; i < one.history.size(); ++i) {
+      ASSERT_EQ(one.history[i].z, r.history[i].z) << threads << " threads, row " << i;
+      ASSERT_EQ(one.history[i].cost, r.history[i].cost) << threads << " threads, row " << i;
+    }
+  }
+}
+
 // The first point each start evaluates, by start.
 std::map<int, std::vector<double>> FirstPoints(const TuneResult& r) {
   std::map<int, std::vector<double>> first;

@@ -142,10 +142,9 @@ std::vector<std::vector<double>> StartPoints(const StageSpec& stage, const Searc
   return z0;
 }
 
-// The starts of a stage in lockstep: one thread each, their costs evaluated
-// in batches by the broker on this thread.
-// direct_workers > 0: served as ready by that many workers, each searcher
-// evaluating its own points with `direct`; else in lockstep batches.
+// The starts of a stage, one thread each, their costs served by the broker:
+// direct_workers > 0: as ready by that many workers, with `direct`; else in
+// lockstep batches by `evaluate` on this thread.
 std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& space,
                                     const std::vector<std::vector<double>>& z0, unsigned long seed, int si,
                                     const std::map<std::pair<int, int>, std::vector<HistoryRow>>& replay,
@@ -250,8 +249,9 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
       count(costs);
       return costs;
     };
-    // In this process, searchers evaluate as soon as a worker is free; the
-    // benchmark's convergence curves need the lockstep order instead.
+    // In this process (one thread or more), searchers are served as soon as
+    // a worker is free; the benchmark's convergence curves need the lockstep
+    // order instead.
     const SerialEvaluator serial;
     const CostBroker::EvaluateBatch direct = [&](const std::vector<CostRequest>& batch) {
       std::vector<Evaluation> costs = EvaluateCosts(serial, objective, batch);

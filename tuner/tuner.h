@@ -1,9 +1,10 @@
 // The hierarchical tuner: the job's stages in order (inner balancing loop
 // first, paper §3.3). A stage may screen a quasi-random design first; its
 // starts (the best screened points, else the current gains and random
-// points) are searched in lockstep, every cost going through the batch
-// evaluator; results are reduced by start index, so the gains do not depend
-// on the thread count. In an MPI job every rank runs the same search and
+// points) are searched each in a thread of its own, their costs served by a
+// broker (tuner/cost_broker.h) as ready in one process, in lockstep batches
+// of the batch evaluator otherwise; results are reduced by start index, so
+// the gains do not depend on the thread count. In an MPI job every rank runs the same search and
 // the batches are split over the ranks (batch/processes.h): searchers are
 // then always served in lockstep, and stop decisions are agreed by all ranks.
 #pragma once

@@ -1,6 +1,7 @@
 #include "report/robustness.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -40,18 +41,35 @@ RunMetrics TraceRun(const PlantParams& nominal, const Gains& gains, const Scenar
   return acc.Current(&summary);
 }
 
-// Quantile q of values (linear between order statistics); nan when empty.
-double Quantile(std::vector<double> values, double q) {
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const double at = q * static_cast<double>(values.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(at));
-  const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  const double fraction = at - static_cast<double>(lo);
-  // Exact order statistics stay exact, and "never" (+inf) stays never.
-  if (fraction == 0 || values[hi] == values[lo]) return values[lo];
-  return values[lo] + fraction * (values[hi] - values[lo]);
+// Quantiles qs (ascending) of values, linear between order statistics; nan
+// when empty. Each order statistic is selected, not sorted for: the
+// envelopes take three of every row of thousands of samples.
+template <std::size_t N>
+std::array<double, N> Quantiles(std::vector<double> values, const std::array<double, N>& qs) {
+  std::array<double, N> out;
+  if (values.empty()) {
+    out.fill(std::nan(""));
+    return out;
+  }
+  const auto at = [&](std::size_t i) { return values.begin() + static_cast<std::ptrdiff_t>(i); };
+  std::size_t sorted_to = 0;  // values[0 .. sorted_to) are the smallest, in place
+  for (std::size_t k = 0; k < N; ++k) {
+    const double position = qs[k] * static_cast<double>(values.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(position));
+    if (lo >= sorted_to) {
+      std::nth_element(at(sorted_to), at(lo), values.end());
+      sorted_to = lo + 1;
+    }
+    const double low = values[lo];
+    const double high = lo + 1 < values.size() ? *std::min_element(at(lo + 1), values.end()) : low;
+    const double fraction = position - static_cast<double>(lo);
+    // Exact order statistics stay exact, and "never" (+inf) stays never.
+    out[k] = fraction == 0 || high == low ? low : low + fraction * (high - low);
+  }
+  return out;
 }
+
+constexpr std::array<double, 3> kSpread = {0.05, 0.5, 0.95};
 
 bool Meets(const RunMetrics& m, const Requirement& q) {
   return !Failed(m.outcome) && MetricByName(m, q.metric) <= q.max;
@@ -96,12 +114,14 @@ std::string EnvelopeCsv(const ScenarioRobustness& r) {
   auto o = std::back_inserter(out);
   fmt::format_to(o, "t,alpha_nominal,alpha_p5,alpha_p50,alpha_p95,e_x_nominal,e_x_p5,e_x_p50,e_x_p95\n");
   for (std::size_t i = 0; i < r.t.size(); ++i) {
-    std::vector<double> a, e;
+    if (i % 256 == 0) ThrowIfInterrupted();  // thousands of rows of thousands of samples
+    std::vector<double> alpha, e_x;
     for (const SampleRun& s : r.runs) {
-      if (i < s.alpha.size()) a.push_back(s.alpha[i]), e.push_back(s.e_x[i]);
+      if (i < s.alpha.size()) alpha.push_back(s.alpha[i]), e_x.push_back(s.e_x[i]);
     }
-    fmt::format_to(o, "{},{},{},{},{},{},{},{},{}\n", r.t[i], r.nominal_alpha[i], Quantile(a, 0.05), Quantile(a, 0.5),
-                   Quantile(a, 0.95), r.nominal_e_x[i], Quantile(e, 0.05), Quantile(e, 0.5), Quantile(e, 0.95));
+    const auto a = Quantiles(std::move(alpha), kSpread), e = Quantiles(std::move(e_x), kSpread);
+    fmt::format_to(o, "{},{},{},{},{},{},{},{},{}\n", r.t[i], r.nominal_alpha[i], a[0], a[1], a[2], r.nominal_e_x[i],
+                   e[0], e[1], e[2]);
   }
   return fmt::to_string(out);
 }
@@ -124,9 +144,11 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
       peak.push_back(s.metrics.peak_torque);
       chatter.push_back(s.metrics.chatter_u1);
     }
-    fmt::format_to(o, "{},{},{},{},{},{},{},{},{}\n", r.scenario, r.runs.size(), falls, Quantile(settle, 0.05),
-                   Quantile(settle, 0.5), Quantile(settle, 0.95), Quantile(peak, 0.5), Quantile(peak, 0.95),
-                   Quantile(chatter, 0.5));
+    const auto t = Quantiles(std::move(settle), kSpread);
+    const auto p = Quantiles(std::move(peak), std::array<double, 2>{0.5, 0.95});
+    const auto c = Quantiles(std::move(chatter), std::array<double, 1>{0.5});
+    fmt::format_to(o, "{},{},{},{},{},{},{},{},{}\n", r.scenario, r.runs.size(), falls, t[0], t[1], t[2], p[0], p[1],
+                   c[0]);
   }
   return fmt::to_string(out);
 }
@@ -290,18 +312,24 @@ std::string SummariseRobustness(const Job& job, const Uncertainty& u, const Cost
       for (const SampleRun& s : r.runs) {
         if (!Failed(s.metrics.outcome)) v.push_back(ReportedMetric(s.metrics, m));
       }
-      fmt::format_to(o, "| {} | {:.4g} | {:.4g} | {:.4g} |\n", m, Quantile(v, 0.05), Quantile(v, 0.5), Quantile(v, 0.95));
+      const auto q = Quantiles(std::move(v), kSpread);
+      fmt::format_to(o, "| {} | {:.4g} | {:.4g} | {:.4g} |\n", m, q[0], q[1], q[2]);
     }
   }
   const std::string summary = fmt::to_string(out);
   if (options.out_dir.empty()) return summary;
 
   const std::vector<int> params = DrawnParameterList(u);
+  // Every table first: a signal while they are computed leaves the folder
+  // as it was.
+  std::vector<std::pair<std::string, std::string>> tables = {{"samples.csv", SamplesCsv(results, params)},
+                                                             {"summary.csv", SummaryCsv(results)}};
+  for (const ScenarioRobustness& r : results) tables.emplace_back("envelope_" + r.scenario + ".csv", EnvelopeCsv(r));
+  ThrowIfInterrupted();
   MakeDirectories(options.out_dir, "output");
-  WriteFileAtomically(options.out_dir + "/samples.csv", SamplesCsv(results, params));
-  WriteFileAtomically(options.out_dir + "/summary.csv", SummaryCsv(results));
-  for (const ScenarioRobustness& r : results) WriteFileAtomically(options.out_dir + "/envelope_" + r.scenario + ".csv", EnvelopeCsv(r));
+  for (const auto& [name, text] : tables) WriteFileAtomically(options.out_dir + "/" + name, text);
   const bool drawn = RunGnuplot(options.out_dir, FiguresScript(results, params));
+  ThrowIfInterrupted();  // gnuplot was cut too: no report.md that claims its figures
   fmt::memory_buffer md;
   auto m = std::back_inserter(md);
   fmt::format_to(m, "# twbmr robustness: {}\n\nGains `{}`; {} plant samples per scenario, plant seed {}.\n", job.file,

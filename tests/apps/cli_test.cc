@@ -518,12 +518,14 @@ TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
   for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
   const auto col = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
   int n = 0, met = 0, seeds_ok = 0;
+  std::vector<double> settles;
   for (std::string row; std::getline(in, row);) {
     std::vector<std::string> cells;
     for (std::stringstream s(row); std::getline(s, line, ',');) cells.push_back(line);
     if (cells[col("scenario")] != "balance") continue;
     ++n;
     met += cells[col("outcome")] == "completed" && std::stod(cells[col("settle_all")]) <= 5.9;
+    if (cells[col("outcome")] == "completed") settles.push_back(std::stod(cells[col("settle_all")]));
     seeds_ok += std::stoi(cells[col("noise_seed")]) == 1 + std::stoi(cells[col("sample")]);  // sensors.seed 1 + j
   }
   EXPECT_EQ(n, 40);
@@ -533,6 +535,26 @@ TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
   EXPECT_GT(met, 0);
   EXPECT_LT(met, n);
   EXPECT_NE(r1.output.find(fraction.str()), std::string::npos) << fraction.str() << "\n" << r1.output;
+  // summary.csv's settling quantiles of balance: linear between the order
+  // statistics of the samples that stayed up, at q (n - 1); between two
+  // that never settled, never.
+  std::sort(settles.begin(), settles.end());
+  const auto quantile = [&](double q) {
+    const double at = q * static_cast<double>(settles.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(at);
+    if (lo + 1 == settles.size() || settles[lo + 1] == settles[lo]) return settles[lo];
+    return settles[lo] + (at - lo) * (settles[lo + 1] - settles[lo]);
+  };
+  std::istringstream rows(ReadAll(a + "/summary.csv"));
+  std::string balance;
+  while (std::getline(rows, balance) && balance.rfind("balance,", 0) != 0) {
+  }
+  std::vector<std::string> quoted;
+  for (std::stringstream s(balance); std::getline(s, line, ',');) quoted.push_back(line);
+  ASSERT_GE(quoted.size(), 6u) << balance;
+  EXPECT_DOUBLE_EQ(std::stod(quoted[3]), quantile(0.05)) << balance;
+  EXPECT_DOUBLE_EQ(std::stod(quoted[4]), quantile(0.5)) << balance;
+  EXPECT_DOUBLE_EQ(std::stod(quoted[5]), quantile(0.95)) << balance;
   // A column per drawn parameter: the four identified, I_A, I_C.
   for (const char* p : {"m_p", "J", "I_B", "c", "I_A", "I_C"}) EXPECT_LT(col(p), static_cast<long>(header.size())) << p;
   for (const char* fig : {"envelope_balance.png", "envelope_track.png", "settling_histogram.png", "settling_vs_parameters.png"}) {

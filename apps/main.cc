@@ -77,6 +77,27 @@ std::string UnknownCommand(CLI::App& app, const std::string& word) {
   return fmt::format("unknown command '{}' (the commands: {})", word, fmt::join(names, ", "));
 }
 
+// "tune: unknown option '--treads'; did you mean '--threads'?" for the
+// first --name among args that `command` does not take, or the options it
+// takes when none is near; empty when every --name is known. A misspelt
+// option deserves the hint a misspelt command gets.
+std::string UnknownOption(const CLI::App& command, const std::vector<std::string>& args, const std::string& who,
+                          const std::string& where) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : command.get_options()) {
+    for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+  }
+  for (const std::string& arg : args) {
+    if (arg.rfind("--", 0) != 0 || arg == "--") continue;
+    const std::string word = arg.substr(0, arg.find('='));
+    if (std::find(names.begin(), names.end(), word) != names.end()) continue;
+    const std::string nearest = twbmr::NearestWord(word, names);
+    if (!nearest.empty()) return fmt::format("{}unknown option '{}'{}; did you mean '{}'?", who, word, where, nearest);
+    return fmt::format("{}unknown option '{}'{} (the options: {})", who, word, where, fmt::join(names, ", "));
+  }
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -101,12 +122,21 @@ int main(int argc, char** argv) {
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));
   app.set_version_flag("--version", std::string("twbmr ") + TWBMR_VERSION);
+  // Before CLI11 parses: its messages for these ("A subcommand is required",
+  // "The following argument was not expected") name no nearer word.
+  std::string unknown;
   if (argc > 1 && argv[1][0] != '-') {
-    const std::string unknown = UnknownCommand(app, argv[1]);
-    if (!unknown.empty()) {
-      if (twbmr::IsRootProcess()) std::cerr << "twbmr: error: " << unknown << "\n";
-      return 2;
+    unknown = UnknownCommand(app, argv[1]);
+    if (unknown.empty()) {
+      unknown = UnknownOption(*app.get_subcommand(argv[1]), std::vector<std::string>(argv + 2, argv + argc),
+                              std::string(argv[1]) + ": ", "");
     }
+  } else if (argc > 1) {
+    unknown = UnknownOption(app, {argv[1]}, "", " before the command");
+  }
+  if (!unknown.empty()) {
+    if (twbmr::IsRootProcess()) std::cerr << "twbmr: error: " << unknown << "\n";
+    return 2;
   }
   try {
     app.parse(argc, argv);

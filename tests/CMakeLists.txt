@@ -59,6 +59,10 @@ twbmr_test(identify_residuals_test twbmr::identify identify/identify_residuals_t
 target_link_libraries(identify_residuals_test PRIVATE Ceres::ceres)
 twbmr_cli_test(cli_test apps/cli_test.cc)
 twbmr_cli_test(bad_inputs_test apps/bad_inputs_test.cc)
+# The corpus's lines are the test's parameters: a new line rebuilds the test,
+# and so lists its cases for ctest again.
+set_property(SOURCE apps/bad_inputs_test.cc APPEND PROPERTY OBJECT_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt)
 twbmr_cli_test(identify_cli_test apps/identify_cli_test.cc)
 
 # Every YAML file twbmr writes, read by PyYAML (Debian's python3-yaml).

@@ -52,7 +52,7 @@ std::array<double, N> Quantiles(std::vector<double> values, const std::array<dou
     return out;
   }
   const auto at = [&](std::size_t i) { return values.begin() + static_cast<std::ptrdiff_t>(i); };
-  std::size_t sorted_to = 0;  // values[0 .. sorted_to) are the smallest, in place
+  std::size_t sorted_to = 0;  // values[sorted_to - 1] is in its sorted place, none after it smaller
   for (std::size_t k = 0; k < N; ++k) {
     const double position = qs[k] * static_cast<double>(values.size() - 1);
     const std::size_t lo = static_cast<std::size_t>(std::floor(position));

@@ -33,11 +33,20 @@ std::vector<Evaluation> CostBroker::EvaluateOrStop(const std::vector<CostRequest
   return {};
 }
 
+bool CostBroker::Stopping() {
+  if (!stopping_ && stop_()) stopping_ = true;
+  return stopping_;
+}
+
+void CostBroker::Answer(Slot& slot) {
+  slot.state = State::kAnswered;
+  slot.ready.notify_one();
+}
+
 std::vector<Evaluation> CostBroker::EvaluateOwn(std::vector<CostRequest> points) {
   {
     std::lock_guard<std::mutex> lock(mu_);
-    if (!stopping_ && stop_()) stopping_ = true;
-    if (stopping_) throw SearchStopped();
+    if (Stopping()) throw SearchStopped();
   }
   bool stopped = false;
   std::exception_ptr error;
@@ -47,19 +56,6 @@ std::vector<Evaluation> CostBroker::EvaluateOwn(std::vector<CostRequest> points)
   return costs;
 }
 
-std::vector<Evaluation> CostBroker::AskWorker(Slot& slot, std::vector<CostRequest> points) {
-  std::unique_lock<std::mutex> lock(mu_);
-  slot.points = std::move(points);
-  slot.state = State::kWaiting;
-  queue_.push_back(static_cast<std::size_t>(&slot - slots_.data()));
-  wake_workers_.notify_one();
-  slot.ready.wait(lock, [&] { return slot.state == State::kAnswered; });
-  slot.state = State::kRunning;
-  if (slot.error) std::rethrow_exception(std::exchange(slot.error, nullptr));
-  if (slot.stopped) throw SearchStopped();
-  return std::move(slot.answer);
-}
-
 void CostBroker::Work() {
   std::unique_lock<std::mutex> lock(mu_);
   for (;;) {
@@ -67,8 +63,7 @@ void CostBroker::Work() {
     if (queue_.empty()) return;
     Slot& slot = slots_[queue_.front()];
     queue_.pop_front();
-    if (!stopping_ && stop_()) stopping_ = true;
-    bool stopped = stopping_;
+    bool stopped = Stopping();
     if (!stopped) {
       const std::vector<CostRequest> points = std::move(slot.points);
       lock.unlock();
@@ -79,8 +74,7 @@ void CostBroker::Work() {
       slot.error = error;
     }
     slot.stopped = stopped;
-    slot.state = State::kAnswered;
-    slot.ready.notify_one();
+    Answer(slot);
   }
 }
 
@@ -90,17 +84,20 @@ bool CostBroker::AllDone() const {
 
 std::vector<Evaluation> CostBroker::Ask(int s, std::vector<CostRequest> points) {
   if (points.empty()) return {};
-  Slot& slot = slots_[static_cast<std::size_t>(s)];
-  if (direct_) {
-    return slots_.size() <= static_cast<std::size_t>(workers_) ? EvaluateOwn(std::move(points))
-                                                               : AskWorker(slot, std::move(points));
-  }
+  if (direct_ && slots_.size() <= static_cast<std::size_t>(workers_)) return EvaluateOwn(std::move(points));
   std::unique_lock<std::mutex> lock(mu_);
+  Slot& slot = slots_[static_cast<std::size_t>(s)];
   slot.points = std::move(points);
   slot.state = State::kWaiting;
-  wake_driver_.notify_one();
-  wake_searchers_.wait(lock, [&] { return slot.state == State::kAnswered; });
+  if (direct_) {
+    queue_.push_back(static_cast<std::size_t>(s));
+    wake_workers_.notify_one();
+  } else {
+    wake_driver_.notify_one();
+  }
+  slot.ready.wait(lock, [&] { return slot.state == State::kAnswered; });
   slot.state = State::kRunning;
+  if (slot.error) std::rethrow_exception(std::exchange(slot.error, nullptr));
   if (slot.stopped) throw SearchStopped();
   return std::move(slot.answer);
 }
@@ -152,15 +149,12 @@ void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()
       for (std::size_t i : asking) {
         if (stopping) {
           slots_[i].stopped = true;
-          slots_[i].state = State::kAnswered;
+          Answer(slots_[i]);
         } else {
           batch.insert(batch.end(), slots_[i].points.begin(), slots_[i].points.end());
         }
       }
-      if (stopping) {
-        wake_searchers_.notify_all();
-        continue;
-      }
+      if (stopping) continue;
     }
     std::vector<Evaluation> costs;
     bool cut = false;  // by a signal: the batch is lost, the searchers stop
@@ -182,9 +176,8 @@ void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()
                            costs.begin() + static_cast<std::ptrdiff_t>(next + slot.points.size()));
         next += slot.points.size();
       }
-      slot.state = State::kAnswered;
+      Answer(slot);
     }
-    wake_searchers_.notify_all();
   }
   if (error) std::rethrow_exception(error);
 }

@@ -66,11 +66,14 @@ class CostBroker {
     std::vector<Evaluation> answer;
     bool stopped = false;
     std::exception_ptr error;       // as ready: the error of its evaluation
-    std::condition_variable ready;  // as ready, from a worker: answered
+    std::condition_variable ready;  // answered, by a worker or the driver
   };
 
   std::vector<Evaluation> EvaluateOwn(std::vector<CostRequest> points);
-  std::vector<Evaluation> AskWorker(Slot& slot, std::vector<CostRequest> points);
+  // With mu_ held: whether the run stops (asking stop_ until it does).
+  bool Stopping();
+  // With mu_ held: the slot's answer (or stop) is there; wakes its searcher.
+  void Answer(Slot& slot);
   void Work();
   bool AllDone() const;
   // Evaluates, telling how it ended: an error, a signal's cut (stopped) or
@@ -79,7 +82,7 @@ class CostBroker {
                                          std::exception_ptr* error);
 
   std::mutex mu_;
-  std::condition_variable wake_driver_, wake_searchers_, wake_workers_;
+  std::condition_variable wake_driver_, wake_workers_;
   std::vector<Slot> slots_;
   // As ready: the workers, the searchers waiting for one (in the order they
   // asked), the evaluation, and whether the run stops.

@@ -35,26 +35,17 @@ TEST(Tuner, TunedSetBeatsItsStartOnTheSameCost) {
   EXPECT_DOUBLE_EQ(tuned, r.final_cost);  // the recorded cost is the set's real cost
 }
 
-TEST(Tuner, SameSeedGivesIdenticalGainsWithOneAndTwoThreads) {
-  const Job job = SmallJob();
-  const TuneResult one = TuneWith(job, 1);
-  const TuneResult two = TuneWith(job, 2);
-  EXPECT_EQ(one.best.ToArray(), two.best.ToArray());
-  EXPECT_EQ(one.evaluations, two.evaluations);
-  ASSERT_EQ(one.history.size(), two.history.size());
-  for (std::size_t i = 0; i < one.history.size(); ++i) ASSERT_EQ(one.history[i].cost, two.history[i].cost) << i;
-}
-
-// The job's 4 starts served by fewer workers than starts (3: the workers
-// take the requests in turn) and by as many (4: each start evaluates its
-// own) give the one thread's result, history and all.
-TEST(Tuner, SameSeedGivesIdenticalHistoriesWithFewerAndAsManyWorkersAsStarts) {
+// The job's 4 starts served by 2 or 3 workers (the workers take the
+// requests in turn) and by 4 (each start evaluates its own) give the one
+// thread's result, history and all.
+TEST(Tuner, SameSeedGivesIdenticalHistoriesWhateverTheThreadCount) {
   const Job job = SmallJob();
   ASSERT_EQ(job.tuning->stages[0].starts, 4);
   const TuneResult one = TuneWith(job, 1);
-  for (int threads : {3, 4}) {
+  for (int threads : {2, 3, 4}) {
     const TuneResult r = TuneWith(job, threads);
     EXPECT_EQ(one.best.ToArray(), r.best.ToArray()) << threads;
+    EXPECT_EQ(one.evaluations, r.evaluations) << threads;
     ASSERT_EQ(one.history.size(), r.history.size()) << threads;
     for (std::size_t i = 0; i < one.history.size(); ++i) {
       ASSERT_EQ(one.history[i].z, r.history[i].z) << threads << " threads, row " << i;

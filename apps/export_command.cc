@@ -57,11 +57,12 @@ int RunExport(const ExportOptions& o) {
   if (!ParseExportFormat(o.format, &format)) {
     throw InputError("--format: expected ros2, json or cpp, got '" + o.format + "'");
   }
-  if (!IsExportName(o.node)) {
-    throw InputError("--node: '" + o.node + "' is not a ROS 2 node name or C++ identifier ([A-Za-z_][A-Za-z0-9_]*)");
+  const std::string problem = ExportNameProblem(o.node);
+  if (!problem.empty()) {
+    throw InputError("--node: '" + o.node + "' " + problem + "; it names the ROS 2 node and the header's namespace");
   }
   const std::string text = FormatExport(Deploy(o), format, o.node);
-  if (o.out.empty()) {
+  if (o.out.empty() || o.out == "-") {
     std::cout << text;
   } else {
     WriteFileAtomically(o.out, text);
@@ -81,7 +82,7 @@ std::function<int()> AddExportCommand(CLI::App& app) {
   sub->add_option("--plant", o->plant,
                   "Nominal plant from this file's plant: mapping; default: the plant the set was tuned on");
   sub->add_option("--node", o->node, "ROS 2 node name, also the header's namespace (default twbmr_controller)");
-  sub->add_option("--out", o->out, "Write here (default: standard output)");
+  sub->add_option("--out", o->out, "Write here (default, and -: standard output)");
   return [o] { return RunExport(*o); };
 }
 

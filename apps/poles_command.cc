@@ -181,7 +181,7 @@ std::string TiltCsv(const std::vector<TiltRow>& rows, const PlantParams& p) {
 
 std::string TiltScript(double max_overshoot, double step) {
   return GnuplotPreamble() + fmt::format(
-      "set output 'tilt.png'\nset multiplot layout 2,1 title 'Linear designs of the balancing loop (twbmr poles, grid step {} /s)'\n"
+      "set output twbmr_figures.'tilt.png'\nset multiplot layout 2,1 title 'Linear designs of the balancing loop (twbmr poles, grid step {} /s)'\n"
       "set xlabel 'initial tilt alpha(0) (rad)'\nset yrange [0:*]\n"
       "set ylabel 'settling time (s)'\nset title 'Fastest design with overshoot <= {} x the tilt (bands scaled with the tilt)'\n"
       "plot 'tilt.csv' using 1:2 with linespoints lw 2 pt 7 title 'fastest design from this tilt', "

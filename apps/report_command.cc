@@ -18,8 +18,8 @@ int RunReport(const ReportCommandOptions& o) {
   Job job = LoadJob(o.job);
   RequireScenarios(job);
   const Gains gains = ResolveGains(&job, o.gains);
-  const std::vector<std::string> missing = WriteReport(job, gains, {o.out, o.gains, o.history});
-  std::cout << "wrote " << o.out << "/report.md" << (missing.empty() ? "" : " (figures missing: gnuplot not found)") << "\n";
+  const std::string failed = WriteReport(job, gains, {o.out, o.gains, o.history});
+  std::cout << "wrote " << o.out << "/report.md" << (failed.empty() ? "" : " (figures missing: " + failed + ")") << "\n";
   return 0;
 }
 

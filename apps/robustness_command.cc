@@ -34,10 +34,18 @@ int RunRobustnessCommand(const RobustnessCommandOptions& o) {
   Job job = LoadJob(o.job, "", o.identified);
   RequireScenarios(job);
   if (!job.uncertainty) throw InputError(o.job + ": uncertainty: missing; robustness draws the plants it describes");
-  if (o.samples < 0) throw InputError("--samples: must be >= 1");
   const Gains gains = ResolveGains(&job, o.gains);
   RobustnessOptions options;
   options.samples = o.samples > 0 ? o.samples : job.uncertainty->samples;
+  const CostSpec criteria = RobustnessCriteria(job);
+  const double per_sample = KeptBytesPerSample(job, criteria);
+  if (per_sample * options.samples > kMaxRobustnessBytes) {
+    throw InputError(fmt::format("{}: {} samples keep about {:.3g} GB of runs ({:.3g} kB a sample over {} scenarios); "
+                                 "the bound is {:.3g} GB, {} samples for this job",
+                                 o.samples > 0 ? "--samples" : o.job + ": uncertainty.samples", options.samples,
+                                 per_sample * options.samples / 1e9, per_sample / 1e3, criteria.scenarios.size(),
+                                 kMaxRobustnessBytes / 1e9, static_cast<long>(kMaxRobustnessBytes / per_sample)));
+  }
   options.seed = o.seed.empty() ? job.uncertainty->seed + kVerificationSeedOffset : ParseSeedOption(o.seed);
   options.threads = o.threads;
   options.out_dir = o.out;
@@ -45,9 +53,8 @@ int RunRobustnessCommand(const RobustnessCommandOptions& o) {
   options.progress = !o.quiet;
   Uncertainty u = *job.uncertainty;
   u.seed = options.seed;
-  CheckDraws(u, job.plant, options.samples, o.job + ": uncertainty");
-  const CostSpec criteria = RobustnessCriteria(job);
   InstallInterruptHandlers();
+  CheckDraws(u, job.plant, options.samples, o.job + ": uncertainty");
   const auto results = RunRobustness(job, gains, criteria, options);
   const bool stopped = AgreeStop();
   if (!IsRootProcess()) return stopped ? InterruptExitStatus() : 0;  // rank 0 alone writes
@@ -70,7 +77,8 @@ std::function<int()> AddRobustnessCommand(CLI::App& app) {
   sub->add_option("JOB", o->job, "Job file (YAML) with an uncertainty: section")->required();
   sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
   AddIdentifiedOption(sub, &o->identified);
-  sub->add_option("--samples", o->samples, "Plant samples per scenario; default: uncertainty.samples");
+  sub->add_option("--samples", o->samples, "Plant samples per scenario; default: uncertainty.samples")
+      ->check(CLI::Range(1, kMaxPlantSamples));
   sub->add_option("--seed", o->seed,
                   "Plant seed (0 to 2^64-1); default: uncertainty.seed + 1000000, so that verification draws plants "
                   "the tuning did not see");

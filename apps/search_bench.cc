@@ -147,14 +147,15 @@ double Median(std::vector<double> v) {
 }
 
 std::string ConvergenceScript(const BenchSpec& b, const Problem& p) {
-  std::string s = GnuplotPreamble() + fmt::format("set output 'convergence_{}.png'\n", p.name);
+  std::string s = GnuplotPreamble() + GnuplotOutput("convergence_" + FileStem(p.name) + ".png");
   s += fmt::format("set logscale y\nset xlabel 'evaluations'\nset ylabel 'best stage cost (median over {} seeds)'\n"
-                   "set title \"{}: equal budgets of {} evaluations\"\nset key top right\nplot ",
-                   b.seeds.size(), p.name, p.budget);
+                   "set title {}\nset key top right\nplot ",
+                   b.seeds.size(), GnuplotQuote(fmt::format("{}: equal budgets of {} evaluations", p.name, p.budget)));
   for (std::size_t i = 0; i < b.strategies.size(); ++i) {
-    s += fmt::format("{}'convergence.csv' using (strcol(1) eq '{}' && strcol(2) eq '{}' ? $3 : 1/0):4 with lines lw 2 "
-                     "title '{}'",
-                     i ? ", " : "", p.name, b.strategies[i].name, b.strategies[i].name);
+    const std::string strategy = GnuplotQuote(b.strategies[i].name);
+    s += fmt::format("{}'convergence.csv' using (strcol(1) eq {} && strcol(2) eq {} ? $3 : 1/0):4 with lines lw 2 "
+                     "title {}",
+                     i ? ", " : "", GnuplotQuote(p.name), strategy, strategy);
   }
   return s + "\n";
 }

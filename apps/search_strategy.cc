@@ -11,7 +11,8 @@ Strategy ReadStrategy(MapReader r) {
   if (!r.Read("name", &s.name)) r.FailMissing("name");
   if (r.Read("screen", &s.screen) && !(s.screen >= 0 && s.screen < 1)) r.Fail("screen", "must be a fraction in [0, 1)");
   if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", "must be >= 1");
-  if (r.Has("free")) s.free = ReadFree(r.Map("free"));
+  // A strategy serves any job: cutoffs are held below the default Ts's Nyquist rate.
+  if (r.Has("free")) s.free = ReadFree(r.Map("free"), ControllerOptions{}.Ts);
   if (r.Has("hold")) s.hold = ReadHold(r.Map("hold"));
   const YAML::Node list = r.Node("optimizers");
   if (!list.IsSequence() || list.size() == 0) r.Fail("optimizers", "expected a non-empty list");

@@ -175,7 +175,7 @@ std::string SweepScript(bool torque, double settle, const SweepFigure& f) {
   const std::string settled = "(strcol(4) eq 'inf' ? 1/0 : $4)";
   const std::string never = fmt::format("(strcol(4) eq 'inf' ? {} : 1/0)", f.run_end);
   const std::string never_title = fmt::format("never settles (drawn at the end of the run, {} s)", f.run_end);
-  std::string s = GnuplotPreamble() + "set output 'sweep.png'\n";
+  std::string s = GnuplotPreamble() + "set output twbmr_figures.'sweep.png'\n";
   if (torque) {
     s += fmt::format("set logscale x\nset xlabel 'per-wheel torque limit (N m)'\nset ylabel 'settling time (s)'\n"
                      "set title 'Re-tuned at each torque limit: settling from alpha(0) = {} rad'\n"

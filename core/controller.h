@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/gains.h"
+#include "core/lowpass.h"
 #include "core/plant_params.h"
 #include "core/reference.h"
 #include "core/state.h"
@@ -23,6 +24,7 @@ struct ControllerOptions {
   double eps = 1e-3;       // guard of dpow() against the singularity at e = 0
   double boundary_layer = 0;          // phi; 0 keeps sgn(), > 0 uses clamp(S/phi, -1, 1)
   std::optional<double> torque_limit; // N m per wheel; none when empty
+  LowpassCutoffs lowpass{};           // Hz per state channel of the measurement filter; 0: unfiltered
 };
 
 // What the controller remembers between samples.

@@ -1,6 +1,7 @@
-// What a tuning search sets and a gain file carries (SPEC §8): the 13 gains,
-// and the two controller options a stage may free beside them, the boundary
-// layer phi of the switching terms and the guard eps of the terminal terms.
+// What a tuning search sets and a gain file carries: the 13 gains, and the
+// controller options a stage may free beside them, the boundary layer phi of
+// the switching terms, the guard eps of the terminal terms and the cutoffs of
+// the measurement filter.
 #pragma once
 
 #include "core/gains.h"
@@ -12,16 +13,21 @@ struct GainSet {
   Gains gains;
   double boundary_layer = 0;
   double eps = 1e-3;
+  LowpassCutoffs lowpass{};  // the measurement filter's cutoffs (Hz); 0: unfiltered
 };
 
-// Free-coordinate indices past the gains' (GainBound::gain_index).
+// Free-coordinate indices past the gains' (GainBound::gain_index): the two
+// options, then the filter's cutoff of each state channel.
 inline constexpr int kFreeBoundaryLayer = kNumGains;
 inline constexpr int kFreeEps = kNumGains + 1;
+inline constexpr int kFreeLowpass = kNumGains + 2;  // + channel index
+inline constexpr int kNumFree = kFreeLowpass + kStateSize;
 
 // The scenario run with the set's controller options.
 inline Scenario WithOptions(Scenario sc, const GainSet& set) {
   sc.controller.boundary_layer = set.boundary_layer;
   sc.controller.eps = set.eps;
+  sc.controller.lowpass = set.lowpass;
   return sc;
 }
 

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/actuator.h"
 #include "core/controller.h"
 #include "core/disturbance.h"
 #include "core/excitation.h"
@@ -24,6 +25,7 @@ struct Scenario {
   PlantParams plant;                         // the true plant (the nominal one unless overridden)
   ControllerOptions controller;              // the job's options with this scenario's overrides
   SensorModel sensors;                       // what the controller sees (SPEC §10); absent: the true state
+  ActuatorModel actuator;                    // the motor's lag; 0: ideal
 };
 
 }  // namespace twbmr

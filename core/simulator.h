@@ -58,20 +58,26 @@ inline constexpr int kInterruptCheckSamples = 256;
 // Number of samples of a run of the given duration: round(T / Ts) + 1.
 inline int SampleCount(double duration, double Ts) { return static_cast<int>(std::lround(duration / Ts)) + 1; }
 
-// The torques a scenario's plant receives over a step: the held ones with the
+// The torques a scenario's plant receives over a step: the commanded ones
+// through the actuator's lag (from the sample time t_k), with the
 // disturbance, evaluated at the stage times, on its channel.
 struct DisturbedInputs {
   double u1, u2;
   const Disturbance& d;
+  const Actuator& actuator;
+  double t_k;
   std::pair<double, double> operator()(double tau) const {
     const double dist = d.At(tau);
-    return {d.channel == Channel::kU1 ? u1 + dist : u1, d.channel == Channel::kU2 ? u2 + dist : u2};
+    const double w1 = actuator.u1_at(u1, tau - t_k), w2 = actuator.u2_at(u2, tau - t_k);
+    return {d.channel == Channel::kU1 ? w1 + dist : w1, d.channel == Channel::kU2 ? w2 + dist : w2};
   }
 };
 
 // Runs the scenario; sink(const Sample&) is called on every row and returns
-// false to stop the run early. No allocation per step (the sensors' delay
-// line is allocated once per run), no virtual call. Throws RunInterrupted
+// false to stop the run early. The controller runs on what the sensors hand
+// it, through its measurement filter; the plant receives the commanded
+// torques through the actuator's lag. No allocation per step (the sensors'
+// delay line is allocated once per run), no virtual call. Throws RunInterrupted
 // once SIGINT or SIGTERM has arrived.
 template <class Sink>
 RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenario& sc, Sink&& sink) {
@@ -85,13 +91,18 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
   row.s = sc.initial;
   std::optional<Sensors> sensors;
   if (sc.sensors.present) sensors.emplace(sc.sensors);
+  std::optional<MeasurementFilter> filter;
+  if (AnyLowpass(opt.lowpass)) filter.emplace(opt.lowpass, opt.Ts);
+  Actuator actuator(sc.actuator, opt.Ts);
   for (int k = 0; k < n; ++k) {
     if (k % kInterruptCheckSamples == kInterruptCheckSamples - 1) ThrowIfInterrupted();
     row.k = k;
     row.t = k * opt.Ts;
     row.ref = sc.reference.Evaluate(row.t);
-    if (sensors) {
-      row.control = controller.Step(sensors->Measure(k, row.s), row.ref, &cstate);
+    if (sensors || filter) {
+      // What the controller is handed (late and noisy, or the truth), then filtered.
+      const State& handed = sensors ? sensors->Measure(k, row.s) : row.s;
+      row.control = controller.Step(filter ? filter->Filter(handed) : handed, row.ref, &cstate);
       // The row's errors are the robot's true ones; the controller's were of what it saw.
       const TrackingErrors e = ComputeTrackingErrors(row.s, row.ref);
       row.control.e_x = e.e_x;
@@ -126,9 +137,9 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
       return summary;
     }
     if (k + 1 == n) break;
-    for (int j = 0; j < opt.substeps; ++j) {
-      row.s = Rk4Step(sc.plant, row.s, row.t + j * h, h, DisturbedInputs{row.control.u1, row.control.u2, sc.disturbance});
-    }
+    const DisturbedInputs inputs{row.control.u1, row.control.u2, sc.disturbance, actuator, row.t};
+    for (int j = 0; j < opt.substeps; ++j) row.s = Rk4Step(sc.plant, row.s, row.t + j * h, h, inputs);
+    actuator.Advance(row.control.u1, row.control.u2);
   }
   return summary;
 }

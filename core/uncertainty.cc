@@ -1,9 +1,11 @@
 #include "core/uncertainty.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "core/plant_model.h"
 #include "core/random.h"
 
 namespace twbmr {
@@ -12,10 +14,25 @@ namespace {
 // Masses, lengths, the radius and the inertias must be positive; the
 // friction c and the wheel inertia K about a diameter must not be negative.
 bool Possible(int param, double value) {
+  if (!std::isfinite(value)) return false;
   const std::string name = kPlantParamNames[param];
   if (name == "c" || name == "K") return value >= 0;
   if (name == "g") return true;
   return value > 0;
+}
+
+// A plant the simulator can run: its equations of motion give finite
+// numbers upright and at a right angle (a value like 1e308 overflows them).
+bool Simulable(const PlantParams& nominal, const std::vector<std::pair<int, double>>& drawn) {
+  PlantParams p = nominal;
+  for (const auto& [param, value] : drawn) PlantParamAt(p, param) = value;
+  for (const double alpha : {0.0, 1.5707963267948966}) {
+    const AffineDynamics<double> a = AffineFromMechanics(p, ComputeMechanics(p, alpha, 1.0, 1.0, 1.0));
+    for (const double x : {a.f1, a.g1, a.f2, a.g2, a.f3, a.g3}) {
+      if (!std::isfinite(x)) return false;
+    }
+  }
+  return true;
 }
 
 std::vector<std::pair<int, double>> DrawOnce(const Uncertainty& u, const PlantParams& nominal, SplitMix64* rng) {
@@ -45,10 +62,10 @@ std::vector<std::pair<int, double>> DrawParameters(const Uncertainty& u, const P
   for (int attempt = 0; attempt <= kMaxRedraws; ++attempt) {
     std::vector<std::pair<int, double>> drawn = DrawOnce(u, nominal, &rng);
     const bool possible = std::all_of(drawn.begin(), drawn.end(), [](const auto& d) { return Possible(d.first, d.second); });
-    if (possible) return drawn;
+    if (possible && Simulable(nominal, drawn)) return drawn;
   }
   throw std::runtime_error("plant sample " + std::to_string(j) + " was impossible (a non-positive mass, " +
-                           "length or inertia, or a negative c or K) in " + std::to_string(kMaxRedraws + 1) +
+                           "length or inertia, a negative c or K, or a plant whose equations of motion overflow) in " + std::to_string(kMaxRedraws + 1) +
                            " draws; narrow the distributions");
 }
 

@@ -41,6 +41,11 @@ struct Uncertainty {
 // How many times a sample may be drawn again for an impossible plant.
 inline constexpr int kMaxRedraws = 100;
 
+// Plant samples one job or command may ask for (uncertainty.samples,
+// robustness --samples): every sample is drawn and checked when the job is
+// read, about a microsecond each.
+inline constexpr int kMaxPlantSamples = 1000000;
+
 // The drawn parameters of plant sample j, as (index, value) pairs in the
 // order they were drawn: the identified ones, then `parameters` in order.
 // nominal gives the relative distributions their base. Throws

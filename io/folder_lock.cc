@@ -9,11 +9,12 @@
 #include <string>
 
 #include "base/input_error.h"
+#include "io/atomic_file.h"
 
 namespace twbmr {
 
 FolderLock::FolderLock(const std::string& dir) : path_(dir + "/.twbmr.lock") {
-  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  fd_ = OpenRegularFile(path_, O_RDWR | O_CREAT);
   if (fd_ < 0) throw InputError(dir + ": cannot write in the output folder: " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     char pid[32] = {};

@@ -17,15 +17,25 @@ std::string FormatGainsFlow(const Gains& g) {
   return out.c_str();
 }
 
+void EmitLowpass(YAML::Emitter& out, const LowpassCutoffs& f) {
+  if (!AnyLowpass(f)) return;
+  out << YAML::Key << "lowpass" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  for (int i = 0; i < kStateSize; ++i) {
+    if (f[i] > 0) EmitKeyFloat(out, kStateNames[i], f[i]);
+  }
+  out << YAML::EndMap;
+}
+
 std::string FormatGainFile(const GainFile& file, const std::string& comment) {
   YAML::Emitter out;
   out << YAML::Comment(comment);
   out << YAML::BeginMap << YAML::Key << "gains" << YAML::Value;
   EmitGains(out, file.gains);
-  if (file.boundary_layer || file.eps) {
+  if (file.HasOptions()) {
     out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
     if (file.boundary_layer) EmitKeyFloat(out, "boundary_layer", *file.boundary_layer);
     if (file.eps) EmitKeyFloat(out, "eps", *file.eps);
+    if (file.lowpass) EmitLowpass(out, *file.lowpass);
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

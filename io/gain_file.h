@@ -8,6 +8,7 @@
 #include <yaml-cpp/emitter.h>
 
 #include "core/gains.h"
+#include "core/lowpass.h"
 #include "core/plant_params.h"
 
 namespace twbmr {
@@ -18,13 +19,19 @@ struct GainFile {
   Gains gains;
   std::optional<double> boundary_layer;  // controller: options, when the file sets them
   std::optional<double> eps;
+  std::optional<LowpassCutoffs> lowpass;  // the measurement filter's cutoffs (Hz), when the file sets them
   std::optional<PlantParams> plant;  // the nominal model it was tuned on (`plant:`)
   // Provenance as written by `twbmr tune` (empty where the file has none).
   std::string job, job_hash, cost;
+
+  bool HasOptions() const { return boundary_layer || eps || lowpass; }
 };
 
 // Emits {kx: ..., ..., zeta: ...} as the current value.
 void EmitGains(YAML::Emitter& out, const Gains& g);
+
+// Emits the key lowpass: {channel: Hz, ...} of the filtered channels, when any is.
+void EmitLowpass(YAML::Emitter& out, const LowpassCutoffs& f);
 
 // The same mapping as one line of text (terminal, CSV cells, reports).
 std::string FormatGainsFlow(const Gains& g);

@@ -22,6 +22,7 @@ struct Job {
   ControllerOptions controller;     // job-level controller options
   std::optional<Gains> gains;       // absent when the job leaves them to --gains
   SensorModel sensors;              // the job-level `sensors:`, every scenario's default
+  ActuatorModel actuator;           // the job-level `actuator:`, every scenario's default
   std::vector<Scenario> scenarios;  // resolved: overrides applied
   std::optional<TuningSpec> tuning; // the `tuning:` section, when present
   std::optional<IdentifySpec> identify;  // the `identify:` section

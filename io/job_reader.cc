@@ -172,8 +172,35 @@ ControllerOptions ReadController(MapReader r, ControllerOptions c) {
   if (r.Read("eps", &c.eps)) RequirePositive(r, "eps", c.eps);
   if (r.Read("boundary_layer", &c.boundary_layer)) RequireNonNegative(r, "boundary_layer", c.boundary_layer);
   if (r.Read("torque_limit", &c.torque_limit) && c.torque_limit) RequirePositive(r, "torque_limit", *c.torque_limit);
+  if (r.Has("lowpass")) c.lowpass = ReadLowpass(r.Map("lowpass"));
+  RequireBelowNyquist(r, c);
   r.Finish();
   return c;
+}
+
+LowpassCutoffs ReadLowpass(MapReader r) {
+  LowpassCutoffs f{};
+  for (int i = 0; i < kStateSize; ++i) {
+    if (r.Read(kStateNames[i], &f[i])) RequirePositive(r, kStateNames[i], f[i]);
+  }
+  r.Finish();
+  return f;
+}
+
+void RequireBelowNyquist(MapReader& r, const ControllerOptions& c) {
+  for (int i = 0; i < kStateSize; ++i) {
+    if (c.lowpass[i] < 0.5 / c.Ts) continue;
+    const bool here = r.Has("lowpass");
+    r.Fail(here ? "lowpass" : "Ts", fmt::format("the cutoff of {} ({} Hz) must be below the Nyquist rate 1/(2 Ts) = {} Hz",
+                                                kStateNames[i], c.lowpass[i], 0.5 / c.Ts));
+  }
+}
+
+ActuatorModel ReadActuator(MapReader r) {
+  ActuatorModel a;
+  if (r.Read("time_constant", &a.time_constant)) RequireNonNegative(r, "time_constant", a.time_constant);
+  r.Finish();
+  return a;
 }
 
 Gains ReadGains(MapReader r) {
@@ -198,11 +225,12 @@ Gains ReadGains(MapReader r) {
 }
 
 Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller,
-                      const SensorModel& sensors) {
+                      const SensorModel& sensors, const ActuatorModel& actuator) {
   Scenario sc;
   sc.plant = nominal;
   sc.controller = controller;
   sc.sensors = sensors;
+  sc.actuator = actuator;
   if (!r.Read("name", &sc.name)) r.FailMissing("name");
   if (sc.name.empty()) r.Fail("name", "must not be empty");
   if (r.Has("controller")) sc.controller = ReadController(r.Map("controller"), controller);
@@ -216,6 +244,7 @@ Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerO
   if (r.Has("excitation")) sc.excitation = ReadExcitation(r.Map("excitation"));
   if (r.Has("plant")) sc.plant = ReadPlant(r.Map("plant"), nominal);
   if (r.Has("sensors")) sc.sensors = ReadSensors(r.Map("sensors"));
+  if (r.Has("actuator")) sc.actuator = ReadActuator(r.Map("actuator"));
   r.Finish();
   return sc;
 }
@@ -238,6 +267,8 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
   if (root.Has("gains")) job.gains = ReadGains(root.Map("gains"));
   // The default of every scenario that has no `sensors:` of its own.
   if (root.Has("sensors")) job.sensors = ReadSensors(root.Map("sensors"));
+  // Likewise the motor's lag.
+  if (root.Has("actuator")) job.actuator = ReadActuator(root.Map("actuator"));
   // Identifying a robot from its log needs its plant and `identify:` only.
   if (!root.Has("scenarios") && !root.Has("identify")) root.FailMissing("scenarios");
   const YAML::Node list = root.Has("scenarios") ? root.Node("scenarios") : YAML::Node(YAML::NodeType::Sequence);
@@ -247,7 +278,7 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
     MapReader r(list[i], fmt::format("scenarios[{}]", i), path);
-    Scenario sc = ReadScenario(r, job.plant, job.controller, job.sensors);
+    Scenario sc = ReadScenario(r, job.plant, job.controller, job.sensors, job.actuator);
     if (!names.insert(sc.name).second) r.Fail("name", "duplicate scenario name '" + sc.name + "'");
     job.scenarios.push_back(std::move(sc));
   }
@@ -296,6 +327,7 @@ GainFile ReadGainFile(const std::string& path) {
       RequirePositive(c, "eps", value);
       file.eps = value;
     }
+    if (c.Has("lowpass")) file.lowpass = ReadLowpass(c.Map("lowpass"));
     c.Finish();
   }
   file.gains = ReadGains(root.Map("gains"));
@@ -310,16 +342,25 @@ void ApplyGainFileOptions(const GainFile& file, Job* job) {
   ControllerOptions& options = job->controller;
   if (file.boundary_layer) options.boundary_layer = *file.boundary_layer;
   if (file.eps) options.eps = *file.eps;
+  if (file.lowpass) options.lowpass = *file.lowpass;
   for (Scenario& sc : job->scenarios) {
     sc.controller.boundary_layer = options.boundary_layer;
     sc.controller.eps = options.eps;
+    sc.controller.lowpass = options.lowpass;
+    for (int i = 0; i < kStateSize; ++i) {
+      if (sc.controller.lowpass[i] >= 0.5 / sc.controller.Ts) {
+        throw InputError(fmt::format("{}: controller.lowpass.{}: {} Hz is not below the Nyquist rate {} Hz of scenario "
+                                     "'{}' (Ts = {} s)", file.path, kStateNames[i], sc.controller.lowpass[i],
+                                     0.5 / sc.controller.Ts, sc.name, sc.controller.Ts));
+      }
+    }
   }
 }
 
 Gains LoadGainsFile(const std::string& path, Job* job) {
   const GainFile file = ReadGainFile(path);
-  // The options the set was tuned with go with it (SPEC §8's controller:).
-  if (job && (file.boundary_layer || file.eps)) ApplyGainFileOptions(file, job);
+  // The options the set was tuned with go with it (the gain file's controller:).
+  if (job && file.HasOptions()) ApplyGainFileOptions(file, job);
   return file.gains;
 }
 

@@ -34,12 +34,18 @@ Gains ReadGains(MapReader r);
 Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerOptions& controller,
                       const SensorModel& sensors);
 SensorModel ReadSensors(MapReader r);
+// controller.lowpass: a cutoff > 0 (Hz) per named state channel.
+LowpassCutoffs ReadLowpass(MapReader r);
+// Every cutoff below the Nyquist rate 1/(2 Ts) of the options' Ts.
+void RequireBelowNyquist(MapReader& r, const ControllerOptions& c);
+ActuatorModel ReadActuator(MapReader r);
 // A cost: `scenarios: [names]`, `terms: {metric: weight}`,
 // `requirements: {metric: {max, weight}}`, `combine: sum|worst`, `weights`.
 CostSpec ReadCost(MapReader r, const Job& job);
 TuningSpec ReadTuning(MapReader r, const Job& job);
-// A stage's `free:` mapping: gain (or boundary_layer, eps) -> {lower, upper, scale}.
-std::vector<GainBound> ReadFree(MapReader free);
+// A stage's `free:` mapping: gain (or boundary_layer, eps, lowpass.<channel>)
+// -> {lower, upper, scale}; a cutoff's bounds below the Nyquist rate of Ts.
+std::vector<GainBound> ReadFree(MapReader free, double Ts);
 // A stage's (or a strategy's) `hold:`: gains and the values they are set to.
 std::vector<GainHold> ReadHold(MapReader hold);
 

@@ -76,18 +76,33 @@ OptimizerSpec ReadOptimizer(MapReader r) {
   return o;
 }
 
+// The free coordinate of a name: a gain, boundary_layer, eps or
+// lowpass.<channel>; -1 for none.
+int FreeIndex(const std::string& name) {
+  if (name == "boundary_layer") return kFreeBoundaryLayer;
+  if (name == "eps") return kFreeEps;
+  for (int i = 0; i < kStateSize; ++i) {
+    if (name == std::string("lowpass.") + kStateNames[i]) return kFreeLowpass + i;
+  }
+  return GainIndex(name);
+}
+
 }  // namespace
 
-std::vector<GainBound> ReadFree(MapReader free) {
+std::vector<GainBound> ReadFree(MapReader free, double Ts) {
   std::vector<GainBound> bounds;
   for (const std::string& name : free.Keys()) {
     // Beside the gains, the controller options a gain file carries.
-    const int g = name == "boundary_layer" ? kFreeBoundaryLayer : name == "eps" ? kFreeEps : GainIndex(name);
+    const int g = FreeIndex(name);
     if (g < 0) {
-      free.Fail(name, "not a gain (the gains are kx kbeta c1 c2 c3 c4 c5 k1 k2 k3 k4 gamma zeta) nor boundary_layer or eps");
+      free.Fail(name, "not a gain (the gains are kx kbeta c1 c2 c3 c4 c5 k1 k2 k3 k4 gamma zeta) nor boundary_layer, "
+                      "eps or lowpass.<channel> (lowpass.alpha_dot, ...)");
     }
     bounds.push_back(ReadGainBound(free.Map(name), g));
     if (g == kFreeEps && !(bounds.back().lower > 0)) free.Fail(name, "eps must stay > 0: give lower > 0");
+    if (g >= kFreeLowpass && !(bounds.back().lower > 0 && bounds.back().upper < 0.5 / Ts)) {
+      free.Fail(name, fmt::format("a cutoff's bounds must lie in (0, {}) Hz, below the Nyquist rate 1/(2 Ts)", 0.5 / Ts));
+    }
   }
   if (bounds.empty()) free.Fail("", "frees no gain");
   free.Finish();
@@ -114,7 +129,7 @@ StageSpec ReadStage(MapReader r, const Job& job) {
   StageSpec s;
   if (!r.Read("name", &s.name)) r.FailMissing("name");
   if (!r.Has("free")) r.FailMissing("free");
-  s.free = ReadFree(r.Map("free"));
+  s.free = ReadFree(r.Map("free"), job.controller.Ts);
   if (r.Has("hold")) {
     MapReader held = r.Map("hold");
     s.hold = ReadHold(held);

@@ -4,7 +4,10 @@
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <fmt/format.h>
+
+#include "base/interrupt.h"
 
 namespace twbmr {
 namespace {
@@ -49,6 +52,35 @@ ParameterDistribution ReadDistribution(MapReader r, int param) {
   return d;
 }
 
+// How far a correlation read from a file may be from symmetric and from a
+// unit diagonal: identify writes each entry to 17 digits, computed in two
+// orders, so the two triangles can differ in the last digit.
+constexpr double kCorrelationTolerance = 1e-12;
+
+// A correlation matrix: finite entries in [-1, 1], a unit diagonal and
+// symmetric, each within kCorrelationTolerance (positive definiteness is
+// the covariance's Cholesky factorisation's check).
+void CheckCorrelation(const MapReader& c, const Eigen::MatrixXd& R, const std::vector<std::string>& names,
+                      const std::vector<int>& at) {
+  const int n = static_cast<int>(R.rows());
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) {
+      const std::string entry = fmt::format("entry ({}, {}) ({} with {})", at[i], at[k], names[i], names[k]);
+      if (!std::isfinite(R(i, k)) || std::abs(R(i, k)) > 1 + kCorrelationTolerance) {
+        c.Fail("matrix", fmt::format("{} must be a finite number from -1 to 1, got {}", entry, R(i, k)));
+      }
+      if (i == k && std::abs(R(i, i) - 1) > kCorrelationTolerance) {
+        c.Fail("matrix", fmt::format("{}: a correlation's diagonal is 1 (within {}), got {}", entry,
+                                     kCorrelationTolerance, R(i, i)));
+      }
+      if (std::abs(R(i, k) - R(k, i)) > kCorrelationTolerance) {
+        c.Fail("matrix", fmt::format("{} is {} but entry ({}, {}) is {}: a correlation is symmetric (within {})", entry,
+                                     R(i, k), at[k], at[i], R(k, i), kCorrelationTolerance));
+      }
+    }
+  }
+}
+
 // The correlation's rows and columns in the order of `names`.
 Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& names) {
   const YAML::Node listed = c.Node("names");
@@ -75,6 +107,7 @@ Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& nam
       }
     }
   }
+  CheckCorrelation(c, R, names, at);
   return R;
 }
 
@@ -112,6 +145,7 @@ IdentifiedDistribution LoadIdentifiedDistribution(const std::string& path, doubl
 
 void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const std::string& where) {
   for (int j = 0; j < n; ++j) {
+    if (j % 1024 == 0) ThrowIfInterrupted();  // a million draws take about a second
     try {
       DrawParameters(u, nominal, j);
     } catch (const std::runtime_error& e) {
@@ -123,7 +157,9 @@ void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const s
 Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::string& job_file,
                             const std::string& identified_override) {
   Uncertainty u;
-  if (r.Read("samples", &u.samples) && u.samples < 1) r.Fail("samples", fmt::format("must be >= 1, got {}", u.samples));
+  if (r.Read("samples", &u.samples) && (u.samples < 1 || u.samples > kMaxPlantSamples)) {
+    r.Fail("samples", fmt::format("must be from 1 to {}, got {}", kMaxPlantSamples, u.samples));
+  }
   r.Read("seed", &u.seed);
   double scale = 1;
   std::string file;

@@ -57,13 +57,13 @@ std::vector<Front> FindFronts(const std::string& dir) {
 std::string Label(const Front& f) { return f.limit > 0 ? fmt::format("{:g} N m per wheel", f.limit) : "no torque limit"; }
 
 std::string Script(const std::vector<Front>& fronts) {
-  std::string s = GnuplotPreamble() + "set output 'fronts.png'\nset xlabel 'alpha overshoot bound (rad)'\n"
+  std::string s = GnuplotPreamble() + "set output twbmr_figures.'fronts.png'\nset xlabel 'alpha overshoot bound (rad)'\n"
                                       "set ylabel 'fastest settling within the bound (s)'\n"
                                       "set title 'Overshoot fronts, re-tuned under each per-wheel torque limit'\n"
                                       "set key top right\nplot ";
   for (std::size_t i = 0; i < fronts.size(); ++i) {
-    s += fmt::format("{}'{}/sweep.csv' using 1:7 with linespoints lw 2 pt 7 title '{}'", i ? ", " : "",
-                     fronts[i].folder, Label(fronts[i]));
+    s += fmt::format("{}{} using 1:7 with linespoints lw 2 pt 7 title {}", i ? ", " : "",
+                     GnuplotQuote(fronts[i].folder + "/sweep.csv"), GnuplotQuote(Label(fronts[i])));
   }
   return s + "\n";
 }
@@ -100,9 +100,9 @@ std::string FrontsSection(const std::string& dir) {
     for (const Front& f : fronts) fmt::format_to(o, " {} |", Cell(f.points, b));
     fmt::format_to(o, "\n");
   }
-  const bool drawn = RunGnuplot(dir, Script(fronts));
-  fmt::format_to(o, "\n{}\n", drawn ? "![Overshoot fronts under torque limits](fronts.png)\n"
-                                    : "(gnuplot failed: fronts.png is missing)\n");
+  const std::string failed = RunGnuplot(dir, Script(fronts));
+  fmt::format_to(o, "\n{}\n", failed.empty() ? "![Overshoot fronts under torque limits](fronts.png)\n"
+                                             : "(fronts.png is missing: " + failed + ")\n");
   return fmt::to_string(out);
 }
 

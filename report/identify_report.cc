@@ -32,7 +32,7 @@ std::string FitCsv(const LogData& log, const std::vector<Eigen::Vector4d>& fit, 
 
 std::string FitScript(double t_max) {
   const char* units[kShootSize] = {"v (m/s)", "alpha (rad)", "alpha_dot (rad/s)", "beta_dot (rad/s)"};
-  std::string s = GnuplotPreamble() + "set output 'fit.png'\n";
+  std::string s = GnuplotPreamble() + "set output twbmr_figures.'fit.png'\n";
   s += fmt::format("set xrange [0:{}]\n", t_max);
   s += "set multiplot layout 2,2 title 'Logged signals against open-loop re-simulation (segments from the logged state)'\n";
   for (int c = 0; c < kShootSize; ++c) {
@@ -53,7 +53,8 @@ bool WriteIdentifyReport(const std::string& out_dir, const std::string& job_file
                                                         ResimulateInSegments(nominal, log, segment)));
   // The first seconds: enough to see each segment's drift.
   const double t_max = std::min(log.t.back(), log.t.front() + 4.0);
-  const bool drawn = RunGnuplot(out_dir, FitScript(t_max));
+  const std::string failed = RunGnuplot(out_dir, FitScript(t_max));
+  const bool drawn = failed.empty();
 
   fmt::memory_buffer md;
   auto o = std::back_inserter(md);
@@ -75,8 +76,8 @@ bool WriteIdentifyReport(const std::string& out_dir, const std::string& job_file
   if (drawn) {
     fmt::format_to(o, "![Logged against re-simulated signals](fit.png)\n");
   } else {
-    fmt::format_to(o, "gnuplot was not found or failed, so fit.png is missing: install it (`apt-get install gnuplot-nox`) "
-                      "and run `gnuplot figures.gp` here; the data is in `data/fit.csv`.\n");
+    fmt::format_to(o, "fit.png is missing ({}): with gnuplot installed (`apt-get install gnuplot-nox`), "
+                      "run `gnuplot figures.gp` here; the data is in `data/fit.csv`.\n", failed);
   }
   WriteFileAtomically(out_dir + "/report.md", fmt::to_string(md));
   return drawn;

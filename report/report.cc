@@ -28,32 +28,32 @@ struct Figure {
   std::vector<std::string> needs;   // scenarios it plots
 };
 
-std::string Csv(const std::string& scenario) { return "'data/" + scenario + ".csv'"; }
+std::string Csv(const std::string& scenario) { return GnuplotQuote("data/" + FileStem(scenario) + ".csv"); }
 
 // Column numbers of the run CSV (1-based for gnuplot).
 enum Col { cT = 1, cX, cY, cBeta, cAlpha, cV, cAlphaDot, cBetaDot, cU1, cU2, cTL, cTR, cEx, cEy, cEbeta, cXd, cYd };
 
 std::string Line(const std::string& sc, int col, const std::string& title) {
-  return fmt::format("{} using {}:{} with lines lw 2 title '{}'", Csv(sc), static_cast<int>(cT), col, title);
+  return fmt::format("{} using {}:{} with lines lw 2 title {}", Csv(sc), static_cast<int>(cT), col, GnuplotQuote(title));
 }
 
 // Torques chatter: thin lines, so that the band they fill reads as a band.
 std::string ThinLine(const std::string& sc, int col, const std::string& title) {
-  return fmt::format("{} using {}:{} with lines lw 0.5 title '{}'", Csv(sc), static_cast<int>(cT), col, title);
+  return fmt::format("{} using {}:{} with lines lw 0.5 title {}", Csv(sc), static_cast<int>(cT), col, GnuplotQuote(title));
 }
 
 // The wheel torques of a scenario: the whole run, and its first half second
 // where the reaching phase is.
 std::string TorquePanels(const std::string& sc) {
   const std::string both = ThinLine(sc, cTL, "T_L") + ", " + ThinLine(sc, cTR, "T_R");
-  return "set ylabel 'torque (N m)'\nset title '" + sc + "'\nplot " + both + "\n" +
-         "set title '" + sc + ", first 0.5 s'\nset xrange [0:0.5]\nplot " + both + "\nset xrange [*:*]\n";
+  return "set ylabel 'torque (N m)'\nset title " + GnuplotQuote(sc) + "\nplot " + both + "\n" +
+         "set title " + GnuplotQuote(sc + ", first 0.5 s") + "\nset xrange [0:0.5]\nplot " + both + "\nset xrange [*:*]\n";
 }
 
 // A scenario no figure of the paper's draws: its errors, tilt and speed,
 // and torques, under its own name.
 std::string ScenarioFigure(const std::string& sc) {
-  return "set multiplot layout 3,1 title 'Scenario " + sc + "'\n"
+  return "set multiplot layout 3,1 title " + GnuplotQuote("Scenario " + sc) + "\n" +
          "set ylabel 'error (m, rad)'\nplot " + Line(sc, cEx, "e_x (m)") + ", " + Line(sc, cEy, "e_y (m)") + ", " +
          Line(sc, cEbeta, "e_beta (rad)") + "\n"
          "set ylabel 'v (m/s), alpha (rad)'\nplot " + Line(sc, cV, "v (m/s)") + ", " + Line(sc, cAlpha, "alpha (rad)") + "\n"
@@ -71,8 +71,8 @@ std::string StageMarks(const std::string& history_file) {
     stage = row.cells[1];
     // Short stages sit close together: their names step down the graph.
     marks += fmt::format("set arrow from {0}, graph 0 to {0}, graph 1 nohead dt 2 lc rgb 'gray40'\n"
-                         "set label '{1}' at {0}, graph {2} offset 0.5, 0 font ',9'\n",
-                         row.cells[0], stage, 0.96 - 0.06 * (n++ % 4));
+                         "set label {1} at {0}, graph {2} offset 0.5, 0 font ',9'\n",
+                         row.cells[0], GnuplotQuote(stage), 0.96 - 0.06 * (n++ % 4));
   }
   return marks;
 }
@@ -116,12 +116,12 @@ std::vector<Figure> PaperFigures(const Job& job, const std::string& history_file
   std::vector<Figure> f;
   const std::string balance = BalanceTitle(job), track = TrackTitle(job);
   f.push_back({"fig3_balance.png", "Fig. 3: " + balance,
-               "set multiplot layout 2,1 title '" + balance + "'\n"
+               "set multiplot layout 2,1 title " + GnuplotQuote(balance) + "\n"
                "set ylabel 'position error (m)'\nplot " + Line("balance", cEx, "e_x") + ", " + Line("balance", cEy, "e_y") + "\n"
                "set ylabel 'v (m/s), alpha (rad)'\nplot " + Line("balance", cV, "v (m/s)") + ", " + Line("balance", cAlpha, "alpha (rad)") + "\n"
                "unset multiplot\n", {"balance"}});
   f.push_back({"fig4_track.png", "Fig. 4: " + track,
-               "set multiplot layout 2,2 title '" + track + "'\n"
+               "set multiplot layout 2,2 title " + GnuplotQuote(track) + "\n"
                "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset title 'path'\nplot " + Csv("track") + " using 2:3 with lines lw 2 title 'robot', " +
                    Csv("track") + " using 16:17 with lines lw 2 dt 2 title 'reference'\n"
                "set xlabel 't (s)'\nset ylabel 'error (m, rad)'\nset title 'errors'\nplot " + Line("track", cEx, "e_x (m)") + ", " + Line("track", cEy, "e_y (m)") + ", " + Line("track", cEbeta, "e_beta (rad)") + "\n"
@@ -133,17 +133,17 @@ std::vector<Figure> PaperFigures(const Job& job, const std::string& history_file
            {"fig6_payload.png", "Fig. 6: " + DisturbanceTitle(job, "robust_payload") + " and " + PayloadTitle(job, "robust_payload"),
             "robust_payload"}}) {
     f.push_back({file, title,
-                 "set multiplot layout 2,1 title '" + title + "'\n"
+                 "set multiplot layout 2,1 title " + GnuplotQuote(title) + "\n"
                  "set ylabel 'alpha (rad)'\nplot " + Line(sc, cAlpha, "alpha, " + sc) + ", " + Line("track", cAlpha, "alpha, nominal") + "\n"
                  "set ylabel 'beta (rad)'\nplot " + Line(sc, cBeta, "beta, " + sc) + ", " + Line("track", cBeta, "beta, nominal") + "\n"
                  "unset multiplot\n", {sc, "track"}});
   }
   f.push_back({"fig7_compare.png", "Fig. 7: FTSMC against HSMC with the same gains",
-               "set multiplot layout 2,2 title '" + CompareTitle(job) + "'\n"
-               "set ylabel 'alpha (rad)'\nset title '" + DisturbanceTitle(job, "compare") + "'\nplot " + Line("compare", cAlpha, "FTSMC") + ", " + Line("compare_hsmc", cAlpha, "HSMC") + "\n"
-               "set title '" + DisturbanceTitle(job, "compare_dist") + "'\nplot " + Line("compare_dist", cAlpha, "FTSMC") + ", " + Line("compare_dist_hsmc", cAlpha, "HSMC") + "\n"
-               "set ylabel 'beta (rad)'\nset title '" + DisturbanceTitle(job, "compare") + "'\nplot " + Line("compare", cBeta, "FTSMC") + ", " + Line("compare_hsmc", cBeta, "HSMC") + "\n"
-               "set title '" + DisturbanceTitle(job, "compare_dist") + "'\nplot " + Line("compare_dist", cBeta, "FTSMC") + ", " + Line("compare_dist_hsmc", cBeta, "HSMC") + "\n"
+               "set multiplot layout 2,2 title " + GnuplotQuote(CompareTitle(job)) + "\n"
+               "set ylabel 'alpha (rad)'\nset title " + GnuplotQuote(DisturbanceTitle(job, "compare")) + "\nplot " + Line("compare", cAlpha, "FTSMC") + ", " + Line("compare_hsmc", cAlpha, "HSMC") + "\n"
+               "set title " + GnuplotQuote(DisturbanceTitle(job, "compare_dist")) + "\nplot " + Line("compare_dist", cAlpha, "FTSMC") + ", " + Line("compare_dist_hsmc", cAlpha, "HSMC") + "\n"
+               "set ylabel 'beta (rad)'\nset title " + GnuplotQuote(DisturbanceTitle(job, "compare")) + "\nplot " + Line("compare", cBeta, "FTSMC") + ", " + Line("compare_hsmc", cBeta, "HSMC") + "\n"
+               "set title " + GnuplotQuote(DisturbanceTitle(job, "compare_dist")) + "\nplot " + Line("compare_dist", cBeta, "FTSMC") + ", " + Line("compare_dist_hsmc", cBeta, "HSMC") + "\n"
                "unset multiplot\n", {"compare", "compare_hsmc", "compare_dist", "compare_dist_hsmc"}});
   f.push_back({"torques.png", "Wheel torques",
                "set multiplot layout 2,2 title 'Wheel torques'\n" + TorquePanels("balance") + TorquePanels("track") +
@@ -341,7 +341,7 @@ std::string BalanceLimit(const Job& job, const std::vector<RunMetrics>& m, const
 
 }  // namespace
 
-std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const ReportOptions& options) {
+std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions& options) {
   namespace fs = std::filesystem;
   const std::string data = options.out_dir + "/data";
   MakeDirectories(data, "report");
@@ -349,13 +349,12 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
   for (const Scenario& sc : job.scenarios) {
     RunSummary summary;
     const std::vector<Sample> rows = RecordRun(job.plant, gains, sc, &summary);
-    WriteFileAtomically(data + "/" + sc.name + ".csv", FormatRunCsv(rows));
+    WriteFileAtomically(data + "/" + FileStem(sc.name) + ".csv", FormatRunCsv(rows));
     metrics.push_back(MetricsOfRows(rows, sc, summary));
   }
   const bool have_history = !options.history_file.empty() && fs::exists(options.history_file);
   if (have_history && fs::path(options.history_file) != fs::path(options.out_dir + "/history.csv")) {
-    std::error_code ec;  // best effort: the report is written without it
-    fs::copy_file(options.history_file, options.out_dir + "/history.csv", fs::copy_options::overwrite_existing, ec);
+    CopyFileAtomically(options.history_file, options.out_dir + "/history.csv");
   }
   std::vector<Figure> figures;
   for (const Figure& f : PaperFigures(job, have_history ? options.out_dir + "/history.csv" : "")) {
@@ -367,13 +366,13 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
     const bool drawn = std::any_of(figures.begin(), figures.end(), [&](const Figure& f) {
       return std::find(f.needs.begin(), f.needs.end(), sc.name) != f.needs.end();
     });
-    if (!drawn) figures.push_back({"scenario_" + sc.name + ".png", "Scenario " + sc.name, ScenarioFigure(sc.name), {sc.name}});
+    if (!drawn) figures.push_back({"scenario_" + FileStem(sc.name) + ".png", "Scenario " + sc.name, ScenarioFigure(sc.name), {sc.name}});
   }
   std::string script = GnuplotPreamble();
-  for (const Figure& f : figures) script += "set output '" + f.file + "'\nset xlabel 't (s)'\nunset title\n" + f.script;
+  for (const Figure& f : figures) script += GnuplotOutput(f.file) + "set xlabel 't (s)'\nunset title\n" + f.script;
   std::vector<std::string> missing;
-  const bool drawn = RunGnuplot(options.out_dir, script);
-  if (!drawn) {
+  const std::string failed = RunGnuplot(options.out_dir, script);
+  if (!failed.empty()) {
     for (const Figure& f : figures) missing.push_back(f.file);
   }
 
@@ -394,9 +393,9 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
   fmt::format_to(o, "{}", FrontsSection(options.out_dir));
   fmt::format_to(o, "## Figures\n\n");
   if (!missing.empty()) {
-    fmt::format_to(o, "gnuplot was not found or failed, so these figures are missing: {}. Install it "
-                      "(`apt-get install gnuplot-nox`) and run `gnuplot figures.gp` in this folder; the data is in `data/`.\n\n",
-                   fmt::join(missing, ", "));
+    fmt::format_to(o, "These figures are missing ({}): {}. With gnuplot installed (`apt-get install gnuplot-nox`), "
+                      "run `gnuplot figures.gp` in this folder; the data is in `data/`.\n\n",
+                   failed, fmt::join(missing, ", "));
   }
   for (const Figure& f : figures) fmt::format_to(o, "### {}\n\n![{}]({})\n\n", f.title, f.title, f.file);
   // Figures other commands left in this folder (scripts/paper.sh runs them first).
@@ -409,7 +408,7 @@ std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const R
     if (fs::exists(options.out_dir + "/" + file)) fmt::format_to(o, "### {}\n\n![{}]({})\n\n", title, title, file);
   }
   WriteFileAtomically(options.out_dir + "/report.md", fmt::to_string(md));
-  return missing;
+  return failed;
 }
 
 }  // namespace twbmr

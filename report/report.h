@@ -16,7 +16,8 @@ struct ReportOptions {
   std::string history_file;  // tuning history (optional): the convergence figure
 };
 
-// Returns the names of figures that could not be drawn (gnuplot missing).
-std::vector<std::string> WriteReport(const Job& job, const Gains& gains, const ReportOptions& options);
+// Returns "" when every figure was drawn, else why they are missing (gnuplot
+// not found, or how it failed).
+std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions& options);
 
 }  // namespace twbmr

@@ -156,39 +156,42 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
 std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const std::vector<int>& params) {
   std::string s = GnuplotPreamble();
   for (const ScenarioRobustness& r : results) {
-    const std::string env = "'envelope_" + r.scenario + ".csv'";
+    const std::string env = GnuplotQuote("envelope_" + FileStem(r.scenario) + ".csv");
+    s += GnuplotOutput("envelope_" + FileStem(r.scenario) + ".png");
     s += fmt::format(
-        "set output 'envelope_{0}.png'\nset multiplot layout 2,1 title '{0}: 5-95 % of the samples and the nominal run'\n"
+        "set multiplot layout 2,1 title {0}\n"
         "set ylabel 'alpha (rad)'\nplot {1} using 1:3:5 with filledcurves fc rgb '#c6dbef' title '5-95 %', "
         "{1} using 1:4 with lines lw 2 lc rgb '#2171b5' title 'median', {1} using 1:2 with lines lw 2 lc rgb 'black' title 'nominal'\n"
         "set ylabel 'e_x (m)'\nplot {1} using 1:7:9 with filledcurves fc rgb '#fdd0a2' title '5-95 %', "
         "{1} using 1:8 with lines lw 2 lc rgb '#d94801' title 'median', {1} using 1:6 with lines lw 2 lc rgb 'black' title 'nominal'\n"
         "unset multiplot\n",
-        r.scenario, env);
+        GnuplotQuote(r.scenario + ": 5-95 % of the samples and the nominal run"), env);
   }
   // settle_all is the column after the parameters, noise_seed, outcome and the metrics before it.
   const auto metric_names = MetricNames();
   const int settle_col = 2 + static_cast<int>(params.size()) + 2 +
                          static_cast<int>(std::find(metric_names.begin(), metric_names.end(), "settle_all") - metric_names.begin()) + 1;
-  s += "set output 'settling_histogram.png'\nset xlabel 'settle_all (s)'\nset ylabel 'samples'\nset style fill solid 0.6\n"
+  s += "set output twbmr_figures.'settling_histogram.png'\nset xlabel 'settle_all (s)'\nset ylabel 'samples'\nset style fill solid 0.6\n"
        "set boxwidth 0.09\nplot ";
   for (std::size_t i = 0; i < results.size(); ++i) {
-    s += fmt::format("{}'samples.csv' using (strcol(2) eq '{}' && strcol({}) eq 'completed' ? 0.1*floor(${}/0.1)+0.05 : 1/0):(1) "
-                     "smooth frequency with boxes title '{}'",
-                     i ? ", " : "", results[i].scenario, 3 + params.size() + 1, settle_col, results[i].scenario);
+    const std::string name = GnuplotQuote(results[i].scenario);
+    s += fmt::format("{}'samples.csv' using (strcol(2) eq {} && strcol({}) eq 'completed' ? 0.1*floor(${}/0.1)+0.05 : 1/0):(1) "
+                     "smooth frequency with boxes title {}",
+                     i ? ", " : "", name, 3 + params.size() + 1, settle_col, name);
   }
   s += "\nset xlabel 't (s)'\n";
   if (!params.empty()) {
     const int cols = std::min<int>(3, static_cast<int>(params.size()));
     const int rows = (static_cast<int>(params.size()) + cols - 1) / cols;
-    s += fmt::format("set output 'settling_vs_parameters.png'\nset multiplot layout {},{} title 'settle_all against each drawn parameter'\n"
+    s += fmt::format("set output twbmr_figures.'settling_vs_parameters.png'\nset multiplot layout {},{} title 'settle_all against each drawn parameter'\n"
                      "set ylabel 'settle_all (s)'\nset format x '%.3g'\nset xtics rotate by 30 right\nset key off\n",
                      rows, cols);
     for (std::size_t p = 0; p < params.size(); ++p) {
       s += fmt::format("set xlabel '{}'\nplot ", kPlantParamNames[params[p]]);
       for (std::size_t i = 0; i < results.size(); ++i) {
-        s += fmt::format("{}'samples.csv' using (strcol(2) eq '{}' ? ${} : 1/0):{} with points pt 7 ps 0.4 title '{}'", i ? ", " : "",
-                         results[i].scenario, 3 + p, settle_col, results[i].scenario);
+        const std::string name = GnuplotQuote(results[i].scenario);
+        s += fmt::format("{}'samples.csv' using (strcol(2) eq {} ? ${} : 1/0):{} with points pt 7 ps 0.4 title {}", i ? ", " : "",
+                         name, 3 + p, settle_col, name);
       }
       s += "\n";
     }
@@ -205,6 +208,19 @@ CostSpec RobustnessCriteria(const Job& job) {
   CostSpec all;
   for (const Scenario& sc : job.scenarios) all.scenarios.push_back(sc.name);
   return all;
+}
+
+double KeptBytesPerSample(const Job& job, const CostSpec& criteria) {
+  const std::size_t params = job.uncertainty ? DrawnParameterList(*job.uncertainty).size() : 0;
+  // A row of samples.csv: each parameter and metric to 17 digits.
+  const double csv_row = 20.0 * (static_cast<double>(params + MetricNames().size()) + 4);
+  double bytes = 0;
+  for (const std::string& name : criteria.scenarios) {
+    const Scenario& sc = *job.FindScenario(name);
+    const double rows = std::floor(std::round(sc.duration / sc.controller.Ts) / kTraceStride) + 1;
+    bytes += sizeof(SampleRun) + 2 * sizeof(float) * rows + sizeof(std::pair<int, double>) * params + csv_row;
+  }
+  return bytes;
 }
 
 std::pair<double, double> WilsonInterval(int k, int n) {
@@ -324,11 +340,11 @@ std::string SummariseRobustness(const Job& job, const Uncertainty& u, const Cost
   // as it was.
   std::vector<std::pair<std::string, std::string>> tables = {{"samples.csv", SamplesCsv(results, params)},
                                                              {"summary.csv", SummaryCsv(results)}};
-  for (const ScenarioRobustness& r : results) tables.emplace_back("envelope_" + r.scenario + ".csv", EnvelopeCsv(r));
+  for (const ScenarioRobustness& r : results) tables.emplace_back("envelope_" + FileStem(r.scenario) + ".csv", EnvelopeCsv(r));
   ThrowIfInterrupted();
   MakeDirectories(options.out_dir, "output");
   for (const auto& [name, text] : tables) WriteFileAtomically(options.out_dir + "/" + name, text);
-  const bool drawn = RunGnuplot(options.out_dir, FiguresScript(results, params));
+  const std::string failed = RunGnuplot(options.out_dir, FiguresScript(results, params));
   ThrowIfInterrupted();  // gnuplot was cut too: no report.md that claims its figures
   fmt::memory_buffer md;
   auto m = std::back_inserter(md);
@@ -342,9 +358,10 @@ std::string SummariseRobustness(const Job& job, const Uncertainty& u, const Cost
                                     return names;
                                   }(), ", ")));
   fmt::format_to(m, "{}\n## Figures\n\n", summary);
-  if (!drawn) fmt::format_to(m, "gnuplot was not found or failed: the figures are missing; run `gnuplot figures.gp` here.\n\n");
+  if (!failed.empty()) fmt::format_to(m, "The figures are missing ({}); run `gnuplot figures.gp` here.\n\n", failed);
   for (const ScenarioRobustness& r : results) {
-    fmt::format_to(m, "### {}: alpha and e_x over the samples\n\n![envelope {}](envelope_{}.png)\n\n", r.scenario, r.scenario, r.scenario);
+    fmt::format_to(m, "### {}: alpha and e_x over the samples\n\n![envelope {}](envelope_{}.png)\n\n", r.scenario, r.scenario,
+                   FileStem(r.scenario));
   }
   fmt::format_to(m, "### Settling times\n\n![settling histogram](settling_histogram.png)\n\n");
   if (!params.empty()) fmt::format_to(m, "### Settling against each drawn parameter\n\n![settling vs parameters](settling_vs_parameters.png)\n");

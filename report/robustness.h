@@ -42,6 +42,13 @@ struct ScenarioRobustness {
 // and requirements.
 CostSpec RobustnessCriteria(const Job& job);
 
+// The memory rank 0 keeps for one plant sample over the criteria's
+// scenarios: each run's metrics, drawn parameters and its envelope trace
+// (alpha and e_x as floats, one row in ten), plus the run's share of
+// samples.csv. robustness refuses --samples beyond kMaxRobustnessBytes of it.
+double KeptBytesPerSample(const Job& job, const CostSpec& criteria);
+inline constexpr double kMaxRobustnessBytes = 8.0 * (1 << 30);
+
 // On ranks other than 0 of an MPI job the runs are evaluated but not kept.
 std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains, const CostSpec& criteria,
                                               const RobustnessOptions& options);

@@ -58,11 +58,13 @@ twbmr_test(identify_test twbmr::identify identify/identify_test.cc)
 twbmr_test(identify_residuals_test twbmr::identify identify/identify_residuals_test.cc)
 target_link_libraries(identify_residuals_test PRIVATE Ceres::ceres)
 twbmr_cli_test(cli_test apps/cli_test.cc)
+# The exported header is compiled by the machine's C++ compiler, as firmware would.
+target_compile_definitions(cli_test PRIVATE TWBMR_CXX="${CMAKE_CXX_COMPILER}")
 twbmr_cli_test(bad_inputs_test apps/bad_inputs_test.cc)
 # The corpus's lines are the test's parameters: a new line rebuilds the test,
 # and so lists its cases for ctest again.
 set_property(SOURCE apps/bad_inputs_test.cc APPEND PROPERTY OBJECT_DEPENDS
-             ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt)
+             ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/hostile.txt)
 twbmr_cli_test(identify_cli_test apps/identify_cli_test.cc)
 
 # Every YAML file twbmr writes, read by PyYAML (Debian's python3-yaml).

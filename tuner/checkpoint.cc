@@ -66,8 +66,9 @@ std::string FormatCheckpointCsv(const TuneResult& r, const std::string& job_hash
 
 CheckpointLog::CheckpointLog(const std::string& path, const std::string& job_hash, unsigned long seed, bool resume)
     : path_(path) {
+  RequireRegularOrAbsent(path);  // before reading it: a FIFO there would block the read
   const long keep = resume ? WholeLinesSize(path) : 0;
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (resume ? 0 : O_TRUNC), 0644);
+  fd_ = OpenRegularFile(path, O_WRONLY | O_CREAT | (resume ? 0 : O_TRUNC));
   if (fd_ < 0 || (resume && ::ftruncate(fd_, keep) != 0) || ::lseek(fd_, 0, SEEK_END) < 0) {
     const std::string why = std::strerror(errno);
     if (fd_ >= 0) ::close(fd_);

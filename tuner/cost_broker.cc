@@ -116,7 +116,7 @@ void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()
       std::vector<std::thread> others;
       try {
         for (int w = 1; w < workers_; ++w) others.emplace_back([this] { Work(); });
-      } catch (const std::system_error&) {
+      } catch (const std::exception&) {  // std::thread: a system_error
         // No thread to be had: the workers started serve all the same.
       }
       Work();

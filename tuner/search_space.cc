@@ -9,13 +9,14 @@ namespace {
 
 double Coord(const GainBound& b, double gain) { return b.log_scale ? std::log(gain) : gain; }
 
-// The gains then the two options, as one array indexed by GainBound::gain_index.
-std::array<double, kNumGains + 2> Flatten(const GainSet& s) {
-  std::array<double, kNumGains + 2> a{};
+// The gains then the options, as one array indexed by GainBound::gain_index.
+std::array<double, kNumFree> Flatten(const GainSet& s) {
+  std::array<double, kNumFree> a{};
   const std::array<double, kNumGains> g = s.gains.ToArray();
   std::copy(g.begin(), g.end(), a.begin());
   a[kFreeBoundaryLayer] = s.boundary_layer;
   a[kFreeEps] = s.eps;
+  std::copy(s.lowpass.begin(), s.lowpass.end(), a.begin() + kFreeLowpass);
   return a;
 }
 
@@ -35,18 +36,20 @@ std::vector<double> SearchSpace::Upper() const {
 
 
 GainSet SearchSpace::ToGainSet(const double* z) const {
-  std::array<double, kNumGains + 2> a = Flatten(frozen_);
+  std::array<double, kNumFree> a = Flatten(frozen_);
   for (std::size_t i = 0; i < free_.size(); ++i) {
     const GainBound& b = free_[i];
     a[b.gain_index] = std::clamp(b.log_scale ? std::exp(z[i]) : z[i], b.lower, b.upper);
   }
   std::array<double, kNumGains> g;
   std::copy(a.begin(), a.begin() + kNumGains, g.begin());
-  return {Gains::FromArray(g), a[kFreeBoundaryLayer], a[kFreeEps]};
+  GainSet set{Gains::FromArray(g), a[kFreeBoundaryLayer], a[kFreeEps], {}};
+  std::copy(a.begin() + kFreeLowpass, a.end(), set.lowpass.begin());
+  return set;
 }
 
 std::vector<double> SearchSpace::FromGainSet(const GainSet& s) const {
-  const std::array<double, kNumGains + 2> a = Flatten(s);
+  const std::array<double, kNumFree> a = Flatten(s);
   std::vector<double> z;
   for (const GainBound& b : free_) z.push_back(Coord(b, std::clamp(a[b.gain_index], b.lower, b.upper)));
   return z;

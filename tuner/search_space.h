@@ -23,7 +23,7 @@ class SearchSpace {
   GainSet ToGainSet(const double* z) const;
   // The set's coordinates, clamped into the bounds.
   std::vector<double> FromGainSet(const GainSet& g) const;
-  // Whether a coordinate is a controller option (boundary_layer, eps).
+  // Whether a coordinate is a controller option (boundary_layer, eps, a cutoff).
   bool FreesOptions() const;
   // Whether evaluations carry the set's options (freed here or before).
   bool AppliesOptions() const { return options_tuned_ || FreesOptions(); }

@@ -52,6 +52,7 @@ std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job&
   out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
   EmitKeyFloat(out, "boundary_layer", r.best_set.boundary_layer);
   EmitKeyFloat(out, "eps", r.best_set.eps);
+  EmitLowpass(out, r.best_set.lowpass);
   out << YAML::EndMap;
   // The nominal model the set was tuned on (the controller's own model,
   // e.g. an identified plant): what a deployed controller is built with.

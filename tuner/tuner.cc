@@ -204,7 +204,9 @@ long StageBudget(const StageSpec& stage) {
   return stage.screen + per_start * stage.starts;
 }
 
-GainSet JobGainSet(const Job& job) { return {*job.gains, job.controller.boundary_layer, job.controller.eps}; }
+GainSet JobGainSet(const Job& job) {
+  return {*job.gains, job.controller.boundary_layer, job.controller.eps, job.controller.lowpass};
+}
 
 void CheckTuning(const Job& job, const TuningSpec& spec) {
   for (const StageSpec& stage : spec.stages) {

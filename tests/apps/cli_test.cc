@@ -562,6 +562,52 @@ TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
   }
 }
 
+// The exported header compiles under -Wall -Wextra -Werror with `using
+// namespace` of it beside the C library's math (whose gamma() clashed with
+// a bare constant), whatever the gain file's name holds: a line break and a
+// declaration, a comment's end, quotes. The name reaches the header only as
+// text: the program compiled with it sees no `injected`.
+TEST(Cli, TheExportedHeaderCompilesWithUsingNamespaceWhateverTheFileIsNamed) {
+  const std::string dir = FreshDir("export_compile");
+  std::filesystem::create_directories(dir);
+  // The third is the file `int injected = 42; \` in the folder `a*`: its path ends a block comment.
+  const std::string names[] = {"gains.yaml", "g\nint injected = 42;\n#define X", "a*/int injected = 42; \\",
+                               "g\"; int injected = 42; \"\\"};
+  std::filesystem::create_directories(dir + "/a*");
+  int i = 0;
+  for (const std::string& name : names) {
+    const std::string gains = dir + "/" + name;
+    std::filesystem::copy_file(kSource + "/tests/data/export/gains.yaml", gains);
+    const std::string header = dir + "/h" + std::to_string(i) + ".h";
+    ASSERT_EQ(RunProgram({kExe, "export", gains, "--job", kSource + "/tests/data/export/job.yaml", "--format", "cpp",
+                          "--node", "balancer", "--out", header},
+                         kSource, "", "")
+                  .status,
+              0)
+        << name;
+    const std::string program = dir + "/main" + std::to_string(i) + ".cc";
+    std::ofstream(program) << "#include <cmath>\n#include \"" << header << "\"\nusing namespace balancer;\n"
+                           << "#ifdef X\n#error X was defined\n#endif\n"
+                           << "int main() { return (Gains::gamma > 0 && std::tgamma(2.0) == 1.0 && kProvenance[0] != 0 &&\n"
+                           << "                     Controller::has_torque_limit && Plant::m_p > 0) ? 0 : 1; }\n"
+                           << "int injected_probe() { return sizeof(&injected); }\n";
+    // The last line must not compile: `injected` is declared nowhere.
+    const Result compile = RunProgram({TWBMR_CXX, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-fsyntax-only", program},
+                                      dir, "", "");
+    EXPECT_NE(compile.status, 0) << name << ": `injected` is declared";
+    EXPECT_NE(compile.output.find("injected"), std::string::npos) << name << ": " << compile.output;
+    EXPECT_EQ(compile.output.find("error: #error"), std::string::npos) << name;
+    // Without the probe, it compiles clean.
+    std::string text = ReadAll(program);
+    text = text.substr(0, text.find("int injected_probe"));
+    std::ofstream(program) << text;
+    const Result clean = RunProgram({TWBMR_CXX, "-std=c++17", "-Wall", "-Wextra", "-Werror", "-fsyntax-only", program},
+                                    dir, "", "");
+    EXPECT_EQ(clean.status, 0) << name << ": " << clean.output;
+    ++i;
+  }
+}
+
 TEST(Cli, AGainFileCarriesTheControllerOptionsItWasTunedWith) {
   // The same gains with controller: {boundary_layer: 0.1} in the gain file
   // simulate as a job with that boundary layer does, not as the job's sgn().

@@ -14,12 +14,13 @@ namespace {
 
 // A firmware build can check its header at compile time.
 static_assert(exported::kNumGains == 13);
-static_assert(exported::kGains[0] == exported::kx && exported::kGains[12] == exported::zeta);
-static_assert(exported::c1 == 0x1.5555555555555p-2, "1/3 to the last bit");
-static_assert(exported::kx == 0x1.4f8b588e368f1p-17, "1e-05 to the last bit");
-static_assert(exported::c2 == 0x0.0000000000001p-1022, "the smallest subnormal");
-static_assert(!exported::is_ftsmc && exported::has_torque_limit);
-static_assert(exported::q1 == 3 && exported::p1 == 5 && exported::q2 == 7 && exported::p2 == 9);
+static_assert(exported::kGains[0] == exported::Gains::kx && exported::kGains[12] == exported::Gains::zeta);
+static_assert(exported::Gains::c1 == 0x1.5555555555555p-2, "1/3 to the last bit");
+static_assert(exported::Gains::kx == 0x1.4f8b588e368f1p-17, "1e-05 to the last bit");
+static_assert(exported::Gains::c2 == 0x0.0000000000001p-1022, "the smallest subnormal");
+static_assert(!exported::Controller::is_ftsmc && exported::Controller::has_torque_limit);
+static_assert(exported::Controller::q1 == 3 && exported::Controller::p1 == 5 && exported::Controller::q2 == 7 &&
+              exported::Controller::p2 == 9);
 
 std::uint64_t Bits(double x) {
   std::uint64_t b = 0;
@@ -34,18 +35,18 @@ TEST(ExportedHeader, GainsAreTheGainFilesToTheBit) {
   const twbmr::GainFile file = twbmr::ReadGainFile(kGains);
   const auto want = file.gains.ToArray();
   for (int i = 0; i < twbmr::kNumGains; ++i) EXPECT_EQ(Bits(exported::kGains[i]), Bits(want[i])) << twbmr::kGainNames[i];
-  EXPECT_EQ(Bits(exported::boundary_layer), Bits(*file.boundary_layer));
-  EXPECT_EQ(Bits(exported::eps), Bits(*file.eps));
+  EXPECT_EQ(Bits(exported::Controller::boundary_layer), Bits(*file.boundary_layer));
+  EXPECT_EQ(Bits(exported::Controller::eps), Bits(*file.eps));
 }
 
 TEST(ExportedHeader, OptionsAreTheJobsAndThePlantTheTunedOne) {
   const twbmr::Job job = twbmr::LoadJob(kJob);
-  EXPECT_EQ(Bits(exported::Ts), Bits(job.controller.Ts));
-  EXPECT_EQ(Bits(exported::torque_limit), Bits(*job.controller.torque_limit));
+  EXPECT_EQ(Bits(exported::Controller::Ts), Bits(job.controller.Ts));
+  EXPECT_EQ(Bits(exported::Controller::torque_limit), Bits(*job.controller.torque_limit));
   const twbmr::PlantParams plant = *twbmr::ReadGainFile(kGains).plant;
-  const double header_plant[] = {exported::plant::D,   exported::plant::L,   exported::plant::R,   exported::plant::m_p,
-                                 exported::plant::m_w, exported::plant::J,   exported::plant::K,   exported::plant::I_A,
-                                 exported::plant::I_B, exported::plant::I_C, exported::plant::g,   exported::plant::c};
+  const double header_plant[] = {exported::Plant::D,   exported::Plant::L,   exported::Plant::R,   exported::Plant::m_p,
+                                 exported::Plant::m_w, exported::Plant::J,   exported::Plant::K,   exported::Plant::I_A,
+                                 exported::Plant::I_B, exported::Plant::I_C, exported::Plant::g,   exported::Plant::c};
   for (int i = 0; i < twbmr::kNumPlantParams; ++i) {
     EXPECT_EQ(Bits(header_plant[i]), Bits(twbmr::PlantParamAt(plant, i))) << twbmr::kPlantParamNames[i];
   }

@@ -64,7 +64,8 @@ TEST_P(GoldenCase, AgreesWithTheReferenceToRoundOff) {
   RecordProperty("worst_scaled_difference", shown.str());
 }
 
-INSTANTIATE_TEST_SUITE_P(Public, GoldenCase, ::testing::Values("balance_golden", "line_golden", "sgn_golden", "sensors_golden"));
+INSTANTIATE_TEST_SUITE_P(Public, GoldenCase, ::testing::Values("balance_golden", "line_golden", "sgn_golden", "sensors_golden",
+                                                         "filter_actuator_golden"));
 
 TEST(PaperJob, StartingGainsBalanceFromOneRadian) {
   const Job job = LoadJob(kSource + "/configs/paper.yaml");

@@ -1,0 +1,52 @@
+// The controller's measurement filter (docs/model.md, "Filters and
+// actuators"): a first-order low-pass per state channel, with the cutoff in
+// Hz, discretised at the sample period as
+//   a_i = 1 - exp(-2 pi f_i Ts),   y_0 = h_0,   y_k = y_{k-1} + a_i (h_k - y_{k-1}),
+// on what the controller is handed at sample k (the late measurement, or the
+// true state without sensors). A channel without a cutoff passes unchanged.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include "core/state.h"
+
+namespace twbmr {
+
+// Cutoffs in Hz by state channel; 0: that channel is not filtered.
+using LowpassCutoffs = std::array<double, kStateSize>;
+
+inline bool AnyLowpass(const LowpassCutoffs& f) {
+  for (const double c : f) {
+    if (c > 0) return true;
+  }
+  return false;
+}
+
+// The filter's coefficient a_i for cutoff f (Hz) at sample period Ts.
+inline double LowpassCoefficient(double f, double Ts) { return f > 0 ? 1 - std::exp(-2 * M_PI * f * Ts) : 1.0; }
+
+class MeasurementFilter {
+ public:
+  MeasurementFilter(const LowpassCutoffs& cutoffs, double Ts) {
+    for (int i = 0; i < kStateSize; ++i) a_[i] = LowpassCoefficient(cutoffs[i], Ts);
+  }
+
+  // y_k from h_k; the first call starts the filter at h_0.
+  const State& Filter(const State& h) {
+    if (!started_) {
+      y_ = h;
+      started_ = true;
+      return y_;
+    }
+    for (int i = 0; i < kStateSize; ++i) y_[i] = a_[i] == 1.0 ? h[i] : y_[i] + a_[i] * (h[i] - y_[i]);
+    return y_;
+  }
+
+ private:
+  std::array<double, kStateSize> a_{};
+  State y_ = State::Zero();
+  bool started_ = false;
+};
+
+}  // namespace twbmr

@@ -1,0 +1,2 @@
+parameters:
+  m_p: {value: 30, std: .inf}

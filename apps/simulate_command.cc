@@ -47,7 +47,7 @@ int RunSimulate(const SimulateOptions& o) {
     csv = std::make_unique<AtomicFile>(o.out);
     pending = RunCsvHeader();
   }
-  MetricsAccumulator metrics(sc.duration, sc.controller.Ts);
+  MetricsAccumulator metrics(sc);
   const RunSummary summary = Simulate(job.plant, gains, sc, [&](const Sample& row) {
     metrics.Observe(row);
     if (!csv) return true;

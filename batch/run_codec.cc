@@ -15,7 +15,8 @@ void EncodeMetrics(const RunMetrics& m, double* out) {
     *out++ = s.itae;
     *out++ = s.settle;
   }
-  for (double v : {m.settle_all, m.overshoot_alpha, m.max_abs_alpha, m.effort, m.peak_torque, m.chatter_u1, m.chatter_u2}) {
+  for (double v : {m.settle_all, m.overshoot_alpha, m.max_abs_alpha, m.effort, m.peak_torque, m.chatter_u1, m.chatter_u2,
+                   m.chatter_u1_late, m.chatter_u2_late, m.saturation}) {
     *out++ = v;
   }
 }
@@ -32,7 +33,8 @@ RunMetrics DecodeMetrics(const double* in) {
     s.itae = *in++;
     s.settle = *in++;
   }
-  for (double* v : {&m.settle_all, &m.overshoot_alpha, &m.max_abs_alpha, &m.effort, &m.peak_torque, &m.chatter_u1, &m.chatter_u2}) {
+  for (double* v : {&m.settle_all, &m.overshoot_alpha, &m.max_abs_alpha, &m.effort, &m.peak_torque, &m.chatter_u1, &m.chatter_u2,
+                    &m.chatter_u1_late, &m.chatter_u2_late, &m.saturation}) {
     *v = *in++;
   }
   return m;

@@ -1,16 +1,24 @@
 # The robot of the identification example (configs/identify.yaml): its plant
 # identified from configs/logs/excited.csv (configs/robot_identified.yaml,
 # written by `twbmr identify configs/identify.yaml --out configs/robot_identified.yaml`),
-# its sensors, 2 samples of delay, an alpha bias of 0.005 rad either way and
-# 50 N m per wheel. Tune with
+# its sensors, 2 samples of delay, an alpha bias of 0.005 rad either way,
+# 50 N m per wheel and its motor's lag, 5 ms from the datasheet. The set must
+# hold with torques a motor driver takes: a bounded torque rate in steady
+# state (chatter_u1_late, over each run's second half) and little time at the
+# limit (saturation). Tune with
 #   build/twbmr tune configs/robot.yaml --identified configs/robot_identified.yaml --out reports/robot
 # and verify on fresh plants with
 #   build/twbmr robustness configs/robot.yaml --identified configs/robot_identified.yaml --gains reports/robot/gains.yaml --samples 1000
 plant: {D: 0.6, L: 0.5, R: 0.15, m_p: 27, m_w: 2, J: 0.0225, K: 0.015,
         I_A: 0.005, I_B: 0.005, I_C: 0.002, g: 9.81, c: 0.7}
-controller: {type: ftsmc, Ts: 0.001, boundary_layer: 0.1, torque_limit: 50}
-# The starting gain set of configs/paper.yaml.
-gains: {kx: 0.72, kbeta: 3.3, c1: 0.0125, c2: 0.012, c3: 3.4, c4: 0.0157, c5: 2.07, k1: 11.8, k2: 1.04, k3: 1.28, k4: 14.6, gamma: 0.138, zeta: 0.14}
+# The measurement filter starts at 50 Hz on the rates and the speed; tuning moves it.
+controller: {type: ftsmc, Ts: 0.001, boundary_layer: 0.1, torque_limit: 50,
+             lowpass: {alpha_dot: 50, beta_dot: 50, v: 50}}
+# The motor with its current loop: the torque follows the command with this lag.
+actuator: {time_constant: 0.005}
+# The set tuned for this robot with an ideal actuator (configs/sets/robot_ideal_actuator.yaml):
+# it settles, so the search starts where the robot stays up and smooths its torques.
+gains: {kx: 1.0643166602268495, kbeta: 5.4423303957416485, c1: 1.0e-05, c2: 1.0e-05, c3: 3.3465353133137277, c4: 0.0011696160398231052, c5: 2.07, k1: 8.743153644735443, k2: 1.1532742074628015, k3: 1.28, k4: 14.6, gamma: 0.0605004065436476, zeta: 0.050220316611529675}
 sensors:
   noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
   delay: 2
@@ -68,21 +76,33 @@ tuning:
         kbeta: {lower: 0.1, upper: 20, scale: log}
         gamma: {lower: 0.01, upper: 5, scale: log}
         zeta:  {lower: 0.01, upper: 5, scale: log}
+        c5:    {lower: 0.1, upper: 20, scale: log}
+        k3:    {lower: 0.001, upper: 50, scale: log}
+        k4:    {lower: 0.01, upper: 100, scale: log}
+        boundary_layer:    {lower: 0.01, upper: 5, scale: log}
+        lowpass.alpha_dot: {lower: 2, upper: 200, scale: log}
+        lowpass.beta_dot:  {lower: 2, upper: 200, scale: log}
+        lowpass.v:         {lower: 2, upper: 200, scale: log}
       cost:
         scenarios: [balance, track, disturbed]
         samples: 8
         aggregate: mean
         terms: {settle_all: 1, itae_alpha: 0.5, overshoot_alpha: 1}
         requirements:
-          settle_all: {max: 3.0, weight: 20, probability: 0.95}
+          settle_all: {max: 2.8, weight: 20, probability: 0.95}
+          chatter_u1_late: {max: 3000, weight: 10, probability: 0.95}
+          saturation: {max: 0.05, weight: 10, probability: 0.95}
       optimizers:
         - {algorithm: GN_CRS2_LM, max_evals: 1200}
         - {algorithm: LN_SBPLX, max_evals: 600}
       starts: 2
 # No sample falls (a fall meets no requirement; alpha stays under 1.5 rad in
-# every sample) and settling by 3 s with probability 0.95.
+# every sample), settling by 3 s, a steady torque rate under 7 kN m/s and at
+# most 5 % of the samples at the torque limit, each with probability 0.95.
 robustness:
   scenarios: [balance, track, disturbed]
   requirements:
     max_abs_alpha: {max: 1.5, probability: 1.0}
     settle_all: {max: 3.0, probability: 0.95}
+    chatter_u1_late: {max: 7000, probability: 0.95}
+    saturation: {max: 0.05, probability: 0.95}

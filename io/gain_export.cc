@@ -69,6 +69,18 @@ void EmitParameters(ParameterEmitter& e, const DeployedController& c) {
   // No limit has no number a ROS 2 double parameter or JSON can carry
   // portably: the key is left out, and the header says it with a flag.
   if (o.torque_limit) e.Float("torque_limit", *o.torque_limit);
+  // The measurement filter: each filtered channel's cutoff, and its
+  // coefficient a for this Ts, so that firmware runs the simulator's filter.
+  if (AnyLowpass(o.lowpass)) {
+    for (const bool coefficient : {false, true}) {
+      e.Key(coefficient ? "lowpass_a" : "lowpass");
+      e.out() << YAML::BeginMap;
+      for (int i = 0; i < kStateSize; ++i) {
+        if (o.lowpass[i] > 0) e.Float(kStateNames[i], coefficient ? LowpassCoefficient(o.lowpass[i], o.Ts) : o.lowpass[i]);
+      }
+      e.out() << YAML::EndMap;
+    }
+  }
   e.Key("plant");
   e.out() << YAML::BeginMap;
   for (int i = 0; i < kNumPlantParams; ++i) e.Float(kPlantParamNames[i], PlantParamAt(c.plant, i));
@@ -142,6 +154,17 @@ std::string FormatHeader(const DeployedController& c, const std::string& name) {
   fmt::format_to(o, "  static constexpr bool has_torque_limit = {};\n", opt.torque_limit.has_value());
   fmt::format_to(o, "  static constexpr double torque_limit = {};  // N m per wheel\n}};\n\n",
                  opt.torque_limit ? YamlFloatText(*opt.torque_limit) : "std::numeric_limits<double>::infinity()");
+  fmt::format_to(o, "// The measurement filter on what the controller is handed, h_k, by state channel\n"
+                    "// (x y beta alpha v alpha_dot beta_dot): y_0 = h_0, y_k = y_{{k-1}} + a[i] (h_k - y_{{k-1}});\n"
+                    "// a = 1 - exp(-2 pi cutoff_hz Ts), and 1 (unfiltered) where cutoff_hz is 0.\n"
+                    "struct Filter {{\n  static constexpr int kChannels = {};\n  static constexpr double cutoff_hz[kChannels] = {{",
+                 kStateSize);
+  for (int i = 0; i < kStateSize; ++i) fmt::format_to(o, "{}{}", i ? ", " : "", YamlFloatText(opt.lowpass[i]));
+  fmt::format_to(o, "}};\n  static constexpr double a[kChannels] = {{");
+  for (int i = 0; i < kStateSize; ++i) {
+    fmt::format_to(o, "{}{}", i ? ", " : "", YamlFloatText(LowpassCoefficient(opt.lowpass[i], opt.Ts)));
+  }
+  fmt::format_to(o, "}};\n}};\n\n");
   fmt::format_to(o, "// The controller's nominal model (SI units).\nstruct Plant {{\n");
   for (int i = 0; i < kNumPlantParams; ++i) {
     fmt::format_to(o, "  static constexpr double {} = {};\n", kPlantParamNames[i], YamlFloatText(PlantParamAt(c.plant, i)));

@@ -55,7 +55,17 @@ void AddController(std::vector<JobKey>* t) {
       {"controller", "eps", "number > 0", "", Num(c.eps), "guard of the fractional power against the singularity at e = 0"},
       {"controller", "boundary_layer", "number >= 0", "", Num(c.boundary_layer), "0 keeps sgn(S); phi > 0 uses sat(S / phi)"},
       {"controller", "torque_limit", "number > 0 or null", "N m", "null", "per-wheel torque clamp; null: none"},
+      {"controller", "lowpass", "mapping", "", "{}", "the measurement filter: a first-order low-pass cutoff per channel"},
   });
+  for (int i = 0; i < kStateSize; ++i) {
+    t->push_back({"controller.lowpass", kStateNames[i], "number > 0, below 1/(2 Ts)", "Hz", "unfiltered",
+                  std::string("cutoff of the filter on the measured ") + kStateMeanings[i]});
+  }
+}
+
+void AddActuator(std::vector<JobKey>* t) {
+  t->push_back({"actuator", "time_constant", "number >= 0", "s", Num(ActuatorModel{}.time_constant),
+                "first-order lag of the torque the wheels receive behind the commanded one; 0: ideal"});
 }
 
 void AddGains(std::vector<JobKey>* t) {
@@ -104,6 +114,7 @@ void AddScenarios(std::vector<JobKey>* t) {
       {"scenarios[]", "controller", "mapping", "", "the job's", "overrides of the job's controller: keys as in controller"},
       {"scenarios[]", "plant", "mapping", "", "the job's", "the true plant of this run, overrides of the nominal one: keys as in plant"},
       {"scenarios[]", "sensors", "mapping", "", "the job's", "this run's sensors: keys as in sensors"},
+      {"scenarios[]", "actuator", "mapping", "", "the job's", "this run's motor lag: keys as in actuator"},
   });
   AddChannels(t, "scenarios[].initial", "initial value", nullptr);
   t->insert(t->end(), {
@@ -172,7 +183,7 @@ void AddTuning(std::vector<JobKey>* t) {
       {"tuning.stages[]", "starts", "integer >= 1", "", Num(s.starts), "independent multistarts: start 0 from the current gains"},
       {"tuning.stages[]", "start_spread", "number in (0, 1]", "", Num(s.start_spread), "starts 1.. are drawn in a box of this fraction of each range around the current gains"},
       {"tuning.stages[]", "screen", "integer", "", Num(s.screen), "points of a quasi-random design evaluated first; its best become the starts (0: none)"},
-      {"tuning.stages[].free", "<gain>", "mapping", "", "", "a gain (or eps, boundary_layer) this stage searches"},
+      {"tuning.stages[].free", "<gain>", "mapping", "", "", "a gain (or eps, boundary_layer, lowpass.<channel> in Hz) this stage searches"},
       {"tuning.stages[].free.<gain>", "lower", "number", "the gain's", "required", "lower bound"},
       {"tuning.stages[].free.<gain>", "upper", "number > lower", "the gain's", "required", "upper bound"},
       {"tuning.stages[].free.<gain>", "scale", "linear | log", "", g.log_scale ? "log" : "linear", "how the search sees the range (log needs lower > 0)"},
@@ -245,6 +256,7 @@ std::vector<JobKey> BuildTable() {
       {"", "controller", "mapping", "", "SPEC defaults", "the sampled controller"},
       {"", "gains", "mapping", "", "--gains FILE", "the 13 gains (tune starts from them)"},
       {"", "sensors", "mapping", "", "ideal", "the sensors of every scenario without its own"},
+      {"", "actuator", "mapping", "", "ideal", "the motor lag of every scenario without its own"},
       {"", "scenarios", "list", "", "required (but for identify)", "the runs"},
       {"", "tuning", "mapping", "", "none", "what twbmr tune searches"},
       {"", "robustness", "mapping", "", "none", "what twbmr robustness checks: the keys of a stage's cost, without terms"},
@@ -256,6 +268,7 @@ std::vector<JobKey> BuildTable() {
   AddController(&t);
   AddGains(&t);
   AddSensors(&t);
+  AddActuator(&t);
   AddScenarios(&t);
   AddTuning(&t);
   AddCost(&t);
@@ -276,6 +289,8 @@ const std::vector<PlaceAlias>& PlaceAliases() {
       {"scenarios[].controller", "controller"},
       {"scenarios[].plant", "plant"},
       {"scenarios[].sensors", "sensors"},
+      {"scenarios[].actuator", "actuator"},
+      {"scenarios[].controller.lowpass", "controller.lowpass"},
       {"robustness", "tuning.stages[].cost"},
   };
   return aliases;
@@ -286,6 +301,7 @@ std::vector<std::string> PlaceholderNames(const std::string& placeholder) {
   if (placeholder == "<gain>") {
     names.assign(std::begin(kGainNames), std::end(kGainNames));
     names.insert(names.end(), {"eps", "boundary_layer"});
+    for (const char* channel : kStateNames) names.push_back(std::string("lowpass.") + channel);
   } else if (placeholder == "<parameter>") {
     names.assign(std::begin(kPlantParamNames), std::end(kPlantParamNames));
   } else if (placeholder == "<metric>") {
@@ -363,7 +379,7 @@ std::string FormatJobReference() {
                     "A key absent from the file takes its default. A scenario's `controller:`, `plant:` and "
                     "`sensors:` take the keys of the job's own, and override them for that run. `robustness:` "
                     "takes the keys of a stage's `cost:` but `terms`. Names in angle brackets stand for any "
-                    "name of their kind: `<gain>` for kx ... zeta (and eps, boundary_layer), `<parameter>` for "
+                    "name of their kind: `<gain>` for kx ... zeta (and eps, boundary_layer, lowpass.x ... lowpass.beta_dot), `<parameter>` for "
                     "a plant parameter, `<metric>` for a metric of `twbmr simulate`'s table, `<torque>` for u1 "
                     "or u2.\n");
   std::string place = "-";

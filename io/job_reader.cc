@@ -190,9 +190,14 @@ LowpassCutoffs ReadLowpass(MapReader r) {
 void RequireBelowNyquist(MapReader& r, const ControllerOptions& c) {
   for (int i = 0; i < kStateSize; ++i) {
     if (c.lowpass[i] < 0.5 / c.Ts) continue;
-    const bool here = r.Has("lowpass");
-    r.Fail(here ? "lowpass" : "Ts", fmt::format("the cutoff of {} ({} Hz) must be below the Nyquist rate 1/(2 Ts) = {} Hz",
-                                                kStateNames[i], c.lowpass[i], 0.5 / c.Ts));
+    const std::string problem = fmt::format("the cutoff of {} ({} Hz) must be below the Nyquist rate 1/(2 Ts) = {} Hz",
+                                            kStateNames[i], c.lowpass[i], 0.5 / c.Ts);
+    // At the cutoff where this mapping names it, else at the Ts that made it too high.
+    if (r.Has("lowpass")) {
+      MapReader lowpass(r.Node("lowpass"), r.KeyPath("lowpass"), r.file());
+      if (lowpass.Has(kStateNames[i])) lowpass.Fail(kStateNames[i], problem);
+    }
+    r.Fail(r.Has("Ts") ? "Ts" : "lowpass", problem);
   }
 }
 

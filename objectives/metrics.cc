@@ -36,6 +36,9 @@ const std::vector<MetricField>& MetricTable() {
     t.push_back({"chatter_u1", [](const RunMetrics& m) { return m.chatter_u1; }});
     t.push_back({"chatter_u2", [](const RunMetrics& m) { return m.chatter_u2; }});
     t.push_back({"t_end", [](const RunMetrics& m) { return m.t_end; }});
+    t.push_back({"chatter_u1_late", [](const RunMetrics& m) { return m.chatter_u1_late; }});
+    t.push_back({"chatter_u2_late", [](const RunMetrics& m) { return m.chatter_u2_late; }});
+    t.push_back({"saturation", [](const RunMetrics& m) { return m.saturation; }});
     return t;
   }();
   return table;
@@ -67,9 +70,9 @@ bool IsMetricName(const std::string& name) {
   return std::any_of(t.begin(), t.end(), [&](const MetricField& f) { return name == f.name; });
 }
 
-MetricsAccumulator::MetricsAccumulator(double duration, double Ts, const Bands& bands)
-    : duration_(duration), Ts_(Ts), bands_(bands) {
-  m_.duration = duration;
+MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const Bands& bands)
+    : duration_(sc.duration), Ts_(sc.controller.Ts), torque_limit_(sc.controller.torque_limit), bands_(bands) {
+  m_.duration = duration_;
 }
 
 void MetricsAccumulator::Observe(const Sample& row) {
@@ -88,7 +91,13 @@ void MetricsAccumulator::Observe(const Sample& row) {
     m_.effort += prev_effort_ * Ts_;
     chatter1_sum_ += std::abs(c.u1 - prev_u1_);
     chatter2_sum_ += std::abs(c.u2 - prev_u2_);
+    if (prev_t_ >= 0.5 * duration_) {
+      late1_sum_ += std::abs(c.u1 - prev_u1_);
+      late2_sum_ += std::abs(c.u2 - prev_u2_);
+    }
   }
+  ++rows_;
+  if (torque_limit_ && (std::abs(c.T_L) >= *torque_limit_ || std::abs(c.T_R) >= *torque_limit_)) ++saturated_;
   for (int i = 0; i < kNumSignals; ++i) {
     if (std::abs(z[i]) > band[i]) m_.signal[i].settle = row.t;
     prev_z_[i] = z[i];
@@ -114,6 +123,9 @@ RunMetrics MetricsAccumulator::Current(const RunSummary* summary) const {
   const double T = duration_ > 0 ? duration_ : 1.0;
   m.chatter_u1 = chatter1_sum_ / T;
   m.chatter_u2 = chatter2_sum_ / T;
+  m.chatter_u1_late = late1_sum_ / (0.5 * T);
+  m.chatter_u2_late = late2_sum_ / (0.5 * T);
+  m.saturation = rows_ > 0 ? static_cast<double>(saturated_) / rows_ : 0.0;
   if (Failed(m.outcome)) {
     // A run that fell never settled.
     for (SignalMetrics& s : m.signal) s.settle = duration_;
@@ -123,7 +135,7 @@ RunMetrics MetricsAccumulator::Current(const RunSummary* summary) const {
 }
 
 RunMetrics EvaluateScenario(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const Bands& bands) {
-  MetricsAccumulator acc(sc.duration, sc.controller.Ts, bands);
+  MetricsAccumulator acc(sc, bands);
   const RunSummary summary = Simulate(nominal, gains, sc, [&](const Sample& row) {
     acc.Observe(row);
     return true;
@@ -132,7 +144,7 @@ RunMetrics EvaluateScenario(const PlantParams& nominal, const Gains& gains, cons
 }
 
 RunMetrics MetricsOfRows(const std::vector<Sample>& rows, const Scenario& sc, const RunSummary& summary) {
-  MetricsAccumulator acc(sc.duration, sc.controller.Ts);
+  MetricsAccumulator acc(sc);
   for (const Sample& r : rows) acc.Observe(r);
   return acc.Current(&summary);
 }

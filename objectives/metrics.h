@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct RunMetrics {
   double peak_torque = 0;   // N m, max |T_L|, |T_R|
   double chatter_u1 = 0;    // N m/s, sum |u1[k] - u1[k-1]| / T
   double chatter_u2 = 0;
+  // The same over the run's second half, [T/2, T] (the pairs of samples from
+  // t_{k-1} >= T/2 on, divided by T/2): the steady state, without the
+  // reaching transient a whole-run figure mixes in.
+  double chatter_u1_late = 0;
+  double chatter_u2_late = 0;
+  double saturation = 0;    // fraction of the samples at which either wheel's command is at torque_limit
 
 };
 
@@ -69,7 +76,7 @@ double ReportedMetric(const RunMetrics& m, const std::string& name);
 // integral of the sampled signal over [0, T]).
 class MetricsAccumulator {
  public:
-  MetricsAccumulator(double duration, double Ts, const Bands& bands = {});
+  MetricsAccumulator(const Scenario& sc, const Bands& bands = {});
 
   void Observe(const Sample& row);
   // The metrics so far; after the last row, the run's metrics.
@@ -77,6 +84,7 @@ class MetricsAccumulator {
 
  private:
   double duration_, Ts_;
+  std::optional<double> torque_limit_;
   Bands bands_;
   RunMetrics m_;
   bool have_prev_ = false;
@@ -84,6 +92,8 @@ class MetricsAccumulator {
   double prev_t_ = 0, prev_u1_ = 0, prev_u2_ = 0, prev_effort_ = 0;
   double alpha0_ = 0;
   double chatter1_sum_ = 0, chatter2_sum_ = 0;
+  double late1_sum_ = 0, late2_sum_ = 0;
+  int rows_ = 0, saturated_ = 0;
 };
 
 // Simulates and returns the metrics (no rows kept).

@@ -63,7 +63,7 @@ Evaluation Objective::Evaluate(const Gains& gains, double bound) const {
   double total = 0;
   for (std::size_t i = 0; i < scenarios_.size(); ++i) {
     const Scenario& sc = scenarios_[i];
-    MetricsAccumulator acc(sc.duration, sc.controller.Ts, spec_.bands);
+    MetricsAccumulator acc(sc, spec_.bands);
     double partial = 0;
     const RunSummary summary = Simulate(nominal_, gains, sc, [&](const Sample& row) {
       acc.Observe(row);

@@ -44,7 +44,7 @@ Gains ApplyGains(const py::handle& gains, Job* job) {
     return *job->gains;
   }
   const GainFile set = GainFileFrom(gains);
-  if (set.boundary_layer || set.eps) ApplyGainFileOptions(set, job);
+  if (set.HasOptions()) ApplyGainFileOptions(set, job);
   return set.gains;
 }
 

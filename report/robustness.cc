@@ -28,7 +28,7 @@ constexpr int kTraceStride = 10;
 // The metrics of one run, and its alpha and e_x every kTraceStride-th row.
 RunMetrics TraceRun(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const Bands& bands,
                     std::vector<float>* alpha, std::vector<float>* e_x, std::vector<float>* t = nullptr) {
-  MetricsAccumulator acc(sc.duration, sc.controller.Ts, bands);
+  MetricsAccumulator acc(sc, bands);
   const RunSummary summary = Simulate(nominal, gains, sc, [&](const Sample& row) {
     acc.Observe(row);
     if (row.k % kTraceStride == 0) {
@@ -77,7 +77,8 @@ bool Meets(const RunMetrics& m, const Requirement& q) {
 
 // The metrics the summary quotes, beside those the requirements name.
 std::vector<std::string> QuotedMetrics(const CostSpec& criteria) {
-  std::vector<std::string> names = {"settle_all", "overshoot_alpha", "max_abs_alpha", "peak_torque", "chatter_u1"};
+  std::vector<std::string> names = {"settle_all", "overshoot_alpha", "max_abs_alpha", "peak_torque",
+                                    "chatter_u1",  "chatter_u1_late", "saturation"};
   for (const Requirement& q : criteria.requirements) {
     if (std::find(names.begin(), names.end(), q.metric) == names.end()) names.push_back(q.metric);
   }
@@ -131,9 +132,10 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
   fmt::format_to(o, "scenario,samples,falls,settle_all_p5,settle_all_p50,settle_all_p95,peak_torque_p50,peak_torque_p95,"
-                    "chatter_u1_p50\n");
+                    "chatter_u1_p50,chatter_u1_late_p50,chatter_u1_late_p95,chatter_u1_late_max,saturation_p50,"
+                    "saturation_p95\n");
   for (const ScenarioRobustness& r : results) {
-    std::vector<double> settle, peak, chatter;
+    std::vector<double> settle, peak, chatter, late, saturation;
     int falls = 0;
     for (const SampleRun& s : r.runs) {
       if (Failed(s.metrics.outcome)) {
@@ -143,12 +145,16 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
       settle.push_back(ReportedMetric(s.metrics, "settle_all"));
       peak.push_back(s.metrics.peak_torque);
       chatter.push_back(s.metrics.chatter_u1);
+      late.push_back(s.metrics.chatter_u1_late);
+      saturation.push_back(s.metrics.saturation);
     }
     const auto t = Quantiles(std::move(settle), kSpread);
     const auto p = Quantiles(std::move(peak), std::array<double, 2>{0.5, 0.95});
     const auto c = Quantiles(std::move(chatter), std::array<double, 1>{0.5});
-    fmt::format_to(o, "{},{},{},{},{},{},{},{},{}\n", r.scenario, r.runs.size(), falls, t[0], t[1], t[2], p[0], p[1],
-                   c[0]);
+    const auto l = Quantiles(std::move(late), std::array<double, 3>{0.5, 0.95, 1.0});
+    const auto q = Quantiles(std::move(saturation), std::array<double, 2>{0.5, 0.95});
+    fmt::format_to(o, "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.scenario, r.runs.size(), falls, t[0], t[1], t[2],
+                   p[0], p[1], c[0], l[0], l[1], l[2], q[0], q[1]);
   }
   return fmt::to_string(out);
 }

@@ -27,12 +27,15 @@ build/twbmr sweep configs/paper.yaml --stage balancing --torque-limits 10,20,30,
 build/twbmr poles configs/paper.yaml --tilts 0.01,0.25,0.5,0.75,1 --step 0.5 --out reports/paper/poles
 build/twbmr tune configs/paper.yaml --out reports/paper --no-report "$@"
 # The robot of the identification example: its plant identified from its log,
-# tuned with its sensors, delay, bias, torque limit and uncertainty, then both
-# sets verified on 1000 fresh plants of it; the paper report compares them.
+# tuned with its sensors, delay, bias, torque limit, motor lag and uncertainty,
+# then the sets verified on 1000 fresh plants of it (the paper's, the robot's
+# set tuned for an ideal actuator, and the new one); the paper report compares them.
 build/twbmr identify configs/identify.yaml --out configs/robot_identified.yaml >/dev/null
 build/twbmr tune configs/robot.yaml --identified configs/robot_identified.yaml --out reports/robot "$@"
 robot=(configs/robot.yaml --identified configs/robot_identified.yaml --samples 1000 --quiet)
 build/twbmr robustness "${robot[@]}" --gains reports/robot/gains.yaml --out reports/robot/robustness
 build/twbmr robustness "${robot[@]}" --gains reports/robot/gains.yaml --out reports/paper/on_robot/robot_set >/dev/null
 build/twbmr robustness "${robot[@]}" --gains reports/paper/gains.yaml --out reports/paper/on_robot/paper_set >/dev/null
+build/twbmr robustness "${robot[@]}" --gains configs/sets/robot_ideal_actuator.yaml \
+  --out reports/paper/on_robot/ideal_actuator_set >/dev/null
 build/twbmr report configs/paper.yaml --gains reports/paper/gains.yaml --history reports/paper/history.csv --out reports/paper

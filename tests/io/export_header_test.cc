@@ -3,11 +3,13 @@
 // what yaml-cpp reads from the gain file and the job (the compiler's decimal
 // reading against the library's).
 #include <cstdint>
+#include <cmath>
 #include <cstring>
 
 #include <gtest/gtest.h>
 
 #include "exported/exported_gains.h"
+#include "core/lowpass.h"
 #include "io/job_reader.h"
 
 namespace {
@@ -50,6 +52,34 @@ TEST(ExportedHeader, OptionsAreTheJobsAndThePlantTheTunedOne) {
   for (int i = 0; i < twbmr::kNumPlantParams; ++i) {
     EXPECT_EQ(Bits(header_plant[i]), Bits(twbmr::PlantParamAt(plant, i))) << twbmr::kPlantParamNames[i];
   }
+}
+
+// Firmware running the exported filter on a fixed sequence of what it is
+// handed gets, to the bit, what the simulator's controller sees.
+TEST(ExportedHeader, TheFilterIsTheSimulatorsOnAFixedSequence) {
+  const twbmr::GainFile file = twbmr::ReadGainFile(kGains);
+  const twbmr::Job job = twbmr::LoadJob(kJob);
+  ASSERT_TRUE(file.lowpass.has_value());
+  twbmr::MeasurementFilter simulator(*file.lowpass, job.controller.Ts);
+  double y[exported::Filter::kChannels] = {};
+  for (int k = 0; k < 500; ++k) {
+    twbmr::State h;
+    for (int i = 0; i < twbmr::kStateSize; ++i) h[i] = std::sin(0.37 * k + i) + (k % 7 == 0 ? 0.5 : 0.0);
+    const twbmr::State& want = simulator.Filter(h);
+    for (int i = 0; i < exported::Filter::kChannels; ++i) {
+      y[i] = k == 0 ? h[i] : y[i] + exported::Filter::a[i] * (h[i] - y[i]);
+      // An unfiltered channel (a = 1) passes h through; so does the firmware's line to round-off.
+      if (exported::Filter::cutoff_hz[i] > 0) {
+        EXPECT_EQ(Bits(y[i]), Bits(want[i])) << "sample " << k << ", channel " << twbmr::kStateNames[i];
+      } else {
+        EXPECT_EQ(want[i], h[i]);
+      }
+    }
+  }
+  // The cutoffs are the gain file's, a channel not named is unfiltered.
+  for (int i = 0; i < twbmr::kStateSize; ++i) EXPECT_EQ(exported::Filter::cutoff_hz[i], (*file.lowpass)[i]);
+  EXPECT_GT(exported::Filter::a[5], 0.0);
+  EXPECT_LT(exported::Filter::a[5], 1.0);
 }
 
 }  // namespace

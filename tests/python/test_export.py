@@ -25,6 +25,8 @@ def expected_parameters(source):
     p = dict(gains["gains"])
     p.update({k: job["controller"][k] for k in ["type", "Ts", "q1", "p1", "q2", "p2", "torque_limit"]})
     p.update(gains["controller"])
+    # The filter: the gain file's cutoffs, and each one's coefficient for the job's Ts.
+    p["lowpass_a"] = {ch: 1 - math.exp(-2 * math.pi * f * p["Ts"]) for ch, f in p["lowpass"].items()}
     p["plant"] = {**PLANT_DEFAULTS, **gains["plant"]}
     return p
 

@@ -22,6 +22,9 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
+# FFTW (Debian's libfftw3-dev) for the torque spectra of reports, through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 # fast-cpp-csv-parser (Debian's libfccp-dev) is header-only.
 find_path(TWBMR_FCCP_INCLUDE libfccp/csv.h REQUIRED)
 if(TWBMR_MPI)

@@ -99,7 +99,7 @@ Design PlacedDesign(const Job& job, const Gains& base, const ScaledCase& c, doub
   return d;
 }
 
-// The most designs a scan may ask for (README, "Limits"): n rates give
+// The most designs a scan may ask for (docs/guarantees.md, "Limits and stops"): n rates give
 // n^2 (n + 1) designs, each a simulated run.
 constexpr double kMaxPoleDesigns = 200000;
 

@@ -63,7 +63,7 @@ int RunRobustnessCommand(const RobustnessCommandOptions& o) {
     return InterruptExitStatus();
   }
   std::cout << fmt::format("{} samples per scenario, plant seed {}\n", options.samples, options.seed)
-            << SummariseRobustness(job, u, criteria, results, options);
+            << SummariseRobustness(job, gains, u, criteria, results, options);
   if (!o.out.empty()) std::cout << "\nwrote " << o.out << "/samples.csv and " << o.out << "/report.md\n";
   if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
   return 0;

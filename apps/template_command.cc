@@ -52,7 +52,7 @@ void EmitController(YAML::Emitter& out) {
   out << YAML::EndMap;
 }
 
-// The starting set of configs/paper.yaml (README, "The starting gain set").
+// The starting set of configs/paper.yaml (docs/tuning.md, "The starting gain set").
 void EmitGains(YAML::Emitter& out) {
   const double start[kNumGains] = {0.72, 3.3, 0.0125, 0.012, 3.4, 0.0157, 2.07, 11.8, 1.04, 1.28, 14.6, 0.138, 0.14};
   out << YAML::Key << "gains" << YAML::Comment(Note("", "gains")) << YAML::Value << YAML::BeginMap;

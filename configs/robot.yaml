@@ -90,11 +90,12 @@ tuning:
         terms: {settle_all: 1, itae_alpha: 0.5, overshoot_alpha: 1}
         requirements:
           settle_all: {max: 2.8, weight: 20, probability: 0.95}
-          chatter_u1_late: {max: 3000, weight: 10, probability: 0.95}
-          saturation: {max: 0.05, weight: 10, probability: 0.95}
+          chatter_u1_late: {max: 3500, weight: 2, probability: 0.95}
+          saturation: {max: 0.05, weight: 2, probability: 0.95}
       optimizers:
-        - {algorithm: GN_CRS2_LM, max_evals: 1200}
-        - {algorithm: LN_SBPLX, max_evals: 600}
+        # A local search from the ideal-actuator set: a global one over 17
+        # coordinates spends its budget on sets that fall under the lag.
+        - {algorithm: LN_SBPLX, max_evals: 1500, initial_step: 0.05}
       starts: 2
 # No sample falls (a fall meets no requirement; alpha stays under 1.5 rad in
 # every sample), settling by 3 s, a steady torque rate under 7 kN m/s and at

@@ -1,4 +1,4 @@
-// The sampled hybrid controller of SPEC §3: backstepping kinematics (eq. 40),
+// The sampled hybrid controller of docs/model.md §3: backstepping kinematics (eq. 40),
 // two-layer fast terminal SMC for u1 (eqs. 45-47) and conventional SMC for u2
 // (eqs. 52-56); the HSMC baseline drops the terminal terms.
 #pragma once

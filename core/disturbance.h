@@ -1,4 +1,4 @@
-// External disturbance on an input channel (SPEC §4).
+// External disturbance on an input channel (docs/model.md §4).
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // A known excitation added to the controller's torques for identification
-// experiments (issue 4): a multisine per input, evaluated at the sample times
+// experiments: a multisine per input, evaluated at the sample times
 // and held like the torques, so the log records exactly what was applied.
 #pragma once
 

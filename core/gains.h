@@ -1,4 +1,4 @@
-// The 13 design gains of the hybrid controller (paper Table 1, SPEC §3).
+// The 13 design gains of the hybrid controller (paper Table 1, docs/model.md §3).
 #pragma once
 
 #include <array>

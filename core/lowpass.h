@@ -1,6 +1,6 @@
-// The controller's measurement filter (docs/model.md, "Filters and
-// actuators"): a first-order low-pass per state channel, with the cutoff in
-// Hz, discretised at the sample period as
+// The controller's measurement filter (docs/model.md §12): a first-order
+// low-pass per state channel, with the cutoff in Hz, discretised at the
+// sample period as
 //   a_i = 1 - exp(-2 pi f_i Ts),   y_0 = h_0,   y_k = y_{k-1} + a_i (h_k - y_{k-1}),
 // on what the controller is handed at sample k (the late measurement, or the
 // true state without sensors). A channel without a cutoff passes unchanged.

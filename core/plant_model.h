@@ -1,4 +1,4 @@
-// The Lagrangian model of SPEC §1 (paper eqs. 26-30, typos corrected), as free
+// The Lagrangian model of docs/model.md §1 (paper eqs. 26-30, typos corrected), as free
 // functions templated on the scalar: double for simulation and tuning,
 // ceres::Jet for identification.
 #pragma once

@@ -1,4 +1,4 @@
-// Physical parameters of the two-wheeled balancing robot (SPEC §1, paper §4).
+// Physical parameters of the two-wheeled balancing robot (docs/model.md §1, paper §4).
 #pragma once
 
 #include <string_view>

@@ -1,4 +1,4 @@
-// Reference trajectories (SPEC §2).
+// Reference trajectories (docs/model.md §2).
 #pragma once
 
 #include <cmath>

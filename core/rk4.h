@@ -1,5 +1,5 @@
 // The one integrator of the plant: classic RK4 with the controls held over
-// the step (SPEC §5).
+// the step (docs/model.md §5).
 #pragma once
 
 #include <utility>
@@ -8,7 +8,7 @@
 
 namespace twbmr {
 
-// One classic RK4 step of the plant (SPEC §5), templated on the scalar so
+// One classic RK4 step of the plant (docs/model.md §5), templated on the scalar so
 // that identification (ceres::Jet) integrates exactly the model the tuner
 // simulates. inputs(tau) gives (u1, u2) at a stage time: the held torques,
 // plus a disturbance where the scenario has one.

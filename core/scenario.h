@@ -1,5 +1,5 @@
 // A resolved scenario: everything one run needs besides the gains and the
-// controller's nominal model (SPEC §4, §6, §9).
+// controller's nominal model (docs/model.md §4, §6, §9).
 #pragma once
 
 #include <string>
@@ -24,7 +24,7 @@ struct Scenario {
   Excitation excitation;                     // known torques added to the controller's (identification runs)
   PlantParams plant;                         // the true plant (the nominal one unless overridden)
   ControllerOptions controller;              // the job's options with this scenario's overrides
-  SensorModel sensors;                       // what the controller sees (SPEC §10); absent: the true state
+  SensorModel sensors;                       // what the controller sees (docs/model.md §10); absent: the true state
   ActuatorModel actuator;                    // the motor's lag; 0: ideal
 };
 

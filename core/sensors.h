@@ -1,4 +1,4 @@
-// What the controller sees on a robot (SPEC §10): each state channel
+// What the controller sees on a robot (docs/model.md §10): each state channel
 // measured with a constant bias and Gaussian noise, handed over `delay`
 // samples late. Plant, metrics and the fall test keep the true state.
 #pragma once

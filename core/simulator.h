@@ -1,4 +1,4 @@
-// The sampled closed loop of SPEC §5: the controller runs at t_k = k Ts on the
+// The sampled closed loop of docs/model.md §5: the controller runs at t_k = k Ts on the
 // measured state, its torques are held while classic RK4 integrates the true
 // plant with step Ts / substeps.
 #pragma once
@@ -31,7 +31,7 @@ const char* OutcomeName(Outcome o);
 // The robot fell or the run broke down; a stopped run has not failed.
 inline bool Failed(Outcome o) { return o == Outcome::kFell || o == Outcome::kNonFinite || o == Outcome::kSingular; }
 
-// Row k of a run (SPEC §5, §8): the state at t_k, the controls computed there
+// Row k of a run (docs/model.md §5, §8): the state at t_k, the controls computed there
 // and the errors.
 struct Sample {
   int k = 0;
@@ -47,7 +47,7 @@ struct RunSummary {
   double t_end = 0;   // time of the last row
 };
 
-// The most work one run may ask for (README, "Limits"). A job beyond them is
+// The most work one run may ask for (docs/guarantees.md, "Limits and stops"). A job beyond them is
 // refused when it is read, before it can exhaust memory (a recorded row is
 // about 600 B) or keep a stop waiting.
 inline constexpr double kMaxSamplesPerRun = 1e6;    // round(duration / Ts) + 1

@@ -9,7 +9,7 @@
 // characteristic polynomial s^3 + a2 s^2 + a1 s + a0, where
 //   a1 = rho m_p g L / (A - B rho),  a0 = kx a1,  a2 = (c3 A - B rho kx) / (A - B rho).
 // Three gains (kx, rho, c3) reach every polynomial: this is how far the
-// linear design can go, and why settling time and overshoot trade (README).
+// linear design can go, and why settling time and overshoot trade (reports/paper/README.md).
 #pragma once
 
 #include "core/gains.h"

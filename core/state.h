@@ -1,4 +1,4 @@
-// The robot's state vector (SPEC §1).
+// The robot's state vector (docs/model.md §1).
 #pragma once
 
 #include <Eigen/Core>

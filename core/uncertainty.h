@@ -1,4 +1,4 @@
-// The plants a gain set must serve beyond its nominal one (SPEC §11): a
+// The plants a gain set must serve beyond its nominal one (docs/model.md §11): a
 // multivariate normal from an identification result, then independent
 // distributions per parameter, drawn sample by sample from SplitMix64.
 #pragma once

@@ -1,4 +1,4 @@
-// Identification of plant parameters from a log with ceres (issue 4): equation
+// Identification of plant parameters from a log with ceres: equation
 // error or multiple shooting, then the covariance of the estimates and a check
 // that the free set is identifiable at all.
 #pragma once
@@ -37,7 +37,7 @@ struct IdentifyResult {
   double initial_cost = 0, final_cost = 0;  // ceres' 1/2 sum of squared whitened residuals
   double condition = 0;           // of the Jacobian in relative units, free parameters only
   std::string covariance;         // sparse_qr or dense_svd
-  double std_scale = 1;           // factor applied to ceres' standard deviations (see README)
+  double std_scale = 1;           // factor applied to ceres' standard deviations (docs/identification.md)
   bool interrupted = false;
   double seconds = 0;
   std::vector<std::string> warnings;

@@ -1,4 +1,4 @@
-// The identification result file (SPEC §8): `parameters: {NAME: {value, std}}`
+// The identification result file (docs/model.md §8): `parameters: {NAME: {value, std}}`
 // plus the correlation, fit statistics, warnings, provenance and the whole
 // identified `plant:` (which `--plant FILE` of simulate and tune reads).
 #pragma once

@@ -1,4 +1,4 @@
-// A gain set as YAML (SPEC §8): the 13 gains as one flow mapping, and the
+// A gain set as YAML (docs/model.md §8): the 13 gains as one flow mapping, and the
 // controller options the set was tuned with beside them.
 #pragma once
 

@@ -1,4 +1,4 @@
-// A job file (SPEC §9): plant, controller, gains, scenarios and, for the tuner
+// A job file (docs/model.md §9): plant, controller, gains, scenarios and, for the tuner
 // and the identifier, what to search. Plain aggregates with defaults.
 #pragma once
 
@@ -27,7 +27,7 @@ struct Job {
   std::optional<TuningSpec> tuning; // the `tuning:` section, when present
   std::optional<IdentifySpec> identify;  // the `identify:` section
   std::optional<LogSpec> log;            // the `log:` section (synthetic logs)
-  std::optional<Uncertainty> uncertainty;  // the `uncertainty:` section (SPEC §11)
+  std::optional<Uncertainty> uncertainty;  // the `uncertainty:` section (docs/model.md §11)
   std::optional<CostSpec> robustness;      // what `twbmr robustness` checks (scenarios, requirements)
 
   // The scenario of that name, or nullptr.

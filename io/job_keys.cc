@@ -151,7 +151,7 @@ void AddCost(std::vector<JobKey>* t) {
       {p, "requirements", "mapping", "", "{}", "bounds metric <= max, penalised past them"},
       {p, "combine", "sum | worst", "", "sum", "how the scenarios' costs become one"},
       {p, "failure_penalty", "number > 0", "", Num(c.failure_penalty), "a run that falls costs failure_penalty (2 - t_fell / T)"},
-      {p, "bands", "mapping", "", "SPEC defaults", "settling bands of the metrics"},
+      {p, "bands", "mapping", "", "docs/model.md", "settling bands of the metrics"},
       {p, "samples", "integer", "", "0", "run each scenario on plant samples 0 .. samples-1 of uncertainty: (0: the nominal plant)"},
       {p, "aggregate", "mean | worst | cvar", "", "mean", "how a scenario's sample costs become one"},
       {p, "cvar_alpha", "number in (0, 1]", "", Num(c.cvar_alpha), "cvar: the mean of the worst ceil(cvar_alpha samples)"},
@@ -225,7 +225,7 @@ void AddIdentify(std::vector<JobKey>* t) {
       {"identify", "log", "text", "", "--log FILE", "the logged CSV, relative to the job"},
       {"identify", "method", "equation_error | multiple_shooting", "", "equation_error", "residuals of the equations of motion, or of simulated segments"},
       {"identify", "free", "mapping", "", "required", "the plant parameters to identify, with bounds"},
-      {"identify", "noise", "mapping", "", "SPEC defaults", "standard deviation of each logged channel (weights the residuals)"},
+      {"identify", "noise", "mapping", "", "docs/model.md", "standard deviation of each logged channel (weights the residuals)"},
       {"identify", "loss", "mapping", "", "none", "robust loss of the residuals"},
       {"identify", "window", "odd integer >= 5", "samples", Num(s.window), "equation error: Savitzky-Golay window"},
       {"identify", "order", "integer >= 2", "", Num(s.order), "equation error: Savitzky-Golay polynomial order (< window - 1)"},
@@ -242,7 +242,7 @@ void AddIdentify(std::vector<JobKey>* t) {
   t->insert(t->end(), {
       {"log", "scenario", "text", "", "the first", "twbmr log: the scenario whose run is logged"},
       {"log", "seed", "integer >= 0", "", Num(static_cast<double>(l.seed)), "seed of the noise and outliers"},
-      {"log", "noise", "mapping", "", "SPEC defaults", "noise standard deviation added to each logged channel"},
+      {"log", "noise", "mapping", "", "docs/model.md", "noise standard deviation added to each logged channel"},
       {"log", "outliers", "mapping", "", "none", "spikes added to the log"},
       {"log.outliers", "fraction", "number in [0, 1]", "", Num(l.outlier_fraction), "fraction of samples with one channel spiked"},
       {"log.outliers", "size", "number > 0", "noise std", Num(l.outlier_size), "spike size"},
@@ -253,7 +253,7 @@ void AddIdentify(std::vector<JobKey>* t) {
 std::vector<JobKey> BuildTable() {
   std::vector<JobKey> t = {
       {"", "plant", "mapping", "", "the paper's robot", "the nominal plant: the controller's model and every scenario's default"},
-      {"", "controller", "mapping", "", "SPEC defaults", "the sampled controller"},
+      {"", "controller", "mapping", "", "docs/model.md", "the sampled controller"},
       {"", "gains", "mapping", "", "--gains FILE", "the 13 gains (tune starts from them)"},
       {"", "sensors", "mapping", "", "ideal", "the sensors of every scenario without its own"},
       {"", "actuator", "mapping", "", "ideal", "the motor lag of every scenario without its own"},
@@ -335,7 +335,13 @@ std::string DocumentedPlace(const std::string& place) {
   std::string out;
   std::size_t from = 0;
   while (!place.empty()) {
-    const std::size_t dot = place.find('.', from);
+    std::size_t dot = place.find('.', from);
+    // A named key may hold a dot itself (a stage frees lowpass.alpha_dot).
+    if (dot != std::string::npos) {
+      const std::size_t next = place.find('.', dot + 1);
+      const std::string dotted = place.substr(from, next == std::string::npos ? std::string::npos : next - from);
+      if (!PlaceholderFor(out, dotted).empty()) dot = next;
+    }
     const std::string segment = place.substr(from, dot == std::string::npos ? std::string::npos : dot - from);
     const bool list = segment.size() > 2 && segment.compare(segment.size() - 2, 2, "[]") == 0;
     const std::string key = list ? segment.substr(0, segment.size() - 2) : segment;

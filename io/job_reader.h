@@ -16,7 +16,7 @@ namespace twbmr {
 // job's scale, else 1).
 Job LoadJob(const std::string& path, const std::string& plant_file = "", const std::string& identified_file = "");
 
-// A gain set file (SPEC §8): a top-level `gains:` mapping of all 13 names;
+// A gain set file (docs/model.md §8): a top-level `gains:` mapping of all 13 names;
 // other top-level keys are allowed beside it, and `controller:` holds the
 // options the set was tuned with (boundary_layer, eps).
 GainFile ReadGainFile(const std::string& path);

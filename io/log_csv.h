@@ -1,4 +1,4 @@
-// The CSV file of a log (SPEC §8): a header and at least t, v, alpha,
+// The CSV file of a log (docs/model.md §8): a header and at least t, v, alpha,
 // alpha_dot, beta_dot, T_L, T_R; x, y, beta where present.
 #pragma once
 

@@ -1,4 +1,4 @@
-// A plant as the YAML mapping SPEC §1 names (`plant: {D: ..., c: ...}`): in
+// A plant as the YAML mapping docs/model.md §1 names (`plant: {D: ..., c: ...}`): in
 // identification results and gain files, the nominal model of the run.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The CSV of a run (SPEC §8).
+// The CSV of a run (docs/model.md §8).
 #pragma once
 
 #include <array>

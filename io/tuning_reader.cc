@@ -158,7 +158,7 @@ StageSpec ReadStage(MapReader r, const Job& job) {
   return s;
 }
 
-// samples, aggregate and cvar_alpha of a robust cost (SPEC §11).
+// samples, aggregate and cvar_alpha of a robust cost (docs/model.md §11).
 void ReadRobustness(MapReader& r, const Job& job, CostSpec* c) {
   if (r.Read("samples", &c->samples)) {
     if (!job.uncertainty) r.Fail("samples", "the job has no uncertainty: section to draw plants from");

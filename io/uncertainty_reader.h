@@ -1,4 +1,4 @@
-// The job's `uncertainty:` section (SPEC §11) and the identification result
+// The job's `uncertainty:` section (docs/model.md §11) and the identification result
 // it may draw from.
 #pragma once
 
@@ -16,7 +16,7 @@ namespace twbmr {
 Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::string& job_file,
                             const std::string& identified_override);
 
-// The multivariate normal of an identification result (SPEC §8): its
+// The multivariate normal of an identification result (docs/model.md §8): its
 // parameters in file order, their std and the correlation where it has one.
 IdentifiedDistribution LoadIdentifiedDistribution(const std::string& path, double scale);
 

@@ -24,14 +24,14 @@ struct Requirement {
   std::string metric;
   double max = 1;
   double weight = 100;
-  // Over uncertain plants (SPEC §11): met when at least this fraction of the
+  // Over uncertain plants (docs/model.md §11): met when at least this fraction of the
   // samples meet it; a run that falls meets no requirement.
   double probability = 1;
 };
 
 enum class Combine { kSum, kWorst };
 
-// How a scenario's costs over plant samples become one (SPEC §11).
+// How a scenario's costs over plant samples become one (docs/model.md §11).
 enum class Aggregate { kMean, kWorst, kCvar };
 
 struct CostSpec {
@@ -45,7 +45,7 @@ struct CostSpec {
   // run that stays up (keep the penalty above what terms can reach), lower
   // the longer the robot stayed up.
   double failure_penalty = 1e5;
-  // Robust costs (SPEC §11): each scenario run on plant samples 0 .. samples-1
+  // Robust costs (docs/model.md §11): each scenario run on plant samples 0 .. samples-1
   // of the job's uncertainty (0: the scenario's own plant, once), its sample
   // costs aggregated before scenarios are combined.
   int samples = 0;

@@ -50,7 +50,7 @@ struct ScalarLoss {
   }
 };
 
-// Equation error: the three equations of SPEC §1 at one sample, with
+// Equation error: the three equations of docs/model.md §1 at one sample, with
 // accelerations and held torques from the smoothing differentiator.
 struct EquationSample {
   double alpha, v, alpha_dot, beta_dot;       // smoothed states

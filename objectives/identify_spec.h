@@ -1,4 +1,4 @@
-// What `twbmr identify` estimates (the job's `identify:` section, SPEC §9) and
+// What `twbmr identify` estimates (the job's `identify:` section, docs/model.md §9) and
 // how `twbmr log` makes a synthetic log to try it on (the `log:` section).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Logged data for identification (SPEC §8): the samples the residuals are
+// Logged data for identification (docs/model.md §8): the samples the residuals are
 // formed from. io/log_csv.h reads and writes them.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Run metrics of SPEC §7, accumulated row by row so that a partial run already
+// Run metrics of docs/model.md §7, accumulated row by row so that a partial run already
 // gives lower bounds of its final values (pruning in the tuner relies on it).
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace twbmr {
 
-// Settling bands (SPEC §7 defaults).
+// Settling bands (docs/model.md §7 defaults).
 struct Bands {
   double position = 0.05;  // m, for e_x and e_y
   double speed = 0.05;     // m/s, for v - V_d

@@ -178,7 +178,7 @@ const char* YesNo(bool met) { return met ? "yes" : "no"; }
 bool StaysUpAndSettles(const RunMetrics& r) { return !Failed(r.outcome) && r.settle_all < r.t_end; }
 
 // The paper's claims hold for the paper's cases: a job whose `balance`
-// starts from rest at alpha(0) = 1 rad (SPEC §6). Other jobs get no verdicts.
+// starts from rest at alpha(0) = 1 rad (docs/model.md §6). Other jobs get no verdicts.
 bool HasThePapersCases(const Job& job) {
   const Scenario* b = job.FindScenario("balance");
   if (!b) return false;
@@ -290,11 +290,10 @@ std::string OnARobot(const std::string& dir) {
   if (found.size() < 2) return "";
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
-  fmt::format_to(o, "## On a robot\n\nThis set and the sets tuned for the robot of `configs/robot.yaml` (one tuned "
-                    "for an ideal actuator, `configs/sets/robot_ideal_actuator.yaml`, and one tuned with its motor's "
-                    "5 ms lag and torque-rate requirements, `reports/robot/gains.yaml`), each run on the same fresh "
-                    "plant samples of that robot's uncertainty, with its sensors, delay, alpha bias, torque limit and "
-                    "motor lag (`twbmr robustness`, `on_robot/*/samples.csv`). Quantiles are over the samples that "
+  fmt::format_to(o, "## On a robot\n\nThis set and the sets tuned for the robot of `configs/robot.yaml` "
+                    "(`on_robot/` holds one folder a set), each run on the same fresh plant samples of that robot's "
+                    "uncertainty, with its sensors, delay, alpha bias, torque limit and motor lag, where it has one "
+                    "(`twbmr robustness`, `on_robot/*/samples.csv`). Quantiles are over the samples that "
                     "stayed up; the torque rate is u1's over each run's second half (`chatter_u1_late`), saturation "
                     "the fraction of samples at the torque limit.\n\n"
                     "| scenario | set | falls | settle_all 5 / 50 / 95 % (s) | peak torque, median (N m) | "

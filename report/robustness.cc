@@ -18,6 +18,7 @@
 #include "core/simulator.h"
 #include "io/atomic_file.h"
 #include "report/gnuplot.h"
+#include "report/spectrum.h"
 
 namespace twbmr {
 namespace {
@@ -157,6 +158,56 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
                    p[0], p[1], c[0], l[0], l[1], l[2], q[0], q[1]);
   }
   return fmt::to_string(out);
+}
+
+// The nominal run's commanded torques over its second half (the steady
+// state: t, u1, T_L, T_R) and the amplitude spectrum of u1 there.
+struct SteadyTorques {
+  std::string csv, spectrum_csv;
+  double peak_frequency = 0, peak_amplitude = 0;  // the largest line above 0 Hz
+};
+
+SteadyTorques SteadyTorquesOf(const Job& job, const Gains& gains, const Scenario& sc) {
+  SteadyTorques out;
+  std::vector<double> u1;
+  fmt::memory_buffer rows;
+  fmt::format_to(std::back_inserter(rows), "t,u1,T_L,T_R\n");
+  for (const Sample& row : RecordRun(job.plant, gains, sc)) {
+    if (row.t < 0.5 * sc.duration) continue;
+    u1.push_back(row.control.u1);
+    fmt::format_to(std::back_inserter(rows), "{},{},{},{}\n", row.t, row.control.u1, row.control.T_L, row.control.T_R);
+  }
+  out.csv = fmt::to_string(rows);
+  fmt::memory_buffer spectrum;
+  fmt::format_to(std::back_inserter(spectrum), "frequency,amplitude_u1\n");
+  for (const SpectrumLine& line : AmplitudeSpectrum(u1, sc.controller.Ts)) {
+    fmt::format_to(std::back_inserter(spectrum), "{},{}\n", line.frequency, line.amplitude);
+    if (line.frequency > 0 && line.amplitude > out.peak_amplitude) {
+      out.peak_amplitude = line.amplitude;
+      out.peak_frequency = line.frequency;
+    }
+  }
+  out.spectrum_csv = fmt::to_string(spectrum);
+  return out;
+}
+
+// Each scenario's steady torques: the last 0.2 s of the nominal run, and the spectrum of u1 over the second half.
+std::string TorqueScript(const std::vector<ScenarioRobustness>& results, const Job& job) {
+  std::string s;
+  for (const ScenarioRobustness& r : results) {
+    const std::string stem = FileStem(r.scenario);
+    const double end = job.FindScenario(r.scenario)->duration;
+    s += GnuplotOutput("torques_" + stem + ".png");
+    s += fmt::format("set multiplot layout 2,1 title {}\nset xrange [{}:{}]\nset ylabel 'torque (N m)'\n"
+                     "plot {} using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', "
+                     "'' using 1:4 with lines lw 1 title 'T_R'\nset xrange [*:*]\nset logscale y\n"
+                     "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude of u1 (N m)'\n"
+                     "plot {} using 1:($1 > 0 ? $2 : 1/0) with lines lw 1 title 'u1, second half of the run'\n"
+                     "unset logscale y\nset xlabel 't (s)'\nunset multiplot\n",
+                     GnuplotQuote(r.scenario + ": nominal run's commanded torques in steady state"), end - 0.2, end,
+                     GnuplotQuote("torques_" + stem + ".csv"), GnuplotQuote("spectrum_" + stem + ".csv"));
+  }
+  return s;
 }
 
 std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const std::vector<int>& params) {
@@ -304,7 +355,7 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
   return results;
 }
 
-std::string SummariseRobustness(const Job& job, const Uncertainty& u, const CostSpec& criteria,
+std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncertainty& u, const CostSpec& criteria,
                                 const std::vector<ScenarioRobustness>& results, const RobustnessOptions& options) {
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
@@ -346,11 +397,17 @@ std::string SummariseRobustness(const Job& job, const Uncertainty& u, const Cost
   // as it was.
   std::vector<std::pair<std::string, std::string>> tables = {{"samples.csv", SamplesCsv(results, params)},
                                                              {"summary.csv", SummaryCsv(results)}};
-  for (const ScenarioRobustness& r : results) tables.emplace_back("envelope_" + FileStem(r.scenario) + ".csv", EnvelopeCsv(r));
+  std::vector<SteadyTorques> steady;
+  for (const ScenarioRobustness& r : results) {
+    tables.emplace_back("envelope_" + FileStem(r.scenario) + ".csv", EnvelopeCsv(r));
+    steady.push_back(SteadyTorquesOf(job, gains, *job.FindScenario(r.scenario)));
+    tables.emplace_back("torques_" + FileStem(r.scenario) + ".csv", steady.back().csv);
+    tables.emplace_back("spectrum_" + FileStem(r.scenario) + ".csv", steady.back().spectrum_csv);
+  }
   ThrowIfInterrupted();
   MakeDirectories(options.out_dir, "output");
   for (const auto& [name, text] : tables) WriteFileAtomically(options.out_dir + "/" + name, text);
-  const std::string failed = RunGnuplot(options.out_dir, FiguresScript(results, params));
+  const std::string failed = RunGnuplot(options.out_dir, FiguresScript(results, params) + TorqueScript(results, job));
   ThrowIfInterrupted();  // gnuplot was cut too: no report.md that claims its figures
   fmt::memory_buffer md;
   auto m = std::back_inserter(md);
@@ -371,6 +428,12 @@ std::string SummariseRobustness(const Job& job, const Uncertainty& u, const Cost
   }
   fmt::format_to(m, "### Settling times\n\n![settling histogram](settling_histogram.png)\n\n");
   if (!params.empty()) fmt::format_to(m, "### Settling against each drawn parameter\n\n![settling vs parameters](settling_vs_parameters.png)\n");
+  fmt::format_to(m, "\n## Steady-state torques of the nominal run\n\nThe commanded torques of the nominal plant's run over its "
+                    "last 0.2 s, and the amplitude spectrum of u1 over the run's second half (FFTW).\n\n");
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    fmt::format_to(m, "### {}: strongest line {:.4g} N m at {:.4g} Hz\n\n![torques {}](torques_{}.png)\n\n", results[i].scenario,
+                   steady[i].peak_amplitude, steady[i].peak_frequency, results[i].scenario, FileStem(results[i].scenario));
+  }
   WriteFileAtomically(options.out_dir + "/report.md", fmt::to_string(md));
   return summary;
 }

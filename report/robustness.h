@@ -1,5 +1,5 @@
 // Monte-Carlo verification of a gain set (`twbmr robustness`): every
-// scenario run on plant samples 0 .. n-1 of the job's uncertainty (SPEC §11),
+// scenario run on plant samples 0 .. n-1 of the job's uncertainty (docs/model.md §11),
 // then fall rates, requirement fractions with Wilson intervals, metric
 // quantiles, DIR/samples.csv and DIR/report.md with its figures.
 #pragma once
@@ -58,7 +58,7 @@ std::pair<double, double> WilsonInterval(int k, int n);
 
 // The printed summary; writes samples.csv and report.md (with figures) into
 // options.out_dir when it is not empty.
-std::string SummariseRobustness(const Job& job, const Uncertainty& u, const CostSpec& criteria,
+std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncertainty& u, const CostSpec& criteria,
                                 const std::vector<ScenarioRobustness>& results, const RobustnessOptions& options);
 
 }  // namespace twbmr

@@ -9,6 +9,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest
   libopenmpi-dev openmpi-bin
   gnuplot-nox
+  libfftw3-dev
 )
 # Extra packages some scripts need (e.g. clang for scripts/fuzz.sh).
 for p in ${EXTRA_PACKAGES:-}; do packages+=("$p"); done

@@ -57,6 +57,7 @@ twbmr_test(identify_test twbmr::identify identify/identify_test.cc)
 # Checks the residuals of objectives/ with Ceres' own differentiation.
 twbmr_test(identify_residuals_test twbmr::identify identify/identify_residuals_test.cc)
 target_link_libraries(identify_residuals_test PRIVATE Ceres::ceres)
+twbmr_test(spectrum_test twbmr::report report/spectrum_test.cc)
 twbmr_cli_test(cli_test apps/cli_test.cc)
 # The exported header is compiled by the machine's C++ compiler, as firmware would.
 target_compile_definitions(cli_test PRIVATE TWBMR_CXX="${CMAKE_CXX_COMPILER}")

@@ -1,4 +1,4 @@
-// The files a tuning run leaves: DIR/gains.yaml (a gain set of SPEC §8 with
+// The files a tuning run leaves: DIR/gains.yaml (a gain set of docs/model.md §8 with
 // its cost, metrics and provenance) and DIR/history.csv.
 #pragma once
 

@@ -3,7 +3,8 @@ set datafile separator ','
 set key autotitle columnhead
 set grid
 set xlabel 't (s)'
-set output 'fronts.png'
+if (!exists('twbmr_figures')) twbmr_figures = ''
+set output twbmr_figures.'fronts.png'
 set xlabel 'alpha overshoot bound (rad)'
 set ylabel 'fastest settling within the bound (s)'
 set title 'Overshoot fronts, re-tuned under each per-wheel torque limit'

@@ -3,7 +3,8 @@ set datafile separator ','
 set key autotitle columnhead
 set grid
 set xlabel 't (s)'
-set output 'fig3_balance.png'
+if (!exists('twbmr_figures')) twbmr_figures = ''
+set output twbmr_figures.'fig3_balance.png'
 set xlabel 't (s)'
 unset title
 set multiplot layout 2,1 title 'Balancing from alpha(0) = 0.5 rad'
@@ -12,7 +13,7 @@ plot 'data/balance.csv' using 1:13 with lines lw 2 title 'e_x', 'data/balance.cs
 set ylabel 'v (m/s), alpha (rad)'
 plot 'data/balance.csv' using 1:6 with lines lw 2 title 'v (m/s)', 'data/balance.csv' using 1:5 with lines lw 2 title 'alpha (rad)'
 unset multiplot
-set output 'fig4_track.png'
+set output twbmr_figures.'fig4_track.png'
 set xlabel 't (s)'
 unset title
 set multiplot layout 2,2 title 'Tracking a 1 m/s line from (-1, -1)'
@@ -31,7 +32,7 @@ set ylabel 'alpha (rad)'
 set title 'tilt'
 plot 'data/track.csv' using 1:5 with lines lw 2 title 'alpha'
 unset multiplot
-set output 'torques.png'
+set output twbmr_figures.'torques.png'
 set xlabel 't (s)'
 unset title
 set multiplot layout 2,2 title 'Wheel torques'
@@ -50,7 +51,7 @@ set xrange [0:0.5]
 plot 'data/track.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/track.csv' using 1:12 with lines lw 0.5 title 'T_R'
 set xrange [*:*]
 unset multiplot
-set output 'convergence.png'
+set output twbmr_figures.'convergence.png'
 set xlabel 't (s)'
 unset title
 set datafile separator ','
@@ -64,7 +65,7 @@ plot 'history.csv' using 1:5 every ::1 with lines lw 2 title 'best so far (reset
 unset logscale y
 unset arrow
 unset label
-set output 'scenario_disturbed.png'
+set output twbmr_figures.'scenario_disturbed.png'
 set xlabel 't (s)'
 unset title
 set multiplot layout 3,1 title 'Scenario disturbed'

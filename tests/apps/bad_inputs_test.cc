@@ -234,7 +234,7 @@ TEST_P(Hostile, RunsNothingWritesOnlyItsOwnRegularFilesAndExitsAsItSays) {
 INSTANTIATE_TEST_SUITE_P(Corpus, Hostile, testing::ValuesIn(LoadHostileCases()),
                          [](const testing::TestParamInfo<HostileCase>& info) { return info.param.name; });
 
-// No source file of twbmr starts a shell: no std::system, no popen.
+// No source file of twbmr starts a shell: neither the C library's system() nor its pipe opener.
 TEST(HostileCorpus, NoSourceFileStartsAShell) {
   const std::string calls[] = {std::string("std::") + "system(", std::string("po") + "pen("};
   for (const auto& e : fs::recursive_directory_iterator(kSource)) {

@@ -190,7 +190,7 @@ TEST(Cli, TuneWritesIdenticalGainsWithOneAndTwoThreads) {
   const std::string c = testing::TempDir() + "tune_t2_again";
   ASSERT_EQ(RunTwbmr("tune " + job + " --quiet --threads 2 --out " + c).status, 0);
   EXPECT_EQ(ga, ReadAll(c + "/gains.yaml"));
-  // The written set simulates: it is a gain file of SPEC §8.
+  // The written set simulates: it is a gain file of docs/model.md §8.
   EXPECT_EQ(RunTwbmr("simulate " + job + " --gains " + a + "/gains.yaml").status, 0);
 }
 
@@ -480,7 +480,7 @@ TEST(Cli, ReportDrawsEveryPaperFigureAndItsClaimsMatchItsOwnRuns) {
     EXPECT_GE(w, 400u) << fig;
     EXPECT_GE(h, 300u) << fig;
   }
-  // The claims, recomputed here from the report's own balance CSV by SPEC §7:
+  // The claims, recomputed here from the report's own balance CSV by docs/model.md §7:
   // settling is the last time outside the band, overshoot max(0, -min alpha).
   std::ifstream csv(out + "/data/balance.csv");
   std::string line;

@@ -36,7 +36,7 @@ TEST(Plant, FrictionDissipatesEnergy) {
   EXPECT_LT(Energy(p, s), e0 - 1e-3);
 }
 
-// The robot's energy written out here from the Lagrangian of SPEC §1, not
+// The robot's energy written out here from the Lagrangian of docs/model.md §1, not
 // with the model's own inertia entries: kinetic 1/2 qd' M qd with
 // qd = (v, alpha_dot, beta_dot), plus the body's potential m_p g L cos(alpha).
 double LagrangianEnergy(const PlantParams& p, const State& s) {
@@ -79,7 +79,7 @@ TEST(Plant, EnergyChangesByTheWorkOfTheTorquesLessTheBearingFriction) {
 
 TEST(Plant, LinearisationAtUprightMatchesTheHandLinearisedEquations) {
   const PlantParams p;
-  // SPEC §1 at alpha = 0 with small rates: sin(alpha) ~ alpha, products of
+  // docs/model.md §1 at alpha = 0 with small rates: sin(alpha) ~ alpha, products of
   // rates vanish. M0 [v_dot, alpha_ddot] = -F [v, alpha, alpha_dot] + G u1.
   const double mL = p.m_p * p.L, c = p.c, R = p.R;
   Eigen::Matrix2d M0;

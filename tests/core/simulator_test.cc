@@ -94,7 +94,7 @@ TEST(Simulator, DisturbanceMovesTheTrajectory) {
   EXPECT_GT(std::abs(a[500].s[kAlpha] - b[500].s[kAlpha]), 1e-6);
 }
 
-// SPEC §10 with no noise, no bias and no delay hands the controller the
+// docs/model.md §10 with no noise, no bias and no delay hands the controller the
 // true state: the run is the ideal loop's, bit for bit.
 TEST(Sensors, PerfectSensorsGiveTheIdealLoop) {
   Scenario ideal = Tilted(0.5);

@@ -85,7 +85,7 @@ TEST(SlidingLinearisation, PredictsTheSmallSignalBalancingResponse) {
 }
 
 // The fastest linear design with overshoot <= 0.4 x the tilt from a small tilt
-// (twbmr poles --tilts): poles -3, -5, -5. README, "What the tuned paper set
+// (twbmr poles --tilts): poles -3, -5, -5. reports/paper/README.md, "What the tuned paper set
 // reaches": it meets 1.8 s linearly, overshoots more and more from larger
 // tilts, and falls from 1 rad, where its rho exceeds the singular A/B.
 constexpr BalancingPolynomial kSmallTiltOptimum{13, 55, 75};  // (s + 3)(s + 5)^2

@@ -1,4 +1,4 @@
-// Plant samples of SPEC §11 against a sampler written here from the SPEC's
+// Plant samples of docs/model.md §11 against a sampler written here from the model's
 // words, and against the moments of the distribution they draw from.
 #include "core/uncertainty.h"
 
@@ -11,7 +11,7 @@
 namespace twbmr {
 namespace {
 
-// SPEC §10's stream, written out again: SplitMix64, 53-bit uniforms, one
+// docs/model.md §10's stream, written out again: SplitMix64, 53-bit uniforms, one
 // Box-Muller normal per pair of uniforms.
 struct SpecStream {
   std::uint64_t state;

@@ -1,5 +1,5 @@
 // The simulator run from job files against cases computed by an independent
-// implementation of SPEC (tests/data/golden, copied from the public cases).
+// implementation of the model (docs/model.md), public cases copied into tests/data/golden.
 #include <fstream>
 #include <map>
 #include <sstream>

@@ -70,6 +70,7 @@ TEST(JobReference, AScenarioOverrideAndANamedGainAreDocumentedWhereTheirKindIs) 
   EXPECT_EQ(DocumentedPlace("scenarios[].controller"), "controller");
   EXPECT_EQ(DocumentedPlace("scenarios[].sensors.noise"), "sensors.noise");
   EXPECT_EQ(DocumentedPlace("tuning.stages[].free.c3"), "tuning.stages[].free.<gain>");
+  EXPECT_EQ(DocumentedPlace("tuning.stages[].free.lowpass.alpha_dot"), "tuning.stages[].free.<gain>");
   EXPECT_EQ(DocumentedPlace("robustness.requirements.settle_all"), "tuning.stages[].cost.requirements.<metric>");
   EXPECT_EQ(FindJobKey("tuning.stages[].free", "no_such_gain"), nullptr);
 }

@@ -1,4 +1,4 @@
-// Robust costs of SPEC §11: a scenario's cost over plant samples is the
+// Robust costs of docs/model.md §11: a scenario's cost over plant samples is the
 // mean, worst or CVaR of the costs of its samples, plus the penalty of the
 // requirements that need only a fraction of the samples.
 #include "objectives/objective.h"

@@ -78,16 +78,25 @@ def test_gains_as_array_dict_or_gainset_cost_the_same(source):
     assert list(g.keys()) == list(twbmr.GAIN_NAMES) and len(twbmr.GAIN_NAMES) == 13
 
 
-def test_a_gain_file_s_boundary_layer_goes_with_it(source):
+def test_a_gain_file_s_options_go_with_it(source):
+    # The robot set was tuned with its own boundary layer and measurement
+    # filter: a simulation with the file runs them, whatever the job says.
     job = twbmr.load_job(str(source / "configs/robot.yaml"))
     path = str(source / "reports/robot/gains.yaml")
-    with_layer = twbmr.simulate(job, gains=path, scenario="balance")
-    as_array = twbmr.simulate(job, gains=twbmr.load_gains(path).array, scenario="balance")
-    without = twbmr.simulate(job, gains=twbmr.GainSet(path, boundary_layer=0.0), scenario="balance")
-    assert twbmr.load_gains(path).boundary_layer == 0.1
-    # The robot job's own boundary layer is the set's; sgn() is another controller.
-    assert same_bits(with_layer["u1"], as_array["u1"])
-    assert not same_bits(with_layer["u1"], without["u1"])
+    written = yaml.safe_load(open(path))["controller"]
+    job_options = yaml.safe_load(open(source / "configs/robot.yaml"))["controller"]
+    assert written["boundary_layer"] != job_options["boundary_layer"] and written["lowpass"] != job_options["lowpass"]
+    assert twbmr.load_gains(path).boundary_layer == written["boundary_layer"]
+    with_file = twbmr.simulate(job, gains=path, scenario="balance")
+    gains_only = twbmr.simulate(job, gains=twbmr.load_gains(path).array, scenario="balance")
+    layer_only = twbmr.simulate(job, gains=twbmr.GainSet(twbmr.load_gains(path).to_dict(),
+                                                         boundary_layer=written["boundary_layer"]), scenario="balance")
+    again = twbmr.simulate(job, gains=twbmr.GainSet(path, boundary_layer=written["boundary_layer"]), scenario="balance")
+    # The gains alone run with the job's options, another controller; so do the
+    # gains with the set's layer but the job's filter.
+    assert not same_bits(with_file["u1"], gains_only["u1"])
+    assert not same_bits(with_file["u1"], layer_only["u1"])
+    assert same_bits(with_file["u1"], again["u1"])
 
 
 def test_saved_gains_read_back_bit_for_bit(source, cli, tmp_path):

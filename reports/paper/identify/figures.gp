@@ -3,7 +3,8 @@ set datafile separator ','
 set key autotitle columnhead
 set grid
 set xlabel 't (s)'
-set output 'fit.png'
+if (!exists('twbmr_figures')) twbmr_figures = ''
+set output twbmr_figures.'fit.png'
 set xrange [0:4]
 set multiplot layout 2,2 title 'Logged signals against open-loop re-simulation (segments from the logged state)'
 set ylabel 'v (m/s)'

@@ -3,7 +3,8 @@ set datafile separator ','
 set key autotitle columnhead
 set grid
 set xlabel 't (s)'
-set output 'sweep.png'
+if (!exists('twbmr_figures')) twbmr_figures = ''
+set output twbmr_figures.'sweep.png'
 set xlabel 'alpha overshoot (rad)'
 set ylabel 'settling time (s)'
 set offsets 0, 0.1, 0.5, 0.5

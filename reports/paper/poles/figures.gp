@@ -3,7 +3,8 @@ set datafile separator ','
 set key autotitle columnhead
 set grid
 set xlabel 't (s)'
-set output 'tilt.png'
+if (!exists('twbmr_figures')) twbmr_figures = ''
+set output twbmr_figures.'tilt.png'
 set multiplot layout 2,1 title 'Linear designs of the balancing loop (twbmr poles, grid step 0.5 /s)'
 set xlabel 'initial tilt alpha(0) (rad)'
 set yrange [0:*]

@@ -3,7 +3,8 @@ set datafile separator ','
 set key autotitle columnhead
 set grid
 set xlabel 't (s)'
-set output 'sweep.png'
+if (!exists('twbmr_figures')) twbmr_figures = ''
+set output twbmr_figures.'sweep.png'
 set logscale x
 set xlabel 'per-wheel torque limit (N m)'
 set ylabel 'settling time (s)'

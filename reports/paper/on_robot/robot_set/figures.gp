@@ -3,35 +3,36 @@ set datafile separator ','
 set key autotitle columnhead
 set grid
 set xlabel 't (s)'
-set output 'envelope_balance.png'
+if (!exists('twbmr_figures')) twbmr_figures = ''
+set output twbmr_figures.'envelope_balance.png'
 set multiplot layout 2,1 title 'balance: 5-95 % of the samples and the nominal run'
 set ylabel 'alpha (rad)'
 plot 'envelope_balance.csv' using 1:3:5 with filledcurves fc rgb '#c6dbef' title '5-95 %', 'envelope_balance.csv' using 1:4 with lines lw 2 lc rgb '#2171b5' title 'median', 'envelope_balance.csv' using 1:2 with lines lw 2 lc rgb 'black' title 'nominal'
 set ylabel 'e_x (m)'
 plot 'envelope_balance.csv' using 1:7:9 with filledcurves fc rgb '#fdd0a2' title '5-95 %', 'envelope_balance.csv' using 1:8 with lines lw 2 lc rgb '#d94801' title 'median', 'envelope_balance.csv' using 1:6 with lines lw 2 lc rgb 'black' title 'nominal'
 unset multiplot
-set output 'envelope_track.png'
+set output twbmr_figures.'envelope_track.png'
 set multiplot layout 2,1 title 'track: 5-95 % of the samples and the nominal run'
 set ylabel 'alpha (rad)'
 plot 'envelope_track.csv' using 1:3:5 with filledcurves fc rgb '#c6dbef' title '5-95 %', 'envelope_track.csv' using 1:4 with lines lw 2 lc rgb '#2171b5' title 'median', 'envelope_track.csv' using 1:2 with lines lw 2 lc rgb 'black' title 'nominal'
 set ylabel 'e_x (m)'
 plot 'envelope_track.csv' using 1:7:9 with filledcurves fc rgb '#fdd0a2' title '5-95 %', 'envelope_track.csv' using 1:8 with lines lw 2 lc rgb '#d94801' title 'median', 'envelope_track.csv' using 1:6 with lines lw 2 lc rgb 'black' title 'nominal'
 unset multiplot
-set output 'envelope_disturbed.png'
+set output twbmr_figures.'envelope_disturbed.png'
 set multiplot layout 2,1 title 'disturbed: 5-95 % of the samples and the nominal run'
 set ylabel 'alpha (rad)'
 plot 'envelope_disturbed.csv' using 1:3:5 with filledcurves fc rgb '#c6dbef' title '5-95 %', 'envelope_disturbed.csv' using 1:4 with lines lw 2 lc rgb '#2171b5' title 'median', 'envelope_disturbed.csv' using 1:2 with lines lw 2 lc rgb 'black' title 'nominal'
 set ylabel 'e_x (m)'
 plot 'envelope_disturbed.csv' using 1:7:9 with filledcurves fc rgb '#fdd0a2' title '5-95 %', 'envelope_disturbed.csv' using 1:8 with lines lw 2 lc rgb '#d94801' title 'median', 'envelope_disturbed.csv' using 1:6 with lines lw 2 lc rgb 'black' title 'nominal'
 unset multiplot
-set output 'settling_histogram.png'
+set output twbmr_figures.'settling_histogram.png'
 set xlabel 'settle_all (s)'
 set ylabel 'samples'
 set style fill solid 0.6
 set boxwidth 0.09
 plot 'samples.csv' using (strcol(2) eq 'balance' && strcol(12) eq 'completed' ? 0.1*floor($33/0.1)+0.05 : 1/0):(1) smooth frequency with boxes title 'balance', 'samples.csv' using (strcol(2) eq 'track' && strcol(12) eq 'completed' ? 0.1*floor($33/0.1)+0.05 : 1/0):(1) smooth frequency with boxes title 'track', 'samples.csv' using (strcol(2) eq 'disturbed' && strcol(12) eq 'completed' ? 0.1*floor($33/0.1)+0.05 : 1/0):(1) smooth frequency with boxes title 'disturbed'
 set xlabel 't (s)'
-set output 'settling_vs_parameters.png'
+set output twbmr_figures.'settling_vs_parameters.png'
 set multiplot layout 3,3 title 'settle_all against each drawn parameter'
 set ylabel 'settle_all (s)'
 set format x '%.3g'
@@ -53,4 +54,43 @@ set xlabel 'K'
 plot 'samples.csv' using (strcol(2) eq 'balance' ? $9 : 1/0):33 with points pt 7 ps 0.4 title 'balance', 'samples.csv' using (strcol(2) eq 'track' ? $9 : 1/0):33 with points pt 7 ps 0.4 title 'track', 'samples.csv' using (strcol(2) eq 'disturbed' ? $9 : 1/0):33 with points pt 7 ps 0.4 title 'disturbed'
 set xlabel 'm_w'
 plot 'samples.csv' using (strcol(2) eq 'balance' ? $10 : 1/0):33 with points pt 7 ps 0.4 title 'balance', 'samples.csv' using (strcol(2) eq 'track' ? $10 : 1/0):33 with points pt 7 ps 0.4 title 'track', 'samples.csv' using (strcol(2) eq 'disturbed' ? $10 : 1/0):33 with points pt 7 ps 0.4 title 'disturbed'
+unset multiplot
+set output twbmr_figures.'torques_balance.png'
+set multiplot layout 2,1 title 'balance: nominal run''s commanded torques in steady state'
+set xrange [3.8:4]
+set ylabel 'torque (N m)'
+plot 'torques_balance.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R'
+set xrange [*:*]
+set logscale y
+set xlabel 'frequency (Hz)'
+set ylabel 'amplitude of u1 (N m)'
+plot 'spectrum_balance.csv' using 1:($1 > 0 ? $2 : 1/0) with lines lw 1 title 'u1, second half of the run'
+unset logscale y
+set xlabel 't (s)'
+unset multiplot
+set output twbmr_figures.'torques_track.png'
+set multiplot layout 2,1 title 'track: nominal run''s commanded torques in steady state'
+set xrange [4.8:5]
+set ylabel 'torque (N m)'
+plot 'torques_track.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R'
+set xrange [*:*]
+set logscale y
+set xlabel 'frequency (Hz)'
+set ylabel 'amplitude of u1 (N m)'
+plot 'spectrum_track.csv' using 1:($1 > 0 ? $2 : 1/0) with lines lw 1 title 'u1, second half of the run'
+unset logscale y
+set xlabel 't (s)'
+unset multiplot
+set output twbmr_figures.'torques_disturbed.png'
+set multiplot layout 2,1 title 'disturbed: nominal run''s commanded torques in steady state'
+set xrange [3.8:4]
+set ylabel 'torque (N m)'
+plot 'torques_disturbed.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R'
+set xrange [*:*]
+set logscale y
+set xlabel 'frequency (Hz)'
+set ylabel 'amplitude of u1 (N m)'
+plot 'spectrum_disturbed.csv' using 1:($1 > 0 ? $2 : 1/0) with lines lw 1 title 'u1, second half of the run'
+unset logscale y
+set xlabel 't (s)'
 unset multiplot

@@ -193,12 +193,13 @@ SteadyTorques SteadyTorquesOf(const Job& job, const Gains& gains, const Scenario
 
 // Each scenario's steady torques: the last 0.2 s of the nominal run, and the spectrum of u1 over the second half.
 std::string TorqueScript(const std::vector<ScenarioRobustness>& results, const Job& job) {
-  std::string s;
+  // The figures before set a key, tics and formats of their own.
+  std::string s = "set key default\nset key top right\nset xtics norotate\nset format x '% h'\nunset yrange\n";
   for (const ScenarioRobustness& r : results) {
     const std::string stem = FileStem(r.scenario);
     const double end = job.FindScenario(r.scenario)->duration;
     s += GnuplotOutput("torques_" + stem + ".png");
-    s += fmt::format("set multiplot layout 2,1 title {}\nset xrange [{}:{}]\nset ylabel 'torque (N m)'\n"
+    s += fmt::format("set multiplot layout 2,1 title {}\nset xrange [{}:{}]\nset xlabel 't (s)'\nset ylabel 'torque (N m)'\n"
                      "plot {} using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', "
                      "'' using 1:4 with lines lw 1 title 'T_R'\nset xrange [*:*]\nset logscale y\n"
                      "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude of u1 (N m)'\n"

@@ -55,9 +55,15 @@ plot 'samples.csv' using (strcol(2) eq 'balance' ? $9 : 1/0):33 with points pt 7
 set xlabel 'm_w'
 plot 'samples.csv' using (strcol(2) eq 'balance' ? $10 : 1/0):33 with points pt 7 ps 0.4 title 'balance', 'samples.csv' using (strcol(2) eq 'track' ? $10 : 1/0):33 with points pt 7 ps 0.4 title 'track', 'samples.csv' using (strcol(2) eq 'disturbed' ? $10 : 1/0):33 with points pt 7 ps 0.4 title 'disturbed'
 unset multiplot
+set key default
+set key top right
+set xtics norotate
+set format x '% h'
+unset yrange
 set output twbmr_figures.'torques_balance.png'
 set multiplot layout 2,1 title 'balance: nominal run''s commanded torques in steady state'
 set xrange [3.8:4]
+set xlabel 't (s)'
 set ylabel 'torque (N m)'
 plot 'torques_balance.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R'
 set xrange [*:*]
@@ -71,6 +77,7 @@ unset multiplot
 set output twbmr_figures.'torques_track.png'
 set multiplot layout 2,1 title 'track: nominal run''s commanded torques in steady state'
 set xrange [4.8:5]
+set xlabel 't (s)'
 set ylabel 'torque (N m)'
 plot 'torques_track.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R'
 set xrange [*:*]
@@ -84,6 +91,7 @@ unset multiplot
 set output twbmr_figures.'torques_disturbed.png'
 set multiplot layout 2,1 title 'disturbed: nominal run''s commanded torques in steady state'
 set xrange [3.8:4]
+set xlabel 't (s)'
 set ylabel 'torque (N m)'
 plot 'torques_disturbed.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R'
 set xrange [*:*]

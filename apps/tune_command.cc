@@ -1,4 +1,5 @@
 // twbmr tune JOB [--out DIR] [--threads N] [--seed S] [--resume DIR] [--stop-after N]
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -33,6 +34,19 @@ struct TuneCommandOptions {
   std::string resume;   // DIR of an interrupted run
   long stop_after = 0;  // evaluations, then stop as if interrupted
 };
+
+// A set that stays up but never settles in a scenario its last stage's cost
+// runs is a result a user should not miss in a table.
+void WarnNeverSettled(const CostSpec& cost, const std::vector<std::string>& names, const std::vector<RunMetrics>& metrics) {
+  for (std::size_t i = 0; i < metrics.size(); ++i) {
+    const bool costed = std::find(cost.scenarios.begin(), cost.scenarios.end(), names[i]) != cost.scenarios.end();
+    if (costed && !Failed(metrics[i].outcome) && NeverSettled(metrics[i], metrics[i].settle_all)) {
+      std::cerr << fmt::format("twbmr: warning: the tuned set never settles in scenario '{}' (a signal is still outside "
+                               "its band at {} s): require settle_all in the last stage's cost\n",
+                               names[i], metrics[i].t_end);
+    }
+  }
+}
 
 int RunTune(const TuneCommandOptions& o) {
   const Job job = LoadJob(o.job, o.plant, o.identified);
@@ -81,6 +95,7 @@ int RunTune(const TuneCommandOptions& o) {
   if (r.options_tuned) {
     tuned.controller.boundary_layer = r.best_set.boundary_layer;
     tuned.controller.eps = r.best_set.eps;
+    tuned.controller.lowpass = r.best_set.lowpass;
     for (Scenario& sc : tuned.scenarios) sc = WithOptions(sc, r.best_set);
   }
   std::vector<RunMetrics> metrics;
@@ -101,6 +116,7 @@ int RunTune(const TuneCommandOptions& o) {
   std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet && !metrics.empty()) std::cout << FormatMetricsTable(names, metrics);
+  WarnNeverSettled(job.tuning->stages.back().cost, names, metrics);
   if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
   if (r.interrupted) {
     std::cout << fmt::format("no metrics or report for an interrupted run: `twbmr tune {} --resume {}` finishes it, "

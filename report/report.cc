@@ -277,7 +277,7 @@ std::vector<RobotRow> ReadRobotSummary(const std::string& path) {
 }
 
 // Gain sets on one robot's Monte-Carlo (`twbmr robustness` of each, left in
-// on_robot/ beside the report by scripts/paper.sh): this set, the robot's
+// on_robot/ beside the report by scripts/main.sh): this set, the robot's
 // set tuned for an ideal actuator, and the robot's set tuned with its motor.
 std::string OnARobot(const std::string& dir) {
   const std::pair<const char*, const char*> sets[] = {

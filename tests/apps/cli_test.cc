@@ -36,6 +36,41 @@ TEST(Cli, SimulateWritesTheCsvAndPrintsMetrics) {
   EXPECT_EQ(lines, 10002);
 }
 
+// The torque-rate and saturation metrics of the robot set with its motor,
+// recomputed from the run's CSV by their definitions: the steady rate is
+// sum |u1[k] - u1[k-1]| over the pairs from t_{k-1} >= T/2 on, over T/2; the
+// saturation the fraction of rows at which a wheel's torque is at the limit.
+TEST(Cli, TorqueRateAndSaturationAreTheirDefinitionsOverTheRunsCsv) {
+  const std::string out = testing::TempDir() + "cli_robot_track.csv";
+  const Result r = RunTwbmr("simulate " + kSource + "/configs/robot.yaml --gains " + kSource +
+                            "/reports/robot/gains.yaml --scenario track --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::array<double, 4>> rows;  // t, u1, T_L, T_R
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+    rows.push_back({v[0], v[8], v[10], v[11]});
+  }
+  const double T = rows.back()[0];
+  double late = 0;
+  int at_limit = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (k > 0 && rows[k - 1][0] >= T / 2) late += std::abs(rows[k][1] - rows[k - 1][1]);
+    if (std::abs(rows[k][2]) >= 50 || std::abs(rows[k][3]) >= 50) ++at_limit;
+  }
+  const auto printed = [&](const std::string& name) {
+    const auto at = r.output.find("\n" + name + " ");
+    return at == std::string::npos ? -1.0 : std::stod(r.output.substr(at + name.size() + 2));
+  };
+  EXPECT_NEAR(printed("chatter_u1_late"), late / (T / 2), 1e-5 * late / (T / 2));
+  EXPECT_NEAR(printed("saturation"), static_cast<double>(at_limit) / rows.size(), 1e-6);
+  EXPECT_GT(at_limit, 0);  // the line's start rides the limit
+}
+
 // The template is a job: it simulates, and its stage tunes.
 TEST(Cli, TheTemplateIsAJobThatSimulatesAndTunes) {
   const std::string dir = FreshDir("template_job");
@@ -71,6 +106,10 @@ TEST(Cli, ASettlingTimeThatNeverCameIsNever) {
   ASSERT_EQ(sweep.status, 0) << sweep.output;
   EXPECT_NE(sweep.output.find("0.3: never settles"), std::string::npos) << sweep.output;
   EXPECT_NE(ReadAll(dir + "/sweep/sweep.csv").find(",1,inf,"), std::string::npos);
+  // A tuned set that never settles in a scenario of its cost says so.
+  const Result tune = RunTwbmr("tune " + dir + "/job.yaml --quiet --no-report --out " + dir + "/tuned");
+  ASSERT_EQ(tune.status, 0) << tune.output;
+  EXPECT_NE(tune.output.find("warning: the tuned set never settles in scenario 'balance'"), std::string::npos) << tune.output;
 }
 
 TEST(Cli, BadJobExitsTwoNamesTheLineAndWritesNothing) {

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The main job of the README, in minutes: the identification example, the
+# tuning of the paper's controller and of the robot job (reports/paper/,
+# reports/robot/), the robot's sets verified on 1000 fresh plants, and the
+# paper's report. The trade-offs that report also shows (fronts, torque
+# limits, linear designs) come from scripts/paper.sh, which runs them and
+# then this script; their committed folders are read as they are.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+build/twbmr identify configs/identify.yaml --out reports/paper/identify/identified.yaml --report reports/paper/identify
+build/twbmr tune configs/paper.yaml --out reports/paper --no-report "$@"
+# The robot of the identification example: its plant identified from its log,
+# tuned with its sensors, delay, bias, torque limit, motor lag and uncertainty,
+# then the sets verified on 1000 fresh plants of it (the paper's, the robot's
+# set tuned for an ideal actuator, and the new one); the paper report compares them.
+build/twbmr identify configs/identify.yaml --out configs/robot_identified.yaml >/dev/null
+build/twbmr tune configs/robot.yaml --identified configs/robot_identified.yaml --out reports/robot "$@"
+robot=(configs/robot.yaml --identified configs/robot_identified.yaml --samples 1000 --quiet)
+build/twbmr robustness "${robot[@]}" --gains reports/robot/gains.yaml --out reports/robot/robustness
+build/twbmr robustness "${robot[@]}" --gains reports/robot/gains.yaml --out reports/paper/on_robot/robot_set >/dev/null
+build/twbmr robustness "${robot[@]}" --gains reports/paper/gains.yaml --out reports/paper/on_robot/paper_set >/dev/null
+build/twbmr robustness "${robot[@]}" --gains configs/sets/robot_ideal_actuator.yaml \
+  --out reports/paper/on_robot/ideal_actuator_set >/dev/null
+build/twbmr report configs/paper.yaml --gains reports/paper/gains.yaml --history reports/paper/history.csv --out reports/paper

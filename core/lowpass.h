@@ -23,6 +23,17 @@ inline bool AnyLowpass(const LowpassCutoffs& f) {
   return false;
 }
 
+// The Nyquist rate 1/(2 Ts) of sample period Ts, Hz: every cutoff must be below it.
+inline double NyquistRate(double Ts) { return 0.5 / Ts; }
+
+// The first channel whose cutoff is at or above the Nyquist rate of Ts, -1 for none.
+inline int ChannelAtNyquist(const LowpassCutoffs& f, double Ts) {
+  for (int i = 0; i < kStateSize; ++i) {
+    if (f[i] >= NyquistRate(Ts)) return i;
+  }
+  return -1;
+}
+
 // The filter's coefficient a_i for cutoff f (Hz) at sample period Ts.
 inline double LowpassCoefficient(double f, double Ts) { return f > 0 ? 1 - std::exp(-2 * M_PI * f * Ts) : 1.0; }
 

@@ -188,17 +188,16 @@ LowpassCutoffs ReadLowpass(MapReader r) {
 }
 
 void RequireBelowNyquist(MapReader& r, const ControllerOptions& c) {
-  for (int i = 0; i < kStateSize; ++i) {
-    if (c.lowpass[i] < 0.5 / c.Ts) continue;
-    const std::string problem = fmt::format("the cutoff of {} ({} Hz) must be below the Nyquist rate 1/(2 Ts) = {} Hz",
-                                            kStateNames[i], c.lowpass[i], 0.5 / c.Ts);
-    // At the cutoff where this mapping names it, else at the Ts that made it too high.
-    if (r.Has("lowpass")) {
-      MapReader lowpass(r.Node("lowpass"), r.KeyPath("lowpass"), r.file());
-      if (lowpass.Has(kStateNames[i])) lowpass.Fail(kStateNames[i], problem);
-    }
-    r.Fail(r.Has("Ts") ? "Ts" : "lowpass", problem);
+  const int i = ChannelAtNyquist(c.lowpass, c.Ts);
+  if (i < 0) return;
+  const std::string problem = fmt::format("the cutoff of {} ({} Hz) must be below the Nyquist rate 1/(2 Ts) = {} Hz",
+                                          kStateNames[i], c.lowpass[i], NyquistRate(c.Ts));
+  // At the cutoff where this mapping names it, else at the Ts that made it too high.
+  if (r.Has("lowpass")) {
+    MapReader lowpass(r.Node("lowpass"), r.KeyPath("lowpass"), r.file());
+    if (lowpass.Has(kStateNames[i])) lowpass.Fail(kStateNames[i], problem);
   }
+  r.Fail(r.Has("Ts") ? "Ts" : "lowpass", problem);
 }
 
 ActuatorModel ReadActuator(MapReader r) {
@@ -352,12 +351,11 @@ void ApplyGainFileOptions(const GainFile& file, Job* job) {
     sc.controller.boundary_layer = options.boundary_layer;
     sc.controller.eps = options.eps;
     sc.controller.lowpass = options.lowpass;
-    for (int i = 0; i < kStateSize; ++i) {
-      if (sc.controller.lowpass[i] >= 0.5 / sc.controller.Ts) {
-        throw InputError(fmt::format("{}: controller.lowpass.{}: {} Hz is not below the Nyquist rate {} Hz of scenario "
-                                     "'{}' (Ts = {} s)", file.path, kStateNames[i], sc.controller.lowpass[i],
-                                     0.5 / sc.controller.Ts, sc.name, sc.controller.Ts));
-      }
+    const int i = ChannelAtNyquist(sc.controller.lowpass, sc.controller.Ts);
+    if (i >= 0) {
+      throw InputError(fmt::format("{}: controller.lowpass.{}: {} Hz is not below the Nyquist rate {} Hz of scenario "
+                                   "'{}' (Ts = {} s)", file.path, kStateNames[i], sc.controller.lowpass[i],
+                                   NyquistRate(sc.controller.Ts), sc.name, sc.controller.Ts));
     }
   }
 }

@@ -100,8 +100,8 @@ std::vector<GainBound> ReadFree(MapReader free, double Ts) {
     }
     bounds.push_back(ReadGainBound(free.Map(name), g));
     if (g == kFreeEps && !(bounds.back().lower > 0)) free.Fail(name, "eps must stay > 0: give lower > 0");
-    if (g >= kFreeLowpass && !(bounds.back().lower > 0 && bounds.back().upper < 0.5 / Ts)) {
-      free.Fail(name, fmt::format("a cutoff's bounds must lie in (0, {}) Hz, below the Nyquist rate 1/(2 Ts)", 0.5 / Ts));
+    if (g >= kFreeLowpass && !(bounds.back().lower > 0 && bounds.back().upper < NyquistRate(Ts))) {
+      free.Fail(name, fmt::format("a cutoff's bounds must lie in (0, {}) Hz, below the Nyquist rate 1/(2 Ts)", NyquistRate(Ts)));
     }
   }
   if (bounds.empty()) free.Fail("", "frees no gain");

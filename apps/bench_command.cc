@@ -53,7 +53,7 @@ double PeakMebibytes() {
 
 int RunIdentifyBench(const Job& job) {
   if (!job.identify) throw InputError(job.file + ": --identify needs a job with an identify: section");
-  const LogData log = ReadLog(job.identify->log, job.controller.Ts);
+  const LogData log = ReadLog(job.identify->log, job.identify->layout);
   for (IdentifyMethod method : {IdentifyMethod::kEquationError, IdentifyMethod::kMultipleShooting}) {
     IdentifySpec spec = *job.identify;
     spec.method = method;

@@ -29,7 +29,7 @@ struct IdentifyOptions {
 
 void Print(const IdentifyResult& r, const std::string& out) {
   for (const ParameterEstimate& e : r.estimates) {
-    std::cout << fmt::format("{:>4} = {:<12.6g} +- {:.3g} ({})\n", kPlantParamNames[e.param], e.value, e.std_dev, e.RelativeStd());
+    std::cout << fmt::format("{:>4} = {:<12.6g} +- {:.3g} ({})\n", EstimateName(e.param), e.value, e.std_dev, e.RelativeStd());
   }
   std::cout << fmt::format("{} iterations ({}), {:.2f} s; condition {:.3g}; written to {}\n", r.iterations, r.termination,
                            r.seconds, r.condition, out);
@@ -42,11 +42,14 @@ int RunIdentify(const IdentifyOptions& o) {
   IdentifySpec spec = *job.identify;
   if (!o.log.empty()) spec.log = o.log;
   if (spec.log.empty()) throw InputError(o.job + ": identify.log: missing; give it in the job or with --log FILE");
-  const LogData log = ReadLog(spec.log, job.controller.Ts);
+  const LogData log = ReadLog(spec.log, spec.layout);
+  if (!o.quiet) std::cout << LogSummary(log) << "\n";
   InstallInterruptHandlers();
   IdentifyResult result;
   try {
     result = Identify(job.plant, spec, log, !o.quiet);
+    const std::vector<std::string> units = LogUnitWarnings(log);
+    result.warnings.insert(result.warnings.begin(), units.begin(), units.end());
   } catch (const NotIdentifiable& e) {
     std::cerr << "twbmr: cannot identify: " << e.what() << "\n";
     return 1;

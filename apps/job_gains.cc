@@ -1,5 +1,7 @@
 #include "apps/job_gains.h"
 
+#include <iostream>
+
 #include "base/input_error.h"
 #include "io/job_reader.h"
 
@@ -9,6 +11,10 @@ Gains ResolveGains(Job* job, const std::string& gains_file) {
   if (!gains_file.empty()) return LoadGainsFile(gains_file, job);
   if (!job->gains) throw InputError(job->file + ": gains: missing; give them in the job or with --gains FILE");
   return *job->gains;
+}
+
+void PrintJobWarnings(const Job& job) {
+  for (const std::string& w : job.warnings) std::cerr << "twbmr: warning: " << w << "\n";
 }
 
 void AddIdentifiedOption(CLI::App* sub, std::string* file) {

@@ -19,6 +19,9 @@ void RequireScenarios(const Job& job);
 // --identified FILE, as tune and robustness take it (LoadJob's identified_file).
 void AddIdentifiedOption(CLI::App* sub, std::string* file);
 
+// The job's warnings on stderr, one "twbmr: warning: ..." line each.
+void PrintJobWarnings(const Job& job);
+
 // The named scenario, or the first when name is empty; InputError if unknown.
 const Scenario& SelectScenario(const Job& job, const std::string& name);
 

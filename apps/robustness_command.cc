@@ -32,6 +32,7 @@ struct RobustnessCommandOptions {
 
 int RunRobustnessCommand(const RobustnessCommandOptions& o) {
   Job job = LoadJob(o.job, "", o.identified);
+  PrintJobWarnings(job);
   RequireScenarios(job);
   if (!job.uncertainty) throw InputError(o.job + ": uncertainty: missing; robustness draws the plants it describes");
   const Gains gains = ResolveGains(&job, o.gains);

@@ -50,6 +50,7 @@ void WarnNeverSettled(const CostSpec& cost, const std::vector<std::string>& name
 
 int RunTune(const TuneCommandOptions& o) {
   const Job job = LoadJob(o.job, o.plant, o.identified);
+  PrintJobWarnings(job);
   if (!job.tuning) throw InputError(o.job + ": tuning: missing; the job has nothing to tune");
   if (!job.gains) throw InputError(o.job + ": gains: missing; tuning starts from the job's gains");
   // A resumed run continues in its own folder: writing elsewhere would leave

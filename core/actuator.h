@@ -31,6 +31,12 @@ class Actuator {
     w1_ = u1 + (w1_ - u1) * decay_per_sample_;
     w2_ = u2 + (w2_ - u2) * decay_per_sample_;
   }
+  // The same after a period of h seconds (a clock that jitters).
+  void AdvanceOver(double u1, double u2, double h) {
+    if (ideal()) return;
+    w1_ = Received(w1_, u1, h);
+    w2_ = Received(w2_, u2, h);
+  }
 
  private:
   double tau_;

@@ -10,6 +10,7 @@
 #include "core/excitation.h"
 #include "core/plant_params.h"
 #include "core/reference.h"
+#include "core/sample_clock.h"
 #include "core/sensors.h"
 #include "core/state.h"
 
@@ -26,6 +27,7 @@ struct Scenario {
   ControllerOptions controller;              // the job's options with this scenario's overrides
   SensorModel sensors;                       // what the controller sees (docs/model.md §10); absent: the true state
   ActuatorModel actuator;                    // the motor's lag; 0: ideal
+  ClockModel clock;                          // the sample clock's jitter (logs only); 0: the grid k Ts
 };
 
 }  // namespace twbmr

@@ -37,6 +37,7 @@ struct Sample {
   int k = 0;
   double t = 0;
   State s;
+  State seen;  // what the sensors handed the controller (before its filter); set only where the scenario has sensors
   ControlOutput control;
   ReferenceSample ref;
 };
@@ -94,14 +95,17 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
   std::optional<MeasurementFilter> filter;
   if (AnyLowpass(opt.lowpass)) filter.emplace(opt.lowpass, opt.Ts);
   Actuator actuator(sc.actuator, opt.Ts);
+  SampleClock clock(sc.clock);
+  double offset = 0;  // t_k - k Ts
   for (int k = 0; k < n; ++k) {
     if (k % kInterruptCheckSamples == kInterruptCheckSamples - 1) ThrowIfInterrupted();
     row.k = k;
-    row.t = k * opt.Ts;
+    row.t = k * opt.Ts + offset;
     row.ref = sc.reference.Evaluate(row.t);
     if (sensors || filter) {
       // What the controller is handed (late and noisy, or the truth), then filtered.
       const State& handed = sensors ? sensors->Measure(k, row.s) : row.s;
+      if (sensors) row.seen = handed;
       row.control = controller.Step(filter ? filter->Filter(handed) : handed, row.ref, &cstate);
       // The row's errors are the robot's true ones; the controller's were of what it saw.
       const TrackingErrors e = ComputeTrackingErrors(row.s, row.ref);
@@ -138,6 +142,14 @@ RunSummary Simulate(const PlantParams& nominal, const Gains& gains, const Scenar
     }
     if (k + 1 == n) break;
     const DisturbedInputs inputs{row.control.u1, row.control.u2, sc.disturbance, actuator, row.t};
+    if (clock.jittered()) {
+      offset = clock.NextOffset();
+      const double period = (k + 1) * opt.Ts + offset - row.t;
+      const double hj = period / opt.substeps;
+      for (int j = 0; j < opt.substeps; ++j) row.s = Rk4Step(sc.plant, row.s, row.t + j * hj, hj, inputs);
+      actuator.AdvanceOver(row.control.u1, row.control.u2, period);
+      continue;
+    }
     for (int j = 0; j < opt.substeps; ++j) row.s = Rk4Step(sc.plant, row.s, row.t + j * h, h, inputs);
     actuator.Advance(row.control.u1, row.control.u2);
   }

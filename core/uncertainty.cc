@@ -12,9 +12,11 @@ namespace twbmr {
 namespace {
 
 // Masses, lengths, the radius and the inertias must be positive; the
-// friction c and the wheel inertia K about a diameter must not be negative.
+// friction c, the wheel inertia K about a diameter and the actuator's lag
+// must not be negative; a bias may be anything.
 bool Possible(int param, double value) {
   if (!std::isfinite(value)) return false;
+  if (param >= kNumPlantParams) return param != kActuatorTau || value >= 0;
   const std::string name = kPlantParamNames[param];
   if (name == "c" || name == "K") return value >= 0;
   if (name == "g") return true;
@@ -25,7 +27,9 @@ bool Possible(int param, double value) {
 // numbers upright and at a right angle (a value like 1e308 overflows them).
 bool Simulable(const PlantParams& nominal, const std::vector<std::pair<int, double>>& drawn) {
   PlantParams p = nominal;
-  for (const auto& [param, value] : drawn) PlantParamAt(p, param) = value;
+  for (const auto& [param, value] : drawn) {
+    if (param < kNumPlantParams) PlantParamAt(p, param) = value;
+  }
   for (const double alpha : {0.0, 1.5707963267948966}) {
     const AffineDynamics<double> a = AffineFromMechanics(p, ComputeMechanics(p, alpha, 1.0, 1.0, 1.0));
     for (const double x : {a.f1, a.g1, a.f2, a.g2, a.f3, a.g3}) {
@@ -65,13 +69,21 @@ std::vector<std::pair<int, double>> DrawParameters(const Uncertainty& u, const P
     if (possible && Simulable(nominal, drawn)) return drawn;
   }
   throw std::runtime_error("plant sample " + std::to_string(j) + " was impossible (a non-positive mass, " +
-                           "length or inertia, a negative c or K, or a plant whose equations of motion overflow) in " + std::to_string(kMaxRedraws + 1) +
+                           "length or inertia, a negative c, K or lag, or a plant whose equations of motion overflow) in " + std::to_string(kMaxRedraws + 1) +
                            " draws; narrow the distributions");
 }
 
 Scenario SampleScenario(const Scenario& sc, const std::vector<std::pair<int, double>>& drawn, int j) {
   Scenario s = sc;
-  for (const auto& [param, value] : drawn) PlantParamAt(s.plant, param) = value;
+  for (const auto& [param, value] : drawn) {
+    if (param < kNumPlantParams) {
+      PlantParamAt(s.plant, param) = value;
+    } else if (param == kActuatorTau) {
+      s.actuator.time_constant = value;
+    } else {
+      s.sensors.bias[kBiasStateIndex[param - kBiasAlpha]] = value;
+    }
+  }
   s.sensors.seed = sc.sensors.seed + static_cast<std::uint64_t>(j);
   return s;
 }

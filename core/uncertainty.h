@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "core/plant_params.h"
+#include "core/robot_parameters.h"
 #include "core/scenario.h"
 
 namespace twbmr {
@@ -17,7 +18,7 @@ namespace twbmr {
 // theta = value + scale * L z, L the lower Cholesky factor of the covariance.
 struct IdentifiedDistribution {
   std::string file;
-  std::vector<int> params;  // plant parameter indices, in the result's order
+  std::vector<int> params;  // robot parameter indices (core/robot_parameters.h), in the result's order
   Eigen::VectorXd value;
   Eigen::MatrixXd cholesky;  // of diag(std) correlation diag(std)
   double scale = 1;
@@ -52,8 +53,8 @@ inline constexpr int kMaxPlantSamples = 1000000;
 // std::runtime_error after kMaxRedraws impossible plants.
 std::vector<std::pair<int, double>> DrawParameters(const Uncertainty& u, const PlantParams& nominal, int j);
 
-// Scenario sc run by sample j: the drawn parameters in its true plant, its
-// sensor noise seeded seed + j.
+// Scenario sc run by sample j: the drawn parameters in its true plant (its
+// sensors' biases, its actuator's lag), its sensor noise seeded seed + j.
 Scenario SampleScenario(const Scenario& sc, const std::vector<std::pair<int, double>>& drawn, int j);
 
 // The parameters any draw sets, each once, in first-drawn order.

@@ -9,11 +9,13 @@
 #include <ceres/ceres.h>
 #include <fmt/format.h>
 
-#include "objectives/identify_residuals.h"
 #include "base/input_error.h"
 #include "base/interrupt.h"
 #include "base/progress.h"
+#include "identify/fit.h"
+#include "objectives/identify_residuals.h"
 #include "objectives/savitzky_golay.h"
+#include "objectives/wheel_torques.h"
 
 namespace twbmr {
 namespace {
@@ -24,6 +26,9 @@ namespace {
 constexpr double kStructuralRcond = 1e-12;
 // Relative standard deviations above this are reported as poorly determined.
 constexpr double kPoorlyDetermined = 0.1;
+// An RMS whitened residual above this many noise standard deviations is a
+// misfit, not noise.
+constexpr double kResidualsFar = 3;
 
 std::unique_ptr<ceres::LossFunction> MakeLoss(const IdentifySpec& spec) {
   switch (spec.loss) {
@@ -33,12 +38,35 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(const IdentifySpec& spec) {
   }
 }
 
+// Keeps the wheel torques' cache at the lag the solver evaluates next: ceres
+// has written the point into the parameter block when it calls this.
+class LagUpdate : public ceres::EvaluationCallback {
+ public:
+  LagUpdate(const LogData* log, const double* tau, const SavitzkyGolay* sg, WheelTorques* torques)
+      : log_(log), tau_(tau), sg_(sg), torques_(torques) {}
+  void PrepareForEvaluation(bool /*jacobians*/, bool new_point) override {
+    if (new_point && *tau_ != torques_->tau) torques_->Update(*log_, *tau_, sg_);
+  }
+
+ private:
+  const LogData* log_;
+  const double* tau_;
+  const SavitzkyGolay* sg_;
+  WheelTorques* torques_;
+};
+
 // Everything a built problem needs to stay alive.
 struct IdentifyProblem {
   ceres::Problem::Options options;
   std::unique_ptr<ceres::Problem> problem;
   std::unique_ptr<ceres::LossFunction> loss;
-  double theta[kNumPlantParams];
+  std::unique_ptr<SavitzkyGolay> sg;  // equation error only
+  WheelTorques torques;
+  std::unique_ptr<LagUpdate> lag_update;
+  double theta[kNumRobotParams];  // every robot parameter, the free ones as last solved
+  BlockLayout layout;
+  int block_size = kSmallBlock;
+  double block[kNumRobotParams] = {};  // the solver's: the free parameters, then padding
   std::vector<std::array<double, kShootSize>> segment_states;  // multiple shooting only
   std::vector<double*> blocks;  // theta first
   std::vector<ceres::ResidualBlockId> residual_blocks;
@@ -47,35 +75,44 @@ struct IdentifyProblem {
   int correlation_lags = 20;
 };
 
-void InitProblem(IdentifyProblem* b, const PlantParams& nominal, const IdentifySpec& spec) {
+void InitProblem(IdentifyProblem* b, const PlantParams& nominal, const IdentifySpec& spec, const LogData& log) {
+  for (int i = 0; i < kNumPlantParams; ++i) b->theta[i] = PlantParamAt(nominal, i);
+  for (int i = 0; i < kNumBiases; ++i) b->theta[kBiasAlpha + i] = spec.bias[i];
+  b->theta[kActuatorTau] = spec.time_constant;
+  for (const FreeParameter& f : spec.free) b->theta[f.param] = f.initial;
+  std::copy(b->theta, b->theta + kNumRobotParams, b->layout.fixed);
+  b->layout.n = static_cast<int>(spec.free.size());
+  b->block_size = b->layout.n <= kSmallBlock ? kSmallBlock : kNumRobotParams;
+  for (int j = 0; j < b->layout.n; ++j) {
+    b->layout.index[j] = spec.free[j].param;
+    b->block[j] = spec.free[j].initial;
+  }
+  if (spec.method == IdentifyMethod::kEquationError) b->sg = std::make_unique<SavitzkyGolay>(spec.window, spec.order);
+  b->torques.Update(log, b->theta[kActuatorTau], b->sg.get());
+  b->torques.tau = b->theta[kActuatorTau];
+  for (int j = 0; j < b->layout.n; ++j) {
+    if (b->layout.index[j] != kActuatorTau) continue;
+    b->lag_update = std::make_unique<LagUpdate>(&log, &b->block[j], b->sg.get(), &b->torques);
+    b->options.evaluation_callback = b->lag_update.get();
+  }
   b->options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   b->problem = std::make_unique<ceres::Problem>(b->options);
   b->loss = MakeLoss(spec);
-  PlantParams p = nominal;
-  for (const FreeParameter& f : spec.free) PlantParamAt(p, f.param) = f.initial;
-  for (int i = 0; i < kNumPlantParams; ++i) b->theta[i] = PlantParamAt(p, i);
 }
 
 void FreeTheta(IdentifyProblem* b, const IdentifySpec& spec) {
-  std::vector<int> constant;
-  for (int i = 0; i < kNumPlantParams; ++i) {
-    bool free = false;
-    for (const FreeParameter& f : spec.free) free = free || f.param == i;
-    if (!free) constant.push_back(i);
-  }
-  if (!constant.empty()) b->problem->SetManifold(b->theta, new ceres::SubsetManifold(kNumPlantParams, constant));
-  for (const FreeParameter& f : spec.free) {
-    b->problem->SetParameterLowerBound(b->theta, f.param, f.lower);
-    b->problem->SetParameterUpperBound(b->theta, f.param, f.upper);
+  std::vector<int> padding;
+  for (int j = b->layout.n; j < b->block_size; ++j) padding.push_back(j);
+  if (!padding.empty()) b->problem->SetManifold(b->block, new ceres::SubsetManifold(b->block_size, padding));
+  for (int j = 0; j < b->layout.n; ++j) {
+    b->problem->SetParameterLowerBound(b->block, j, spec.free[j].lower);
+    b->problem->SetParameterUpperBound(b->block, j, spec.free[j].upper);
   }
 }
 
 void BuildEquationError(IdentifyProblem* b, const IdentifySpec& spec, const LogData& log) {
-  const SavitzkyGolay sg(spec.window, spec.order);
+  const SavitzkyGolay& sg = *b->sg;
   const int h = sg.half();
-  if (log.size() < 2 * h + 2 + kMinLogSamples / 2) {
-    throw InputError(fmt::format("{}: {} samples are too few for a smoothing window of {}", log.file, log.size(), spec.window));
-  }
   const double* sigma = spec.noise.sigma;
   const double dg = sg.DerivativeGain(log.Ts);
   const EquationNoise noise{sigma[kLogV] * dg, sigma[kLogAlphaDot] * dg, sigma[kLogBetaDot] * dg,
@@ -84,55 +121,98 @@ void BuildEquationError(IdentifyProblem* b, const IdentifySpec& spec, const LogD
   b->channels = {"translation", "pitch", "yaw"};
   b->channel_sigma = {1.0, 1.0, 1.0};
   b->correlation_lags = 2 * h;
-  std::vector<double> u1(log.size()), u2(log.size());
-  for (int k = 0; k < log.size(); ++k) u1[k] = log.u1(k), u2[k] = log.u2(k);
-  b->blocks = {b->theta};
-  for (int k = h; k < log.size() - h; ++k) {
-    EquationErrorResidual r;
-    r.noise = noise;
-    r.s = {sg.IntervalAverage(log.alpha, k), sg.IntervalAverage(log.v, k), sg.IntervalAverage(log.alpha_dot, k),
-           sg.IntervalAverage(log.beta_dot, k), sg.Derivative(log.v, k, log.Ts), sg.Derivative(log.alpha_dot, k, log.Ts),
-           sg.Derivative(log.beta_dot, k, log.Ts), sg.HeldAverage(u1, k), sg.HeldAverage(u2, k)};
-    auto* cost = new ceres::AutoDiffCostFunction<EquationErrorResidual, 3, kNumPlantParams>(new EquationErrorResidual(r));
-    b->residual_blocks.push_back(b->problem->AddResidualBlock(cost, b->loss.get(), b->theta));
+  b->blocks = {b->block};
+  // The filter takes the median period for every sample: the clock's jitter
+  // then enters as a small extra noise on the derivatives (docs/identification.md).
+  for (const auto& [first, last] : log.segments) {
+    for (int k = first + h; k + h < last; ++k) {
+      EquationErrorResidual r;
+      r.noise = noise;
+      r.torques = &b->torques;
+      r.layout = &b->layout;
+      r.s = {sg.IntervalAverage(log.alpha, k), sg.IntervalAverage(log.v, k), sg.IntervalAverage(log.alpha_dot, k),
+             sg.IntervalAverage(log.beta_dot, k), sg.Derivative(log.v, k, log.Ts), sg.Derivative(log.alpha_dot, k, log.Ts),
+             sg.Derivative(log.beta_dot, k, log.Ts), k};
+      ceres::CostFunction* cost = nullptr;
+      if (b->block_size == kSmallBlock) {
+        cost = new ceres::AutoDiffCostFunction<EquationErrorResidual, 3, kSmallBlock>(new EquationErrorResidual(r));
+      } else {
+        cost = new ceres::AutoDiffCostFunction<EquationErrorResidual, 3, kNumRobotParams>(new EquationErrorResidual(r));
+      }
+      b->residual_blocks.push_back(b->problem->AddResidualBlock(cost, b->loss.get(), b->block));
+    }
+  }
+  if (b->residual_blocks.size() < kMinLogSamples / 2) {
+    throw InputError(fmt::format("{}: {} samples in segments of at least {} are too few for a smoothing window of {}",
+                                 log.file, b->residual_blocks.size(), spec.window, spec.window));
   }
 }
 
+// The fitted channels of row k less the biases the block starts from: a
+// segment's initial state.
+std::array<double, kShootSize> StartingState(const LogData& log, int k, const double* theta) {
+  std::array<double, kShootSize> z;
+  for (int c = 0; c < kShootSize; ++c) z[c] = LoggedShootingChannel(log, c, k) - theta[kShootBias[c]];
+  return z;
+}
+
+// Each stretch of the log without a gap is cut into shooting segments of
+// spec.segment seconds, chained by continuity, its last state observed.
 void BuildMultipleShooting(IdentifyProblem* b, const IdentifySpec& spec, const LogData& log) {
   const int length = std::max(2, static_cast<int>(std::lround(spec.segment / log.Ts)));
-  const int segments = (log.size() - 1) / length;
-  if (segments < 1) throw InputError(fmt::format("{}: shorter than one segment of {} s", log.file, spec.segment));
   const double sigma[kShootSize] = {spec.noise.sigma[kLogV], spec.noise.sigma[kLogAlpha], spec.noise.sigma[kLogAlphaDot],
                                     spec.noise.sigma[kLogBetaDot]};
   b->channels = {kShootingNames[0], kShootingNames[1], kShootingNames[2], kShootingNames[3]};
   b->channel_sigma.assign(sigma, sigma + kShootSize);
-  b->segment_states.resize(segments + 1);
-  for (int i = 0; i <= segments; ++i) {
-    for (int c = 0; c < kShootSize; ++c) b->segment_states[i][c] = LoggedShootingChannel(log, c, i * length);
+  struct Stretch { int first, segments, state; };
+  std::vector<Stretch> stretches;
+  int states = 0;
+  for (const auto& [first, last] : log.segments) {
+    const int segments = (last - first - 1) / length;
+    if (segments < 1) continue;
+    stretches.push_back({first, segments, states});
+    states += segments + 1;
   }
+  if (stretches.empty()) throw InputError(fmt::format("{}: no stretch without a gap is as long as one segment of {} s", log.file, spec.segment));
+  b->segment_states.resize(states);  // not resized again: residual blocks hold pointers into it
   const ScalarLoss loss{spec.loss, spec.loss_scale};
-  b->blocks = {b->theta};
+  b->blocks = {b->block};
   for (auto& z : b->segment_states) b->blocks.push_back(z.data());
-  for (int i = 0; i < segments; ++i) {
-    auto* r = new SegmentResidual{&log, i * length, length, {}, {}, loss};
-    for (int c = 0; c < kShootSize; ++c) {
-      r->sigma[c] = sigma[c];
-      r->continuity_sigma[c] = 0.01 * sigma[c];  // continuity is (nearly) a constraint
+  for (const Stretch& s : stretches) {
+    for (int i = 0; i <= s.segments; ++i) b->segment_states[s.state + i] = StartingState(log, s.first + i * length, b->theta);
+    for (int i = 0; i < s.segments; ++i) {
+      auto* r = new SegmentResidual{&log, &b->torques, &b->layout, s.first + i * length, length, {}, {}, loss};
+      for (int c = 0; c < kShootSize; ++c) {
+        r->sigma[c] = sigma[c];
+        r->continuity_sigma[c] = 0.01 * sigma[c];  // continuity is (nearly) a constraint
+      }
+      ceres::CostFunction* cost = nullptr;
+      if (b->block_size == kSmallBlock) {
+        cost = new ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kShootSize, kShootSize, kSmallBlock>(
+            r, r->num_residuals());
+      } else {
+        cost = new ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kShootSize, kShootSize, kNumRobotParams>(
+            r, r->num_residuals());
+      }
+      b->residual_blocks.push_back(b->problem->AddResidualBlock(cost, nullptr, b->segment_states[s.state + i].data(),
+                                                                b->segment_states[s.state + i + 1].data(), b->block));
     }
-    auto* cost = new ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kShootSize, kShootSize, kNumPlantParams>(
-        r, r->num_residuals());
-    b->residual_blocks.push_back(b->problem->AddResidualBlock(cost, nullptr, b->segment_states[i].data(),
-                                                              b->segment_states[i + 1].data(), b->theta));
+    auto* last = new BoundaryResidual{};
+    for (int c = 0; c < kShootSize; ++c) {
+      last->y[c] = LoggedShootingChannel(log, c, s.first + s.segments * length);
+      last->sigma[c] = sigma[c];
+    }
+    last->loss = loss;
+    last->layout = &b->layout;
+    ceres::CostFunction* cost = nullptr;
+    if (b->block_size == kSmallBlock) {
+      cost = new ceres::AutoDiffCostFunction<BoundaryResidual, kShootSize, kShootSize, kSmallBlock>(last);
+    } else {
+      cost = new ceres::AutoDiffCostFunction<BoundaryResidual, kShootSize, kShootSize, kNumRobotParams>(last);
+    }
+    b->residual_blocks.push_back(
+        b->problem->AddResidualBlock(cost, nullptr, b->segment_states[s.state + s.segments].data(), b->block));
   }
-  auto* last = new BoundaryResidual{};
-  for (int c = 0; c < kShootSize; ++c) {
-    last->y[c] = LoggedShootingChannel(log, c, segments * length);
-    last->sigma[c] = sigma[c];
-  }
-  last->loss = loss;
-  b->residual_blocks.push_back(b->problem->AddResidualBlock(
-      new ceres::AutoDiffCostFunction<BoundaryResidual, kShootSize, kShootSize>(last), nullptr,
-      b->segment_states.back().data()));
 }
 
 // Shows each iteration's cost, and stops the solver at the next iteration
@@ -239,7 +319,7 @@ std::string Combination(const IdentifySpec& spec, const Eigen::VectorXd& directi
   for (std::size_t i = 0; i < spec.free.size(); ++i) {
     const double a = direction[static_cast<int>(i)];
     if (std::abs(a) < 1e-3) continue;
-    names.push_back(kPlantParamNames[spec.free[i].param]);
+    names.push_back(RobotParamName(spec.free[i].param));
     parts.push_back(fmt::format("{:.3g}", a));
   }
   std::string list;
@@ -258,10 +338,29 @@ int FirstSignificant(const Eigen::VectorXd& d) {
   return 0;
 }
 
+bool AtBound(const FreeParameter& f, double value) {
+  return value <= f.lower + 1e-9 * (f.upper - f.lower) || value >= f.upper - 1e-9 * (f.upper - f.lower);
+}
+
 // Throws NotIdentifiable for a direction the fit cannot see; returns the
-// condition number of the Jacobian in relative units.
-double CheckIdentifiable(const IdentifySpec& spec, const Eigen::MatrixXd& H, const double* theta, IdentifyResult* res) {
+// condition number of the Jacobian in relative units. A parameter the fit
+// left at a bound is not asked about: there its effect may vanish (a lag
+// of 0 has no derivative), and Summarise says it ended there.
+double CheckIdentifiable(const IdentifySpec& all, const Eigen::MatrixXd& H_all, const double* theta, IdentifyResult* res) {
+  IdentifySpec spec = all;
+  spec.free.clear();
+  std::vector<int> inside;
+  for (std::size_t i = 0; i < all.free.size(); ++i) {
+    if (AtBound(all.free[i], theta[all.free[i].param])) continue;
+    inside.push_back(static_cast<int>(i));
+    spec.free.push_back(all.free[i]);
+  }
   const int n = static_cast<int>(spec.free.size());
+  if (n == 0) return 1;
+  Eigen::MatrixXd H(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) H(i, j) = H_all(inside[i], inside[j]);
+  }
   Eigen::VectorXd scale(n);
   for (int i = 0; i < n; ++i) {
     const FreeParameter& f = spec.free[i];
@@ -298,7 +397,7 @@ void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Infor
   co.num_threads = 1;
   co.algorithm_type = ceres::SPARSE_QR;
   res->covariance = "sparse_qr";
-  std::vector<std::pair<const double*, const double*>> blocks = {{b->theta, b->theta}};
+  std::vector<std::pair<const double*, const double*>> blocks = {{b->block, b->block}};
   auto cov = std::make_unique<ceres::Covariance>(co);
   if (!cov->Compute(blocks, b->problem.get())) {
     // Rank-deficient Jacobian: the SVD gives a pseudo-inverse instead.
@@ -308,12 +407,12 @@ void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Infor
     cov = std::make_unique<ceres::Covariance>(co);
     if (!cov->Compute(blocks, b->problem.get())) throw NotIdentifiable("the covariance of the estimates cannot be computed");
   }
-  double full[kNumPlantParams * kNumPlantParams];
-  cov->GetCovarianceBlock(b->theta, b->theta, full);
+  double full[kNumRobotParams * kNumRobotParams];
+  cov->GetCovarianceBlock(b->block, b->block, full);
   const int n = static_cast<int>(spec.free.size());
   Eigen::MatrixXd c(n, n);
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) c(i, j) = full[spec.free[i].param * kNumPlantParams + spec.free[j].param];
+    for (int j = 0; j < n; ++j) c(i, j) = full[i * b->block_size + j];
   }
   if (info.score_covariance.size() > 0) {
     c = c * info.score_covariance * c;  // sandwich: (J'J)^-1 cov(score) (J'J)^-1
@@ -331,6 +430,18 @@ void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Infor
   }
 }
 
+// Residuals far above the stated noise: the model does not describe the
+// log, and the commonest reason is a column in other units than it is read in.
+void CheckResiduals(const IdentifyResult& r, std::vector<std::string>* warnings) {
+  for (std::size_t c = 0; c < r.channels.size(); ++c) {
+    const double ratio = r.rms_whitened[c];
+    if (ratio <= kResidualsFar) continue;
+    warnings->push_back(fmt::format("the fit leaves {} residuals {:.3g} times the stated noise: check that column's unit "
+                                    "and scale (degrees read as radians?), the noise levels, and that the log is of this robot",
+                                    r.channels[c], ratio));
+  }
+}
+
 void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res) {
   const int channels = static_cast<int>(b.channels.size());
   res->channels = b.channels;
@@ -339,14 +450,19 @@ void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::ve
   for (int k = 0; k < n; ++k) {
     for (int c = 0; c < channels; ++c) res->rms[c] += r[k * channels + c] * r[k * channels + c];
   }
-  for (int c = 0; c < channels; ++c) res->rms[c] = std::sqrt(res->rms[c] / n) * b.channel_sigma[c];
+  res->rms_whitened.resize(channels);
+  for (int c = 0; c < channels; ++c) {
+    res->rms_whitened[c] = std::sqrt(res->rms[c] / n);
+    res->rms[c] = res->rms_whitened[c] * b.channel_sigma[c];
+  }
   for (ParameterEstimate& e : res->estimates) {
-    const char* name = kPlantParamNames[e.param];
+    const std::string name = RobotParamName(e.param);
     const FreeParameter& f = *std::find_if(spec.free.begin(), spec.free.end(), [&](const FreeParameter& x) { return x.param == e.param; });
-    e.at_bound = e.value <= f.lower + 1e-9 * (f.upper - f.lower) || e.value >= f.upper - 1e-9 * (f.upper - f.lower);
+    e.at_bound = AtBound(f, e.value);
     if (e.at_bound) res->warnings.push_back(fmt::format("{} ended at a bound ({}): its std means little; widen the bounds", name, e.value));
     const double rel = e.std_dev / std::max(std::abs(e.value), 1e-300);
-    if (rel > kPoorlyDetermined) {
+    const bool bias = e.param >= kBiasAlpha && e.param < kActuatorTau;  // near 0 by nature: its std is what counts
+    if (rel > kPoorlyDetermined && !bias) {
       res->warnings.push_back(fmt::format("{} is poorly determined: {:.4g} +- {:.2g} ({})", name, e.value, e.std_dev, e.RelativeStd()));
     }
   }
@@ -359,12 +475,13 @@ std::string ParameterEstimate::RelativeStd() const {
   return fmt::format("{:.2g} %", 100 * std_dev / std::abs(value));
 }
 
-IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log, bool progress) {
+IdentifyResult FitAtDelay(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log, bool progress,
+                          bool statistics) {
   static std::once_flag glog_ready;  // Ceres logs through glog, which wants one initialisation
   std::call_once(glog_ready, [] { google::InitGoogleLogging("twbmr"); });
   const auto t0 = std::chrono::steady_clock::now();
   IdentifyProblem b;
-  InitProblem(&b, nominal, spec);
+  InitProblem(&b, nominal, spec, log);
   if (spec.method == IdentifyMethod::kEquationError) {
     BuildEquationError(&b, spec, log);
   } else {
@@ -380,8 +497,17 @@ IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, co
   res.initial_cost = summary.initial_cost;
   res.final_cost = summary.final_cost;
   res.residuals = summary.num_residuals;
+  for (int j = 0; j < b.layout.n; ++j) b.theta[b.layout.index[j]] = b.block[j];
   res.plant = PlantFromArray(b.theta);
+  for (int i = 0; i < kNumBiases; ++i) res.bias[i] = b.theta[kBiasAlpha + i];
+  res.time_constant = b.theta[kActuatorTau];
   for (const FreeParameter& f : spec.free) res.estimates.push_back({f.param, f.initial, b.theta[f.param], 0, false});
+  // The solver's last evaluation may have been a step it refused.
+  if (b.torques.tau != b.theta[kActuatorTau]) b.torques.Update(log, b.theta[kActuatorTau], b.sg.get());
+  if (!statistics) {
+    res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return res;
+  }
 
   const Information info = EvaluateInformation(&b, spec);
   res.condition = CheckIdentifiable(spec, info.H, b.theta, &res);
@@ -393,29 +519,10 @@ IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, co
   res.std_scale = std::sqrt(std::max(1.0, 2 * res.final_cost / dof));
   ComputeCovariance(&b, spec, info, &res);
   Summarise(b, spec, info.residuals, &res);
+  CheckResiduals(res, &res.warnings);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }
 
-std::vector<Eigen::Vector4d> ResimulateInSegments(const PlantParams& plant, const LogData& log, double segment) {
-  const int length = std::max(1, static_cast<int>(std::lround(segment / log.Ts)));
-  std::vector<Eigen::Vector4d> out(log.size());
-  State s = State::Zero();
-  // Each segment starts from the smoothed logged state: the raw one carries
-  // the sensor noise, which the unstable plant would amplify.
-  const SavitzkyGolay sg(51, 3);
-  const std::vector<double>* channel[kShootSize] = {&log.v, &log.alpha, &log.alpha_dot, &log.beta_dot};
-  for (int k = 0; k < log.size(); ++k) {
-    if (k % length == 0) {
-      const bool inside = k >= sg.half() && k + sg.half() < log.size();
-      for (int c = 0; c < kShootSize; ++c) {
-        s[kShootStateIndex[c]] = inside ? sg.Smooth(*channel[c], k) : (*channel[c])[k];
-      }
-    }
-    for (int c = 0; c < kShootSize; ++c) out[k][c] = s[kShootStateIndex[c]];
-    if (k + 1 < log.size()) s = Rk4Step(plant, s, 0.0, log.Ts, HeldInputs<double>{log.u1(k), log.u2(k)});
-  }
-  return out;
-}
 
 }  // namespace twbmr

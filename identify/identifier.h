@@ -1,6 +1,7 @@
-// Identification of plant parameters from a log with ceres: equation
-// error or multiple shooting, then the covariance of the estimates and a check
-// that the free set is identifiable at all.
+// Identification of a robot from its log with ceres: the plant's parameters,
+// the sensors' biases and the actuator's lag by equation error or multiple
+// shooting, the sensors' latency by a profile over whole samples, then the
+// covariance of the estimates and a check that the free set is identifiable.
 #pragma once
 
 #include <stdexcept>
@@ -15,8 +16,13 @@
 
 namespace twbmr {
 
+// The index ParameterEstimate uses for the latency (kDelayName), after the
+// robot parameters'.
+inline constexpr int kDelayParam = kNumRobotParams;
+std::string EstimateName(int param);
+
 struct ParameterEstimate {
-  int param = 0;  // index in kPlantParamNames
+  int param = 0;  // robot parameter index (core/robot_parameters.h), or kDelayParam
   double initial = 0, value = 0, std_dev = 0;  // std_dev: standard deviation
   bool at_bound = false;
 
@@ -24,13 +30,26 @@ struct ParameterEstimate {
   std::string RelativeStd() const;
 };
 
+// One candidate latency's fit.
+struct LatencyCandidate {
+  int delay = 0;     // samples
+  double cost = 0;   // ceres' final cost
+  double time_constant = 0;  // the lag it found (the job's where not free)
+};
+
 struct IdentifyResult {
   IdentifyMethod method = IdentifyMethod::kEquationError;
-  std::vector<ParameterEstimate> estimates;
+  std::vector<ParameterEstimate> estimates;  // the free parameters, then the latency where profiled
   Eigen::MatrixXd correlation;    // of the estimates, in their order
   PlantParams plant;              // the nominal plant with the estimates in
+  double bias[kNumBiases] = {0, 0, 0, 0};  // the sensors' biases (the job's where not free)
+  double time_constant = 0;       // the actuator's lag (the job's where not free)
+  int delay = 0;                  // the latency, samples
+  bool delay_profiled = false;
+  std::vector<LatencyCandidate> profile;  // every candidate, by delay
   std::vector<std::string> channels;  // residual channels
   std::vector<double> rms;        // RMS residual per channel, in the channel's units
+  std::vector<double> rms_whitened;  // the same in units of the stated noise
   int residuals = 0;
   int iterations = 0;
   std::string termination;
@@ -49,12 +68,21 @@ class NotIdentifiable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// progress: a line on stderr with the solver's iterations and cost.
+// progress: a line on stderr with the solver's iterations and cost, and one
+// per latency candidate.
 IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log, bool progress = false);
 
-// Open-loop re-simulation of the log in segments of `segment` seconds, each
-// started from the (smoothed) logged state, with the logged torques held: what a fit
-// figure compares with the log. Columns v, alpha, alpha_dot, beta_dot.
-std::vector<Eigen::Vector4d> ResimulateInSegments(const PlantParams& plant, const LogData& log, double segment);
+// The log as the fit sees it at latency `delay`: row j's time and torques
+// with the readings of row j + delay, for the rows of each segment that have
+// readings up to `max_delay` later (so that every candidate fits the same
+// rows).
+LogData AlignReadings(const LogData& log, int delay, int max_delay);
+
+// Open-loop re-simulation of an aligned log in stretches of `segment`
+// seconds, each started from the (smoothed) logged state less the biases,
+// with the logged torques through the identified lag: what a fit figure
+// compares with the log. Columns v, alpha, alpha_dot, beta_dot, as the
+// sensors read them (biases included).
+std::vector<Eigen::Vector4d> ResimulateInSegments(const IdentifyResult& r, const LogData& log, double segment);
 
 }  // namespace twbmr

@@ -17,7 +17,18 @@ double LoggedValue(const State& s, int c) {
 
 }  // namespace
 
-LogData MakeSyntheticLog(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const LogSpec& spec) {
+LogData MakeSyntheticLog(const PlantParams& nominal, const Gains& gains, const Scenario& scenario, const LogSpec& spec) {
+  if (scenario.sensors.present && spec.noise_given) {
+    throw InputError(fmt::format("log.noise: scenario {} has sensors, and the log holds what they handed the controller "
+                                 "(their noise, bias and delay); log.noise is for a scenario without sensors",
+                                 scenario.name));
+  }
+  if (!(spec.jitter < scenario.controller.Ts / 2)) {
+    throw InputError(fmt::format("log.jitter: must be below half the sample period ({} s), so that time increases; got {}",
+                                 scenario.controller.Ts / 2, spec.jitter));
+  }
+  Scenario sc = scenario;
+  sc.clock = {spec.jitter, spec.seed};
   RunSummary summary;
   const std::vector<Sample> rows = RecordRun(nominal, gains, sc, &summary);
   if (Failed(summary.outcome)) {
@@ -33,7 +44,10 @@ LogData MakeSyntheticLog(const PlantParams& nominal, const Gains& gains, const S
   for (const Sample& row : rows) {
     log.t.push_back(row.t);
     for (int c = 0; c < kNumLogChannels; ++c) {
-      channels[c]->push_back(LoggedValue(row.s, c) + spec.noise.sigma[c] * rng.Normal());
+      // A robot logs what its sensors handed the controller; without sensors,
+      // logging sensors of their own measure the true state.
+      channels[c]->push_back(sc.sensors.present ? LoggedValue(row.seen, c)
+                                                : LoggedValue(row.s, c) + spec.noise.sigma[c] * rng.Normal());
     }
     // An outlier: one channel of this sample spiked, sign at random.
     if (spec.outlier_fraction > 0 && rng.Uniform() < spec.outlier_fraction) {
@@ -44,6 +58,7 @@ LogData MakeSyntheticLog(const PlantParams& nominal, const Gains& gains, const S
     log.T_L.push_back(row.control.T_L);
     log.T_R.push_back(row.control.T_R);
   }
+  FindSegments(&log, spec.layout.max_gap);
   return log;
 }
 

@@ -1,8 +1,10 @@
 // A synthetic identification log: a closed-loop run of a scenario (whose
 // true plant may differ from the nominal one, and whose torques may carry a
-// known excitation) with seeded Gaussian sensor noise on the states. The
-// torques are logged exactly as applied. The controller sees the true state:
-// the noise models the logging sensors only.
+// known excitation), logged as a robot logs it: the commanded torques, and
+// the readings its sensors handed the controller (docs/model.md §10: noise,
+// bias, delay) where the scenario has sensors, else the true state with
+// seeded Gaussian noise of logging sensors of their own. With log.jitter the
+// sample clock jitters.
 #pragma once
 
 #include "core/gains.h"

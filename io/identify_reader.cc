@@ -1,9 +1,13 @@
 #include "io/identify_reader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
+#include <set>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "io/job_reader.h"
 
@@ -11,12 +15,18 @@ namespace twbmr {
 namespace {
 
 // Parameters identification may free: not the geometry (D, R) nor gravity,
-// which a user measures with a ruler or knows.
+// which a user measures with a ruler or knows; the biases of the channels the
+// fit uses; the actuator's lag.
+constexpr const char* kMayBeFree =
+    "m_p c I_A I_B I_C J K L m_w sensors.bias.alpha sensors.bias.v sensors.bias.alpha_dot sensors.bias.beta_dot "
+    "actuator.time_constant";
+
 bool MayBeFree(const std::string& name) {
   for (const char* n : {"m_p", "c", "I_A", "I_B", "I_C", "J", "K", "L", "m_w"}) {
     if (name == n) return true;
   }
-  return false;
+  const int i = RobotParamIndex(name);
+  return i >= kNumPlantParams;
 }
 
 FreeParameter ReadFreeParameter(MapReader r, int index, double nominal) {
@@ -26,13 +36,75 @@ FreeParameter ReadFreeParameter(MapReader r, int index, double nominal) {
   r.Read("initial", &f.initial);
   if (!r.Read("lower", &f.lower)) r.FailMissing("lower");
   if (!r.Read("upper", &f.upper)) r.FailMissing("upper");
-  if (f.lower < 0) r.Fail("lower", fmt::format("a physical parameter cannot be negative, got {}", f.lower));
+  const bool bias = index >= kBiasAlpha && index < kActuatorTau;
+  if (!bias && f.lower < 0) r.Fail("lower", fmt::format("a physical parameter cannot be negative, got {}", f.lower));
   if (!(f.lower < f.upper)) r.Fail("upper", fmt::format("must be above lower ({}), got {}", f.lower, f.upper));
   if (!(f.initial >= f.lower && f.initial <= f.upper)) {
     r.Fail("initial", fmt::format("must lie in [{}, {}], got {}", f.lower, f.upper, f.initial));
   }
+  // The lag's effect vanishes with all its derivatives at 0: a fit started
+  // there cannot move.
+  if (index == kActuatorTau && !(f.initial > 0)) {
+    r.Fail("initial", fmt::format("must be > 0 (the fit cannot move a lag started at 0; start from a sample period "
+                                  "or a datasheet's value), got {}", f.initial));
+  }
   r.Finish();
   return f;
+}
+
+LogColumn ReadLogColumn(MapReader& columns, const std::string& signal) {
+  LogColumn c;
+  c.where = columns.Locate(signal);
+  const YAML::Node node = columns.Node(signal);
+  if (node.IsScalar()) {
+    c.column = node.Scalar();
+  } else if (node.IsMap()) {
+    MapReader m(node, columns.KeyPath(signal), columns.file());
+    if (!m.Read("column", &c.column)) m.FailMissing("column");
+    if (m.Read("scale", &c.scale) && !(std::isfinite(c.scale) && c.scale != 0)) {
+      m.Fail("scale", fmt::format("must be a finite number other than 0, got {}", c.scale));
+    }
+    if (m.Read("offset", &c.offset) && !std::isfinite(c.offset)) {
+      m.Fail("offset", fmt::format("must be a finite number, got {}", c.offset));
+    }
+    m.Finish();
+  } else {
+    columns.Fail(signal, "expected a column name or {column: NAME, scale: S, offset: O}, got " + Describe(node));
+  }
+  if (c.column.empty()) columns.Fail(signal, "expected a column name, got an empty one");
+  return c;
+}
+
+// `columns:` names the log's column of each signal; those not named are not
+// read. Every signal a fit needs must be named, each column at most once.
+LogLayout ReadLogLayout(MapReader columns) {
+  LogLayout layout;
+  layout.where = Where(columns.file(), columns.node()) + ": " + columns.path();
+  std::vector<std::string> keys = columns.Keys();
+  for (const std::string& key : keys) {
+    int signal = -1;
+    for (int i = 0; i < kNumLogSignals; ++i) {
+      if (key == kLogSignalNames[i]) signal = i;
+    }
+    if (signal < 0) continue;  // Finish names it as unknown
+    layout.columns[signal] = ReadLogColumn(columns, key);
+    for (int i = 0; i < kNumLogSignals; ++i) {
+      if (i != signal && layout.columns[i].column == layout.columns[signal].column) {
+        columns.Fail(key, fmt::format("column '{}' is already {}'s: a column is one signal", layout.columns[i].column,
+                                      kLogSignalNames[i]));
+      }
+    }
+  }
+  for (int i = 0; i < kNumLogSignals; ++i) {
+    columns.Has(kLogSignalNames[i]);  // the keys this place reads, for Finish's message
+  }
+  columns.Finish();
+  for (int i = 0; i < kNumLogSignals; ++i) {
+    if (kLogSignalRequired[i] && layout.columns[i].column.empty()) {
+      columns.FailMissing(kLogSignalNames[i]);
+    }
+  }
+  return layout;
 }
 
 NoiseLevels ReadNoise(MapReader r, bool allow_zero) {
@@ -82,17 +154,31 @@ IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const std::st
   } else {
     r.Fail("method", "expected equation_error or multiple_shooting, got '" + method + "'");
   }
+  if (r.Has("columns")) spec.layout = ReadLogLayout(r.Map("columns"));
+  if (r.Read("max_gap", &spec.layout.max_gap) && !(spec.layout.max_gap >= 1.5)) {
+    r.Fail("max_gap", fmt::format("must be at least 1.5 median sample periods, got {}", spec.layout.max_gap));
+  }
+  if (r.Has("latency")) {
+    MapReader latency = r.Map("latency");
+    spec.latency_where = latency.Locate("max");
+    if (!latency.Read("max", &spec.latency_max)) latency.FailMissing("max");
+    if (spec.latency_max < 0 || spec.latency_max > 100) {
+      latency.Fail("max", fmt::format("must be a whole number of samples from 0 to 100, got {}", spec.latency_max));
+    }
+    latency.Finish();
+  }
   if (!r.Has("free")) r.FailMissing("free");
   MapReader free = r.Map("free");
   const std::vector<std::string> names = free.Keys();
   if (names.empty()) r.Fail("free", "names no parameter to identify");
   for (const std::string& name : names) {
-    if (!MayBeFree(name)) free.Fail(name, "cannot be identified: expected one of m_p c I_A I_B I_C J K L m_w");
-    const int index = PlantParamIndex(name);
-    spec.free.push_back(ReadFreeParameter(free.Map(name), index, PlantParamAt(nominal, index)));
+    if (!MayBeFree(name)) free.Fail(name, std::string("cannot be identified: expected one of ") + kMayBeFree);
+    const int index = RobotParamIndex(name);
+    const double start = index < kNumPlantParams ? PlantParamAt(nominal, index) : 0.0;
+    spec.free.push_back(ReadFreeParameter(free.Map(name), index, start));
   }
   free.Finish();
-  // In the order of kPlantParamNames, the order of the tangent space of the
+  // In the order of RobotParam, the order of the tangent space of the
   // parameter block.
   std::sort(spec.free.begin(), spec.free.end(), [](const FreeParameter& a, const FreeParameter& b) { return a.param < b.param; });
   if (r.Has("noise")) spec.noise = ReadNoise(r.Map("noise"), false);
@@ -119,7 +205,11 @@ LogSpec ReadLogSpec(MapReader r) {
     if (seed < 0) r.Fail("seed", fmt::format("must be >= 0, got {}", seed));
     spec.seed = static_cast<unsigned long>(seed);
   }
-  if (r.Has("noise")) spec.noise = ReadNoise(r.Map("noise"), true);
+  if (r.Has("noise")) {
+    spec.noise = ReadNoise(r.Map("noise"), true);
+    spec.noise_given = true;
+  }
+  if (r.Read("jitter", &spec.jitter)) RequireNonNegative(r, "jitter", spec.jitter);
   if (r.Has("outliers")) {
     MapReader o = r.Map("outliers");
     if (o.Read("fraction", &spec.outlier_fraction) && (spec.outlier_fraction < 0 || spec.outlier_fraction > 1)) {
@@ -130,6 +220,88 @@ LogSpec ReadLogSpec(MapReader r) {
   }
   r.Finish();
   return spec;
+}
+
+namespace {
+
+// "scenarios balance, track" where the job's value differs from the identified one.
+template <class Differs>
+std::string ScenariosWhere(const Job& job, Differs differs) {
+  std::vector<std::string> names;
+  for (const Scenario& sc : job.scenarios) {
+    if (differs(sc)) names.push_back(sc.name);
+  }
+  return names.empty() ? "" : fmt::format("{}", fmt::join(names, ", "));
+}
+
+void Overridden(Job* job, const std::string& key, const std::string& where, const std::string& says, double identified,
+                const std::string& file) {
+  if (where.empty()) return;
+  job->warnings.push_back(fmt::format("{}: {}: the job says {} (scenarios {}), {} identified {:.6g}: the identification wins",
+                                      job->file, key, says, where, file, identified));
+}
+
+}  // namespace
+
+void ApplyIdentifiedRobot(const std::string& path, Job* job) {
+  MapReader root(LoadYamlFile(path), "", path);
+  if (root.Has("sensors")) {
+    MapReader sensors = root.Map("sensors");
+    int delay = -1;
+    if (sensors.Read("delay", &delay)) {
+      if (delay < 0) sensors.Fail("delay", fmt::format("must be >= 0, got {}", delay));
+      const auto differs = [&](const Scenario& sc) { return sc.sensors.delay != delay; };
+      const std::string where = ScenariosWhere(*job, differs);
+      std::set<int> says;
+      for (const Scenario& sc : job->scenarios) {
+        if (differs(sc)) says.insert(sc.sensors.delay);
+      }
+      Overridden(job, "sensors.delay", where, fmt::format("{}", fmt::join(says, " or ")), delay, path);
+      job->sensors.delay = delay;
+      for (Scenario& sc : job->scenarios) {
+        sc.sensors.delay = delay;
+        sc.sensors.present = true;
+      }
+    }
+    if (sensors.Has("bias")) {
+      MapReader bias = sensors.Map("bias");
+      for (int b = 0; b < kNumBiases; ++b) {
+        double value = 0;
+        if (!bias.Read(kBiasChannelNames[b], &value)) continue;
+        const int i = kBiasStateIndex[b];
+        const auto differs = [&](const Scenario& sc) { return sc.sensors.bias[i] != value; };
+        std::set<double> says;
+        for (const Scenario& sc : job->scenarios) {
+          if (differs(sc)) says.insert(sc.sensors.bias[i]);
+        }
+        Overridden(job, std::string("sensors.bias.") + kBiasChannelNames[b], ScenariosWhere(*job, differs),
+                   fmt::format("{}", fmt::join(says, " or ")), value, path);
+        job->sensors.bias[i] = value;
+        for (Scenario& sc : job->scenarios) {
+          sc.sensors.bias[i] = value;
+          sc.sensors.present = true;
+        }
+      }
+      bias.Finish();
+    }
+    sensors.Finish();
+  }
+  if (root.Has("actuator")) {
+    MapReader actuator = root.Map("actuator");
+    double tau = 0;
+    if (actuator.Read("time_constant", &tau)) {
+      RequireNonNegative(actuator, "time_constant", tau);
+      const auto differs = [&](const Scenario& sc) { return sc.actuator.time_constant != tau; };
+      std::set<double> says;
+      for (const Scenario& sc : job->scenarios) {
+        if (differs(sc)) says.insert(sc.actuator.time_constant);
+      }
+      Overridden(job, "actuator.time_constant", ScenariosWhere(*job, differs), fmt::format("{}", fmt::join(says, " or ")),
+                 tau, path);
+      job->actuator.time_constant = tau;
+      for (Scenario& sc : job->scenarios) sc.actuator.time_constant = tau;
+    }
+  }
 }
 
 PlantParams LoadPlantFile(const std::string& path, const PlantParams& base) {

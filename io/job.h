@@ -29,6 +29,9 @@ struct Job {
   std::optional<LogSpec> log;            // the `log:` section (synthetic logs)
   std::optional<Uncertainty> uncertainty;  // the `uncertainty:` section (docs/model.md §11)
   std::optional<CostSpec> robustness;      // what `twbmr robustness` checks (scenarios, requirements)
+  // What reading it found doubtful but not wrong: an identification result
+  // overriding the job's values, say. The commands print them.
+  std::vector<std::string> warnings;
 
   // The scenario of that name, or nullptr.
   const Scenario* FindScenario(const std::string& name) const {

@@ -262,7 +262,7 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
   if (!plant_file.empty()) job.plant = LoadPlantFile(plant_file, job.plant);
   if (!identified_file.empty()) job.plant = LoadPlantFile(identified_file, job.plant);
   if (root.Has("uncertainty")) {
-    job.uncertainty = ReadUncertainty(root.Map("uncertainty"), job.plant, path, identified_file);
+    job.uncertainty = ReadUncertainty(root.Map("uncertainty"), job.plant, path, identified_file, &job.warnings);
   } else if (!identified_file.empty()) {
     job.uncertainty = Uncertainty{};
     job.uncertainty->identified.push_back(LoadIdentifiedDistribution(identified_file, 1.0));
@@ -286,13 +286,21 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
     if (!names.insert(sc.name).second) r.Fail("name", "duplicate scenario name '" + sc.name + "'");
     job.scenarios.push_back(std::move(sc));
   }
+  // The robot the log showed: its latency, biases and lag replace the job's
+  // guesses before the tuning reads its scenarios.
+  if (!identified_file.empty()) ApplyIdentifiedRobot(identified_file, &job);
   if (root.Has("tuning")) job.tuning = ReadTuning(root.Map("tuning"), job);
   if (root.Has("robustness")) {
     MapReader checked = root.Map("robustness");
     if (checked.Has("terms")) checked.Fail("terms", "robustness checks requirements; cost terms belong to tuning stages");
     job.robustness = ReadCost(checked, job);
   }
-  if (root.Has("identify")) job.identify = ReadIdentify(root.Map("identify"), job.plant, path);
+  if (root.Has("identify")) {
+    job.identify = ReadIdentify(root.Map("identify"), job.plant, path);
+    // What is not free is held at the job's values.
+    for (int b = 0; b < kNumBiases; ++b) job.identify->bias[b] = job.sensors.bias[kBiasStateIndex[b]];
+    job.identify->time_constant = job.actuator.time_constant;
+  }
   if (root.Has("log")) {
     job.log = ReadLogSpec(root.Map("log"));
     if (!job.log->scenario.empty() && !job.FindScenario(job.log->scenario)) {

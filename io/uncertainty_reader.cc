@@ -1,5 +1,6 @@
 #include "io/uncertainty_reader.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "base/interrupt.h"
+#include "objectives/identify_spec.h"
 
 namespace twbmr {
 namespace {
@@ -81,12 +83,14 @@ void CheckCorrelation(const MapReader& c, const Eigen::MatrixXd& R, const std::v
   }
 }
 
-// The correlation's rows and columns in the order of `names`.
-Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& names) {
+// The correlation's rows and columns in the order of `names`; `skipped`
+// names a row the file may hold that is not drawn (the latency).
+Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& names, const std::string& skipped) {
   const YAML::Node listed = c.Node("names");
   const YAML::Node matrix = c.Node("matrix");
   const int n = static_cast<int>(names.size());
-  if (!listed.IsSequence() || static_cast<int>(listed.size()) != n) c.Fail("names", "must list the parameters' names");
+  const int rows = n + (skipped.empty() ? 0 : 1);
+  if (!listed.IsSequence() || static_cast<int>(listed.size()) != rows) c.Fail("names", "must list the parameters' names");
   std::vector<int> at(n, -1);  // position in the matrix of names[i]
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < n; ++k) {
@@ -94,11 +98,15 @@ Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& nam
     }
     if (at[i] < 0) c.Fail("names", "does not list parameter '" + names[i] + "'");
   }
-  if (!matrix.IsSequence() || static_cast<int>(matrix.size()) != n) c.Fail("matrix", fmt::format("must have {} rows", n));
+  if (!matrix.IsSequence() || static_cast<int>(matrix.size()) != rows) {
+    c.Fail("matrix", fmt::format("must have {} rows", rows));
+  }
   Eigen::MatrixXd R(n, n);
   for (int i = 0; i < n; ++i) {
     const YAML::Node row = matrix[at[i]];
-    if (!row.IsSequence() || static_cast<int>(row.size()) != n) c.Fail("matrix", fmt::format("row {} must have {} entries", at[i], n));
+    if (!row.IsSequence() || static_cast<int>(row.size()) != rows) {
+      c.Fail("matrix", fmt::format("row {} must have {} entries", at[i], rows));
+    }
     for (int k = 0; k < n; ++k) {
       try {
         R(i, k) = row[at[k]].as<double>();
@@ -120,19 +128,31 @@ IdentifiedDistribution LoadIdentifiedDistribution(const std::string& path, doubl
   IdentifiedDistribution id;
   id.file = path;
   id.scale = scale;
-  std::vector<std::string> names = params.Keys();
+  // The latency is a whole number of samples: applied as it is, not drawn.
+  std::vector<std::string> names;
+  std::string skipped;
+  for (const std::string& name : params.Keys()) {
+    if (name == kDelayName) {
+      skipped = name;
+      params.Map(name);
+    } else {
+      names.push_back(name);
+    }
+  }
   const int n = static_cast<int>(names.size());
   if (n == 0) root.Fail("parameters", "lists no parameter");
   id.value.resize(n);
   Eigen::VectorXd std_dev(n);
   for (int i = 0; i < n; ++i) {
-    id.params.push_back(ParameterIndex(params, names[i]));
+    const int index = RobotParamIndex(names[i]);
+    if (index < 0) params.Fail(names[i], "unknown parameter (a plant parameter, sensors.bias.CHANNEL or actuator.time_constant)");
+    id.params.push_back(index);
     MapReader e = params.Map(names[i]);
     if (!e.Read("value", &id.value[i])) e.FailMissing("value");
     if (!e.Read("std", &std_dev[i])) e.FailMissing("std");
     RequirePositive(e, "std", std_dev[i]);
   }
-  const Eigen::MatrixXd R = root.Has("correlation") ? ReadCorrelation(root.Map("correlation"), names)
+  const Eigen::MatrixXd R = root.Has("correlation") ? ReadCorrelation(root.Map("correlation"), names, skipped)
                                                     : Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd cov = std_dev.asDiagonal() * R * std_dev.asDiagonal();
   const Eigen::LLT<Eigen::MatrixXd> llt(cov);
@@ -155,7 +175,7 @@ void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const s
 }
 
 Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::string& job_file,
-                            const std::string& identified_override) {
+                            const std::string& identified_override, std::vector<std::string>* warnings) {
   Uncertainty u;
   if (r.Read("samples", &u.samples) && (u.samples < 1 || u.samples > kMaxPlantSamples)) {
     r.Fail("samples", fmt::format("must be from 1 to {}, got {}", kMaxPlantSamples, u.samples));
@@ -174,7 +194,15 @@ Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::
   if (!file.empty()) u.identified.push_back(LoadIdentifiedDistribution(file, scale));
   if (r.Has("parameters")) {
     MapReader p = r.Map("parameters");
-    for (const std::string& name : p.Keys()) u.parameters.push_back(ReadDistribution(p.Map(name), ParameterIndex(p, name)));
+    for (const std::string& name : p.Keys()) {
+      u.parameters.push_back(ReadDistribution(p.Map(name), ParameterIndex(p, name)));
+      for (const IdentifiedDistribution& id : u.identified) {
+        if (std::find(id.params.begin(), id.params.end(), u.parameters.back().param) == id.params.end()) continue;
+        warnings->push_back(fmt::format("{}: overrides the {} that {} identified: the job's distribution is drawn after "
+                                        "the identified one and wins",
+                                        p.Locate(name), name, id.file));
+      }
+    }
     p.Finish();
   }
   CheckDraws(u, nominal, u.samples, Where(r.file(), r.node()) + ": " + r.path());

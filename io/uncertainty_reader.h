@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/uncertainty.h"
 #include "io/yaml_reader.h"
@@ -12,12 +13,15 @@ namespace twbmr {
 // identified_override: a result file given on the command line
 // (tune --identified) in place of `identified.file`. Every sample up to
 // `samples` is drawn once here, so that an impossible distribution is an
-// InputError naming the key before anything runs.
+// InputError naming the key before anything runs. A `parameters` entry
+// that overrides an identified parameter adds a warning.
 Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::string& job_file,
-                            const std::string& identified_override);
+                            const std::string& identified_override, std::vector<std::string>* warnings);
 
 // The multivariate normal of an identification result (docs/model.md §8): its
-// parameters in file order, their std and the correlation where it has one.
+// parameters in file order (plant parameters, sensor biases, the actuator's
+// lag; the latency is applied, not drawn), their std and the correlation
+// where it has one.
 IdentifiedDistribution LoadIdentifiedDistribution(const std::string& path, double scale);
 
 // Draws samples 0 .. n-1 of u; an InputError naming `where` when one cannot be drawn.

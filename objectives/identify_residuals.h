@@ -1,20 +1,58 @@
 // Residuals of the two identification methods, templated for ceres' automatic
-// differentiation. The plant parameters are one block of all twelve, in the
-// order of kPlantParamNames; those not free are held by a SubsetManifold.
+// differentiation. The robot's parameters are one block of all of them, in
+// the order of core/robot_parameters.h (the plant's twelve, the sensor
+// biases, the actuator's lag); those not free are held by a SubsetManifold.
 #pragma once
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+#include <ceres/jet.h>
 
 #include "core/plant_model.h"
 #include "core/rk4.h"
 #include "objectives/identify_spec.h"
 #include "objectives/log_data.h"
+#include "objectives/wheel_torques.h"
 
 namespace twbmr {
 
+inline double ValueOf(double x) { return x; }
+template <typename T, int N>
+double ValueOf(const ceres::Jet<T, N>& x) {
+  return x.a;
+}
+
+// A quantity the cache holds at the lag tau0, as a function of the block's
+// tau: value + (tau - tau0) d/dtau, exact to first order, which is all the
+// Jacobian asks for.
+template <typename T>
+T AtLag(double value, double derivative, const T& tau, double tau0) {
+  return T(value) + (tau - T(tau0)) * derivative;
+}
+
+// The solver's parameter block holds the free parameters only, so that the
+// automatic derivatives carry as few directions as there are unknowns:
+// entries 0 .. n-1 are the free parameters in order, any further ones
+// padding held constant; every other robot parameter is a constant here.
+struct BlockLayout {
+  int n = 0;
+  int index[kNumRobotParams] = {};   // the robot parameter of block entry j < n
+  double fixed[kNumRobotParams] = {};  // each robot parameter's value where it is not free
+
+  template <typename T>
+  void Expand(const T* block, T* theta) const {
+    for (int i = 0; i < kNumRobotParams; ++i) theta[i] = T(fixed[i]);
+    for (int j = 0; j < n; ++j) theta[index[j]] = block[j];
+  }
+};
+// Block sizes compiled: this one for up to its count of free parameters,
+// else kNumRobotParams.
+inline constexpr int kSmallBlock = 8;
+
+// The plant's part of the robot parameters.
 template <typename T>
 PlantParamsT<T> PlantFromArray(const T* theta) {
   PlantParamsT<T> p;
@@ -53,9 +91,9 @@ struct ScalarLoss {
 // Equation error: the three equations of docs/model.md §1 at one sample, with
 // accelerations and held torques from the smoothing differentiator.
 struct EquationSample {
-  double alpha, v, alpha_dot, beta_dot;       // smoothed states
+  double alpha, v, alpha_dot, beta_dot;       // smoothed readings
   double v_dot, alpha_ddot, beta_ddot;        // their derivatives
-  double u1, u2;                              // held torque sums seen by the derivatives
+  int k = 0;                                  // the sample, where the wheel torques' cache holds u1, u2
 };
 
 // Standard deviations of the noise the filter leaves on its outputs.
@@ -73,19 +111,29 @@ struct EquationNoise {
 struct EquationErrorResidual {
   EquationSample s;
   EquationNoise noise;
+  const WheelTorques* torques;  // the filtered torques at the block's current lag
+  const BlockLayout* layout;
 
   template <typename T>
-  bool operator()(const T* theta, T* r) const {
+  bool operator()(const T* block, T* r) const {
     using std::cos;
     using std::sqrt;
+    T theta[kNumRobotParams];
+    layout->Expand(block, theta);
     const PlantParamsT<T> p = PlantFromArray(theta);
-    const Mechanics<T> m = ComputeMechanics(p, T(s.alpha), T(s.v), T(s.alpha_dot), T(s.beta_dot));
-    const T e1 = m.a11 * T(s.v_dot) + m.a12 * T(s.alpha_ddot) + m.n1 - T(s.u1) / p.R;
-    const T e2 = m.a12 * T(s.v_dot) + m.a22 * T(s.alpha_ddot) + m.n2 + T(s.u1);
-    const T e3 = m.a33 * T(s.beta_ddot) + m.n3 - p.D / (T(2) * p.R) * T(s.u2);
+    // A constant bias leaves the derivatives alone and shifts the smoothed readings.
+    const T alpha = T(s.alpha) - theta[kBiasAlpha], v = T(s.v) - theta[kBiasV];
+    const T alpha_dot = T(s.alpha_dot) - theta[kBiasAlphaDot], beta_dot = T(s.beta_dot) - theta[kBiasBetaDot];
+    const T& tau = theta[kActuatorTau];
+    const T u1 = AtLag(torques->filtered1[s.k], torques->dfiltered1[s.k], tau, torques->tau);
+    const T u2 = AtLag(torques->filtered2[s.k], torques->dfiltered2[s.k], tau, torques->tau);
+    const Mechanics<T> m = ComputeMechanics(p, alpha, v, alpha_dot, beta_dot);
+    const T e1 = m.a11 * T(s.v_dot) + m.a12 * T(s.alpha_ddot) + m.n1 - u1 / p.R;
+    const T e2 = m.a12 * T(s.v_dot) + m.a22 * T(s.alpha_ddot) + m.n2 + u1;
+    const T e3 = m.a33 * T(s.beta_ddot) + m.n3 - p.D / (T(2) * p.R) * u2;
     // Covariance of (e1, e2): M diag(var v_dot, var alpha_ddot) M plus gravity.
     const T vv = T(noise.v_dot * noise.v_dot), aa = T(noise.alpha_ddot * noise.alpha_ddot);
-    const T grav = p.m_p * p.g * p.L * cos(T(s.alpha)) * T(noise.alpha);
+    const T grav = p.m_p * p.g * p.L * cos(alpha) * T(noise.alpha);
     const T s11 = m.a11 * m.a11 * vv + m.a12 * m.a12 * aa;
     const T s12 = m.a11 * m.a12 * vv + m.a12 * m.a22 * aa;
     const T s22 = m.a12 * m.a12 * vv + m.a22 * m.a22 * aa + grav * grav;
@@ -103,8 +151,9 @@ struct EquationErrorResidual {
 enum ShootingChannel : int { kShootV = 0, kShootAlpha, kShootAlphaDot, kShootBetaDot, kShootSize };
 inline constexpr const char* kShootingNames[kShootSize] = {"v", "alpha", "alpha_dot", "beta_dot"};
 
-// Where each fitted channel sits in the plant's state.
+// Where each fitted channel sits in the plant's state, and its bias in the block.
 inline constexpr int kShootStateIndex[kShootSize] = {kV, kAlpha, kAlphaDot, kBetaDot};
+inline constexpr int kShootBias[kShootSize] = {kBiasV, kBiasAlpha, kBiasAlphaDot, kBiasBetaDot};
 
 // The plant state of a segment's fitted channels; the pose (x, y, beta) is
 // left at 0, since the dynamics of these channels do not depend on it.
@@ -124,12 +173,44 @@ inline double LoggedShootingChannel(const LogData& log, int c, int k) {
   }
 }
 
+// The torques the wheels receive over one sample period of length h through
+// the actuator's lag (docs/model.md §12), from w at the sample time t_k:
+// w(t) = u + (w - u) exp(-(t - t_k) / tau); tau = 0 holds u. RK4 asks at
+// t_k, t_k + h/2 and t_k + h only, so one exponential serves a step.
+template <typename T>
+struct LaggedInputs {
+  T u1, u2, w1, w2;
+  double t_k, h;
+  bool ideal;
+  T half;  // exp(-h / (2 tau))
+
+  LaggedInputs(const T& u1_, const T& u2_, const T& w1_, const T& w2_, const T& tau, double t_k_, double h_, bool ideal_)
+      : u1(u1_), u2(u2_), w1(w1_), w2(w2_), t_k(t_k_), h(h_), ideal(ideal_), half(T(0)) {
+    using std::exp;
+    if (!ideal) half = exp(-T(0.5 * h) / tau);
+  }
+  // exp(-h / tau), the decay over the whole period.
+  T Full() const { return half * half; }
+
+  std::pair<T, T> operator()(double t) const {
+    if (ideal) return {u1, u2};
+    const double s = t - t_k;
+    if (s < 0.25 * h) return {w1, w2};
+    const T e = s < 0.75 * h ? half : Full();
+    return {u1 + (w1 - u1) * e, u2 + (w2 - u2) * e};
+  }
+};
+
 // Output error of one segment of multiple shooting: from its free initial
-// state z0, simulate samples k0 .. k0 + length with the logged torques; the
-// residuals are the whitened misfits of samples k0 .. k0 + length - 1 and the
-// continuity defect against the next segment's initial state z1.
+// state z0, simulate samples k0 .. k0 + length with the logged torques
+// through the lag, each over its own sample period; the residuals are the
+// whitened misfits of the readings (state plus bias) of samples k0 .. k0 +
+// length - 1 and the continuity defect against the next segment's initial
+// state z1.
 struct SegmentResidual {
   const LogData* log;
+  const WheelTorques* torques;
+  const BlockLayout* layout;
   int k0, length;
   double sigma[kShootSize];
   double continuity_sigma[kShootSize];
@@ -138,15 +219,29 @@ struct SegmentResidual {
   int num_residuals() const { return kShootSize * (length + 1); }
 
   template <typename T>
-  bool operator()(const T* z0, const T* z1, const T* theta, T* r) const {
+  bool operator()(const T* z0, const T* z1, const T* block, T* r) const {
+    T theta[kNumRobotParams];
+    layout->Expand(block, theta);
     const PlantParamsT<T> p = PlantFromArray(theta);
     StateT<T> s = ShootingState(z0);
+    const T& tau = theta[kActuatorTau];
+    const bool ideal = ValueOf(tau) <= kIdealLag;
+    T w1 = AtLag(torques->w1[k0], torques->dw1[k0], tau, torques->tau);
+    T w2 = AtLag(torques->w2[k0], torques->dw2[k0], tau, torques->tau);
     for (int m = 0; m < length; ++m) {
       const int k = k0 + m;
       for (int c = 0; c < kShootSize; ++c) {
-        r[kShootSize * m + c] = loss((s[kShootStateIndex[c]] - T(LoggedShootingChannel(*log, c, k))) / T(sigma[c]));
+        const T reading = s[kShootStateIndex[c]] + theta[kShootBias[c]];
+        r[kShootSize * m + c] = loss((reading - T(LoggedShootingChannel(*log, c, k))) / T(sigma[c]));
       }
-      s = Rk4Step(p, s, 0.0, log->Ts, HeldInputs<T>{T(log->u1(k)), T(log->u2(k))});
+      const T u1(log->u1(k)), u2(log->u2(k));
+      const LaggedInputs<T> inputs(u1, u2, w1, w2, tau, log->t[k], log->h(k), ideal);
+      s = Rk4Step(p, s, log->t[k], log->h(k), inputs);
+      if (!ideal) {
+        const T e = inputs.Full();
+        w1 = u1 + (w1 - u1) * e;
+        w2 = u2 + (w2 - u2) * e;
+      }
     }
     for (int c = 0; c < kShootSize; ++c) {
       r[kShootSize * length + c] = (s[kShootStateIndex[c]] - z1[c]) / T(continuity_sigma[c]);
@@ -155,15 +250,18 @@ struct SegmentResidual {
   }
 };
 
-// The last boundary state is observed too.
+// The last boundary state of a stretch of the log is observed too.
 struct BoundaryResidual {
   double y[kShootSize];
   double sigma[kShootSize];
   ScalarLoss loss;
+  const BlockLayout* layout;
 
   template <typename T>
-  bool operator()(const T* z, T* r) const {
-    for (int c = 0; c < kShootSize; ++c) r[c] = loss((z[c] - T(y[c])) / T(sigma[c]));
+  bool operator()(const T* z, const T* block, T* r) const {
+    T theta[kNumRobotParams];
+    layout->Expand(block, theta);
+    for (int c = 0; c < kShootSize; ++c) r[c] = loss((z[c] + theta[kShootBias[c]] - T(y[c])) / T(sigma[c]));
     return true;
   }
 };

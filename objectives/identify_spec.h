@@ -2,8 +2,11 @@
 // how `twbmr log` makes a synthetic log to try it on (the `log:` section).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
+
+#include "core/robot_parameters.h"
 
 namespace twbmr {
 
@@ -16,7 +19,12 @@ struct NoiseLevels {
   double sigma[kNumLogChannels] = {0.005, 0.005, 0.002, 0.002, 0.005, 0.01, 0.01};
 };
 
-// One free plant parameter: its index in kPlantParamNames, start and bounds.
+// The sensors' latency, which is a whole number of samples, is not a
+// parameter of the fit: it is profiled, one fit per candidate, and reported
+// under this name.
+inline constexpr const char* kDelayName = "sensors.delay";
+
+// One free parameter: its robot parameter index (core/robot_parameters.h), start and bounds.
 struct FreeParameter {
   int param = 0;
   double initial = 0;
@@ -25,10 +33,39 @@ struct FreeParameter {
 };
 
 enum class IdentifyMethod { kEquationError, kMultipleShooting };
+
+// The signals a log carries, in SI units once read.
+enum LogSignal : int { kLogT = 0, kLogSigX, kLogSigY, kLogSigBeta, kLogSigAlpha, kLogSigV, kLogSigAlphaDot, kLogSigBetaDot, kLogTL, kLogTR, kNumLogSignals };
+inline constexpr const char* kLogSignalNames[kNumLogSignals] = {"t", "x", "y", "beta", "alpha", "v", "alpha_dot", "beta_dot", "T_L", "T_R"};
+inline constexpr bool kLogSignalRequired[kNumLogSignals] = {true, false, false, false, true, true, true, true, true, true};
+
+// Where a signal stands in a log and how its numbers become SI units:
+// value = scale * number + offset.
+struct LogColumn {
+  std::string column;
+  double scale = 1, offset = 0;
+  std::string where;  // "job.yaml:12:7: identify.columns.alpha", for messages; empty: the default layout
+};
+
+// A log's layout: the column of each signal (empty: not read), and the
+// longest sample period read as jitter rather than as a gap.
+struct LogLayout {
+  std::array<LogColumn, kNumLogSignals> columns;
+  double max_gap = 5;  // in median sample periods: a longer period splits the log into segments
+  std::string where;   // of the `columns:` mapping; empty: the default layout
+
+  // twbmr's own layout: every signal under its own name, in SI units.
+  static LogLayout Default() {
+    LogLayout l;
+    for (int i = 0; i < kNumLogSignals; ++i) l.columns[i].column = kLogSignalNames[i];
+    return l;
+  }
+};
 enum class LossType { kNone, kHuber, kCauchy };
 
 struct IdentifySpec {
   std::string log;  // resolved against the job file's directory
+  LogLayout layout = LogLayout::Default();
   IdentifyMethod method = IdentifyMethod::kEquationError;
   std::vector<FreeParameter> free;
   NoiseLevels noise;
@@ -40,6 +77,14 @@ struct IdentifySpec {
   // Multiple shooting: segment length (s).
   double segment = 0.2;
   int max_iterations = 100;
+  // The latency profile: candidate delays 0 .. latency_max samples (0: the
+  // readings are taken as on time, and no profile is run).
+  int latency_max = 0;
+  std::string latency_where;  // for messages
+  // Values of the parameters not free: the sensor biases and the actuator's
+  // time constant the job states (the plant's come with the plant).
+  double bias[kNumBiases] = {0, 0, 0, 0};
+  double time_constant = 0;
 };
 
 // `twbmr log`: which scenario to run and the noise added to the logged
@@ -50,6 +95,11 @@ struct LogSpec {
   NoiseLevels noise;
   double outlier_fraction = 0;  // fraction of samples with one channel spiked
   double outlier_size = 20;     // spike size, in noise standard deviations
+  bool noise_given = false;     // `noise:` was written (not allowed with a scenario's sensors)
+  // A robot's clock: each sample time off its grid k Ts by up to this (s),
+  // uniformly; 0: the grid.
+  double jitter = 0;
+  LogLayout layout = LogLayout::Default();  // the columns and units to write
 };
 
 }  // namespace twbmr

@@ -117,7 +117,7 @@ py::dict Identification(const Job& job, const py::handle& log_path) {
   IdentifySpec spec = *job.identify;
   if (!log_path.is_none()) spec.log = log_path.cast<std::string>();
   if (spec.log.empty()) throw InputError(job.file + ": identify.log: missing; give it in the job or as log=");
-  const LogData log = ReadLog(spec.log, job.controller.Ts);
+  const LogData log = ReadLog(spec.log, spec.layout);
   IdentifyResult r;
   {
     py::gil_scoped_release release;
@@ -127,7 +127,7 @@ py::dict Identification(const Job& job, const py::handle& log_path) {
   py::array_t<double> values(n), stds(n), covariance({n, n}), correlation({n, n});
   std::vector<std::string> names;
   for (py::ssize_t i = 0; i < n; ++i) {
-    names.push_back(kPlantParamNames[r.estimates[i].param]);
+    names.push_back(EstimateName(r.estimates[i].param));
     values.mutable_at(i) = r.estimates[i].value;
     stds.mutable_at(i) = r.estimates[i].std_dev;
     for (py::ssize_t j = 0; j < n; ++j) {

@@ -46,11 +46,15 @@ std::string FitScript(double t_max) {
 }  // namespace
 
 bool WriteIdentifyReport(const std::string& out_dir, const std::string& job_file, const PlantParams& nominal,
-                         const IdentifySpec& spec, const LogData& log, const IdentifyResult& result) {
+                         const IdentifySpec& spec, const LogData& raw, const IdentifyResult& result) {
   MakeDirectories(out_dir + "/data", "report");
   const double segment = 0.25;  // long enough to see the plant's instability act
-  WriteFileAtomically(out_dir + "/data/fit.csv", FitCsv(log, ResimulateInSegments(result.plant, log, segment),
-                                                        ResimulateInSegments(nominal, log, segment)));
+  // The log as the fit saw it, at the identified latency.
+  const LogData log = AlignReadings(raw, result.delay, result.delay_profiled ? spec.latency_max : 0);
+  IdentifyResult as_nominal = result;
+  as_nominal.plant = nominal;
+  WriteFileAtomically(out_dir + "/data/fit.csv", FitCsv(log, ResimulateInSegments(result, log, segment),
+                                                        ResimulateInSegments(as_nominal, log, segment)));
   // The first seconds: enough to see each segment's drift.
   const double t_max = std::min(log.t.back(), log.t.front() + 4.0);
   const std::string failed = RunGnuplot(out_dir, FitScript(t_max));
@@ -58,8 +62,8 @@ bool WriteIdentifyReport(const std::string& out_dir, const std::string& job_file
 
   fmt::memory_buffer md;
   auto o = std::back_inserter(md);
-  fmt::format_to(o, "# twbmr identification report\n\nJob `{}`, log `{}` ({} samples, Ts = {} s), method {}.\n\n", job_file,
-                 log.file, log.size(), log.Ts,
+  fmt::format_to(o, "# twbmr identification report\n\nJob `{}`, log `{}` ({} samples, median Ts = {:.6g} s), method {}.\n\n", job_file,
+                 log.file, raw.size(), log.Ts,
                  spec.method == IdentifyMethod::kEquationError ? "equation error" : "multiple shooting");
   fmt::format_to(o, "## Estimates\n\n{}\n", FormatEstimatesTable(result));
   fmt::format_to(o, "Fit: {} iterations, {}; cost {:.6g} -> {:.6g}; condition (relative units) {:.3g}; covariance by {}, "
@@ -72,7 +76,7 @@ bool WriteIdentifyReport(const std::string& out_dir, const std::string& job_file
     fmt::format_to(o, "\n");
   }
   fmt::format_to(o, "## Fit\n\nEach {} s segment of the log is re-simulated open loop from its logged state with the logged "
-                    "torques held, once with the identified plant and once with the nominal one.\n\n", segment);
+                    "torques (through the identified lag), once with the identified plant and once with the nominal one.\n\n", segment);
   if (drawn) {
     fmt::format_to(o, "![Logged against re-simulated signals](fit.png)\n");
   } else {

@@ -90,7 +90,7 @@ std::string SamplesCsv(const std::vector<ScenarioRobustness>& results, const std
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
   fmt::format_to(o, "sample,scenario");
-  for (int p : params) fmt::format_to(o, ",{}", kPlantParamNames[p]);
+  for (int p : params) fmt::format_to(o, ",{}", RobotParamName(p));
   fmt::format_to(o, ",noise_seed,outcome");
   for (const std::string& m : MetricNames()) fmt::format_to(o, ",{}", m);
   fmt::format_to(o, "\n");
@@ -245,7 +245,7 @@ std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const 
                      "set ylabel 'settle_all (s)'\nset format x '%.3g'\nset xtics rotate by 30 right\nset key off\n",
                      rows, cols);
     for (std::size_t p = 0; p < params.size(); ++p) {
-      s += fmt::format("set xlabel '{}'\nplot ", kPlantParamNames[params[p]]);
+      s += fmt::format("set xlabel '{}'\nplot ", RobotParamName(params[p]));
       for (std::size_t i = 0; i < results.size(); ++i) {
         const std::string name = GnuplotQuote(results[i].scenario);
         s += fmt::format("{}'samples.csv' using (strcol(2) eq {} ? ${} : 1/0):{} with points pt 7 ps 0.4 title {}", i ? ", " : "",
@@ -418,7 +418,7 @@ std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncert
                  params.empty() ? std::string("nothing (sensor noise only)")
                                 : fmt::format("{}", fmt::join([&] {
                                     std::vector<std::string> names;
-                                    for (int p : params) names.push_back(kPlantParamNames[p]);
+                                    for (int p : params) names.push_back(RobotParamName(p));
                                     return names;
                                   }(), ", ")));
   fmt::format_to(m, "{}\n## Figures\n\n", summary);

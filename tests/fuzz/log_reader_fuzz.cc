@@ -18,13 +18,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::fwrite(data, 1, size, f);
   std::fclose(f);
   try {
-    const twbmr::LogData log = twbmr::ReadLog(path, 0.001);
-    // What ReadLog promises: enough finite, evenly spaced samples.
+    const twbmr::LogData log = twbmr::ReadLog(path);
+    // What ReadLog promises: enough finite samples, time increasing, segments covering every row.
     if (log.size() < twbmr::kMinLogSamples) std::abort();
     for (int k = 0; k < log.size(); ++k) {
       if (!std::isfinite(log.alpha[k]) || !std::isfinite(log.T_L[k])) std::abort();
       if (k > 0 && !(log.t[k] > log.t[k - 1])) std::abort();
     }
+    int next = 0;
+    for (const auto& [first, last] : log.segments) {
+      if (first != next || last <= first) std::abort();
+      next = last;
+    }
+    if (next != log.size()) std::abort();
   } catch (const twbmr::InputError&) {
   }
   return 0;

@@ -135,7 +135,7 @@ TEST(Identify, MultipleShootingRecoversKnownParametersFromNoisyLogs) {
 
 TEST(Identify, ShippedLogMeetsTheTargetsWithEveryTruthInsideTwoSigma) {
   const Example ex;
-  const LogData log = ReadLog(ex.job.identify->log, ex.job.controller.Ts);
+  const LogData log = ReadLog(ex.job.identify->log, ex.job.identify->layout);
   const IdentifyResult r = Identify(ex.job.plant, *ex.job.identify, log);
   ExpectAccurate(ex, r);
   for (double v : ZScores(ex, r)) EXPECT_LE(std::abs(v), 2.0);

@@ -343,15 +343,15 @@ bool AtBound(const FreeParameter& f, double value) {
 }
 
 // Throws NotIdentifiable for a direction the fit cannot see; returns the
-// condition number of the Jacobian in relative units. A parameter the fit
-// left at a bound is not asked about: there its effect may vanish (a lag
-// of 0 has no derivative), and Summarise says it ended there.
+// condition number of the Jacobian in relative units. A lag the fit drove
+// to the ideal actuator is not asked about: its derivative vanishes there
+// by construction, and Summarise says it ended at its bound.
 double CheckIdentifiable(const IdentifySpec& all, const Eigen::MatrixXd& H_all, const double* theta, IdentifyResult* res) {
   IdentifySpec spec = all;
   spec.free.clear();
   std::vector<int> inside;
   for (std::size_t i = 0; i < all.free.size(); ++i) {
-    if (AtBound(all.free[i], theta[all.free[i].param])) continue;
+    if (all.free[i].param == kActuatorTau && theta[kActuatorTau] <= kIdealLag) continue;
     inside.push_back(static_cast<int>(i));
     spec.free.push_back(all.free[i]);
   }

@@ -223,26 +223,38 @@ void AddIdentify(std::vector<JobKey>* t) {
   const LogSpec l;
   t->insert(t->end(), {
       {"identify", "log", "text", "", "--log FILE", "the logged CSV, relative to the job"},
+      {"identify", "columns", "mapping", "", "twbmr's own names", "the log's column for each signal, and its scale to SI units"},
+      {"identify", "max_gap", "number >= 1.5", "median periods", Num(s.layout.max_gap), "a longer sample period splits the log into segments"},
+      {"identify", "latency", "mapping", "", "none", "profile the readings' latency in whole samples"},
       {"identify", "method", "equation_error | multiple_shooting", "", "equation_error", "residuals of the equations of motion, or of simulated segments"},
-      {"identify", "free", "mapping", "", "required", "the plant parameters to identify, with bounds"},
+      {"identify", "free", "mapping", "", "required", "the parameters to identify, with bounds"},
       {"identify", "noise", "mapping", "", "docs/model.md", "standard deviation of each logged channel (weights the residuals)"},
       {"identify", "loss", "mapping", "", "none", "robust loss of the residuals"},
       {"identify", "window", "odd integer >= 5", "samples", Num(s.window), "equation error: Savitzky-Golay window"},
       {"identify", "order", "integer >= 2", "", Num(s.order), "equation error: Savitzky-Golay polynomial order (< window - 1)"},
       {"identify", "segment", "number > 0", "s", Num(s.segment), "multiple shooting: segment length"},
       {"identify", "max_iterations", "integer >= 1", "", Num(s.max_iterations), "Ceres iterations"},
-      {"identify.free", "<parameter>", "mapping", "", "", "a plant parameter to identify"},
-      {"identify.free.<parameter>", "initial", "number", "the parameter's", "the nominal value", "where the solver starts (within the bounds)"},
-      {"identify.free.<parameter>", "lower", "number >= 0", "the parameter's", "required", "lower bound"},
-      {"identify.free.<parameter>", "upper", "number > lower", "the parameter's", "required", "upper bound"},
+      {"identify.free", "<estimate>", "mapping", "", "", "m_p c I_A I_B I_C J K L m_w, sensors.bias.<alpha|v|alpha_dot|beta_dot>, actuator.time_constant"},
+      {"identify.free.<estimate>", "initial", "number", "the parameter's", "the nominal value", "where the solver starts (within the bounds; > 0 for the lag)"},
+      {"identify.free.<estimate>", "lower", "number", "the parameter's", "required", "lower bound (>= 0 but for a bias)"},
+      {"identify.free.<estimate>", "upper", "number > lower", "the parameter's", "required", "upper bound"},
+      {"identify.latency", "max", "integer 0 to 100", "samples", "required", "the largest latency tried; each of 0 .. max is fitted"},
       {"identify.loss", "type", "none | huber | cauchy", "", "none", "the loss"},
       {"identify.loss", "scale", "number > 0", "noise std", Num(s.loss_scale), "where the loss bends"},
   });
   AddChannels(t, "identify.noise", "noise standard deviation", s.noise.sigma);
+  t->push_back({"identify.columns", "<signal>", "text or mapping", "", "t v alpha alpha_dot beta_dot T_L T_R required",
+                "the column of a signal (t x y beta alpha v alpha_dot beta_dot T_L T_R): a name, or {column, scale, offset}"});
+  t->insert(t->end(), {
+      {"identify.columns.<signal>", "column", "text", "", "required", "the column's name in the log's header"},
+      {"identify.columns.<signal>", "scale", "finite number, not 0", "", "1", "SI value = scale x logged number + offset"},
+      {"identify.columns.<signal>", "offset", "finite number", "SI", "0", "added after the scale"},
+  });
   t->insert(t->end(), {
       {"log", "scenario", "text", "", "the first", "twbmr log: the scenario whose run is logged"},
       {"log", "seed", "integer >= 0", "", Num(static_cast<double>(l.seed)), "seed of the noise and outliers"},
-      {"log", "noise", "mapping", "", "docs/model.md", "noise standard deviation added to each logged channel"},
+      {"log", "noise", "mapping", "", "docs/model.md", "noise of logging sensors (a scenario without sensors only; with, the log holds their readings)"},
+      {"log", "jitter", "number in [0, Ts/2)", "s", Num(l.jitter), "each sample time within +- this of k Ts"},
       {"log", "outliers", "mapping", "", "none", "spikes added to the log"},
       {"log.outliers", "fraction", "number in [0, 1]", "", Num(l.outlier_fraction), "fraction of samples with one channel spiked"},
       {"log.outliers", "size", "number > 0", "noise std", Num(l.outlier_size), "spike size"},
@@ -304,6 +316,10 @@ std::vector<std::string> PlaceholderNames(const std::string& placeholder) {
     for (const char* channel : kStateNames) names.push_back(std::string("lowpass.") + channel);
   } else if (placeholder == "<parameter>") {
     names.assign(std::begin(kPlantParamNames), std::end(kPlantParamNames));
+  } else if (placeholder == "<estimate>") {
+    for (int i = 0; i < kNumRobotParams; ++i) names.push_back(RobotParamName(i));
+  } else if (placeholder == "<signal>") {
+    names.assign(std::begin(kLogSignalNames), std::end(kLogSignalNames));
   } else if (placeholder == "<metric>") {
     names = MetricNames();
   } else if (placeholder == "<torque>") {
@@ -336,9 +352,10 @@ std::string DocumentedPlace(const std::string& place) {
   std::size_t from = 0;
   while (!place.empty()) {
     std::size_t dot = place.find('.', from);
-    // A named key may hold a dot itself (a stage frees lowpass.alpha_dot).
-    if (dot != std::string::npos) {
-      const std::size_t next = place.find('.', dot + 1);
+    // A named key may hold dots itself (a stage frees lowpass.alpha_dot,
+    // identification sensors.bias.alpha).
+    for (std::size_t next = dot; next != std::string::npos;) {
+      next = place.find('.', next + 1);
       const std::string dotted = place.substr(from, next == std::string::npos ? std::string::npos : next - from);
       if (!PlaceholderFor(out, dotted).empty()) dot = next;
     }
@@ -386,7 +403,8 @@ std::string FormatJobReference() {
                     "`sensors:` take the keys of the job's own, and override them for that run. `robustness:` "
                     "takes the keys of a stage's `cost:` but `terms`. Names in angle brackets stand for any "
                     "name of their kind: `<gain>` for kx ... zeta (and eps, boundary_layer, lowpass.x ... lowpass.beta_dot), `<parameter>` for "
-                    "a plant parameter, `<metric>` for a metric of `twbmr simulate`'s table, `<torque>` for u1 "
+                    "a plant parameter, `<estimate>` for what identification may free, `<signal>` for a log's "
+                    "signal (t, x, y, beta, alpha, v, alpha_dot, beta_dot, T_L, T_R), `<metric>` for a metric of `twbmr simulate`'s table, `<torque>` for u1 "
                     "or u2.\n");
   std::string place = "-";
   for (const JobKey& k : JobKeys()) {

@@ -41,12 +41,12 @@ struct Example {
 
 const ParameterEstimate& Estimate(const IdentifyResult& r, const std::string& name) {
   for (const ParameterEstimate& e : r.estimates) {
-    if (name == kPlantParamNames[e.param]) return e;
+    if (name == EstimateName(e.param)) return e;
   }
   throw std::runtime_error("no estimate of " + name);
 }
 
-// Issue 4's accuracy targets: m_p within 1 %, c within 5 %, J within 5 %.
+// The accuracy asked of identification: m_p within 1 %, c within 5 %, J within 5 %.
 void ExpectAccurate(const Example& ex, const IdentifyResult& r) {
   const std::pair<const char*, double> tolerance[] = {{"m_p", 0.01}, {"c", 0.05}, {"J", 0.05}};
   for (const auto& [name, tol] : tolerance) {

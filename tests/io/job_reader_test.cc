@@ -130,3 +130,74 @@ TEST(GainsFile, NeedsAllThirteenGains) {
 
 }  // namespace
 }  // namespace twbmr
+
+namespace twbmr {
+namespace {
+
+const std::string kTree = TWBMR_SOURCE_DIR;
+
+bool AnyWarningHas(const Job& job, const std::string& text) {
+  for (const std::string& w : job.warnings) {
+    if (w.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// --identified with a result that found the robot's latency, pitch bias
+// and lag: every scenario takes them, and each key where the job guessed
+// otherwise gets a warning naming it.
+TEST(IdentifiedRobot, ReplacesTheJobsGuessesWithAWarningPerKey) {
+  const std::string result = kTree + "/configs/robot_log_identified.yaml";
+  const Job guessed = LoadJob(kTree + "/configs/robot.yaml");
+  const Job job = LoadJob(kTree + "/configs/robot.yaml", "", result);
+  const YAML::Node file = YAML::LoadFile(result);
+  const int delay = file["sensors"]["delay"].as<int>();
+  const double bias = file["sensors"]["bias"]["alpha"].as<double>();
+  const double tau = file["actuator"]["time_constant"].as<double>();
+  ASSERT_NE(delay, guessed.scenarios[0].sensors.delay);
+  for (const Scenario& sc : job.scenarios) {
+    EXPECT_EQ(sc.sensors.delay, delay) << sc.name;
+    EXPECT_EQ(sc.sensors.bias[kAlpha], bias) << sc.name;
+    EXPECT_EQ(sc.actuator.time_constant, tau) << sc.name;
+  }
+  EXPECT_TRUE(AnyWarningHas(job, "sensors.delay: the job says 2")) << job.warnings.size();
+  EXPECT_TRUE(AnyWarningHas(job, "sensors.bias.alpha"));
+  EXPECT_TRUE(AnyWarningHas(job, "actuator.time_constant: the job says 0.005"));
+  EXPECT_TRUE(guessed.warnings.empty());
+}
+
+// The uncertainty draws the bias and the lag with the plant, from the
+// result's covariance widened by the job's scale (3): over many draws their
+// means and spreads are the file's.
+TEST(IdentifiedRobot, DrawsTheBiasAndTheLagFromTheResultsCovariance) {
+  const std::string result = kTree + "/configs/robot_log_identified.yaml";
+  const Job job = LoadJob(kTree + "/configs/robot.yaml", "", result);
+  const YAML::Node file = YAML::LoadFile(result);
+  const double scale = 3;
+  const int n = 4000;
+  for (const char* name : {"sensors.bias.alpha", "actuator.time_constant"}) {
+    const double value = file["parameters"][name]["value"].as<double>();
+    const double sd = file["parameters"][name]["std"].as<double>();
+    double sum = 0, sum2 = 0;
+    for (int j = 0; j < n; ++j) {
+      const Scenario s = SampleScenario(job.scenarios[0], DrawParameters(*job.uncertainty, job.plant, j), j);
+      const double x = std::string(name) == "actuator.time_constant" ? s.actuator.time_constant : s.sensors.bias[kAlpha];
+      sum += x;
+      sum2 += x * x;
+    }
+    const double mean = sum / n, spread = std::sqrt(sum2 / n - mean * mean);
+    EXPECT_NEAR(mean, value, 4 * scale * sd / std::sqrt(n)) << name;
+    EXPECT_NEAR(spread, scale * sd, 0.1 * scale * sd) << name;
+  }
+}
+
+TEST(IdentifiedRobot, AJobDistributionOverAnIdentifiedParameterIsAWarning) {
+  const std::string job = WriteTemp(std::string(kGood) + "uncertainty:\n  samples: 4\n  identified: {file: " + kTree +
+                                    "/configs/robot_log_identified.yaml}\n  parameters:\n    m_p: {relative: {std: 0.1}}\n");
+  const Job loaded = LoadJob(job);
+  std::remove(job.c_str());
+  EXPECT_TRUE(AnyWarningHas(loaded, "uncertainty.parameters.m_p: overrides the m_p that")) << loaded.warnings.size();
+}
+
+}  // namespace
+}  // namespace twbmr

@@ -29,6 +29,20 @@ TEST(IdentifyCli, TheShippedLogIsReproducedByTwbmrLog) {
   EXPECT_TRUE(sa.str() == sb.str());
 }
 
+TEST(IdentifyCli, TheShippedRobotLogIsReproducedByTwbmrLogInTheRobotsLayout) {
+  // configs/logs/robot.csv: the worked example's log, in its firmware's columns and units.
+  const std::string out = testing::TempDir() + "robot.csv";
+  const Result r = RunTwbmr("log configs/identify_robot_log.yaml --columns-of configs/identify_robot_log.yaml --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream a(out), b(kSource + "/configs/logs/robot.csv");
+  std::stringstream sa, sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  EXPECT_EQ(sa.str().substr(0, sa.str().find('\n')),
+            "time_s,pitch_deg,speed_mps,pitch_rate_dps,yaw_rate_dps,torque_left_Nm,torque_right_Nm");
+  EXPECT_TRUE(sa.str() == sb.str());
+}
+
 TEST(IdentifyCli, AJobOfOnlyPlantAndIdentifyEstimatesTheRobotThatMadeTheLog) {
   // configs/identify_from_log.yaml has no scenarios and no gains; its log
   // comes from a robot with m_p 30 kg, c 0.9 and J 0.03 (configs/identify.yaml).

@@ -33,9 +33,11 @@ FreeParameter ReadFreeParameter(MapReader r, int index, double nominal) {
   FreeParameter f;
   f.param = index;
   f.initial = nominal;
-  r.Read("initial", &f.initial);
+  const bool initial = r.Read("initial", &f.initial);
   if (!r.Read("lower", &f.lower)) r.FailMissing("lower");
   if (!r.Read("upper", &f.upper)) r.FailMissing("upper");
+  // A lag without a start: a tenth of its upper bound, inside the bounds.
+  if (!initial && index == kActuatorTau) f.initial = std::clamp(0.1 * f.upper, f.lower, f.upper);
   const bool bias = index >= kBiasAlpha && index < kActuatorTau;
   if (!bias && f.lower < 0) r.Fail("lower", fmt::format("a physical parameter cannot be negative, got {}", f.lower));
   if (!(f.lower < f.upper)) r.Fail("upper", fmt::format("must be above lower ({}), got {}", f.lower, f.upper));

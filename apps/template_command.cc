@@ -1,126 +1,13 @@
-// twbmr template [--reference]
-// A commented job to start from (the paper's robot, controller and gains, a
-// balancing scenario and one tuning stage), or with --reference the job
-// reference, docs/jobs.md. Both come from the table of io/job_keys.h.
+// twbmr template [--reference]: a commented job to start from, or the job
+// reference (docs/jobs.md).
 #include <iostream>
 #include <memory>
 
-#include <yaml-cpp/yaml.h>
-
 #include "apps/command.h"
-#include "core/controller.h"
-#include "core/gains.h"
-#include "core/plant_params.h"
 #include "io/job_keys.h"
-#include "io/yaml_writer.h"
+#include "io/job_template.h"
 
 namespace twbmr {
-namespace {
-
-// "unit: meaning" of a documented key, as the comment beside it.
-std::string Note(const std::string& place, const std::string& key) {
-  const JobKey* k = FindJobKey(place, key);
-  if (!k) return "";
-  return (k->unit.empty() ? "" : "[" + k->unit + "] ") + k->meaning;
-}
-
-template <class V>
-void Entry(YAML::Emitter& out, const std::string& place, const std::string& key, const V& value) {
-  out << YAML::Key << key << YAML::Value << value << YAML::Comment(Note(place, key));
-}
-
-void EmitPlant(YAML::Emitter& out) {
-  const PlantParams p;
-  out << YAML::Key << "plant" << YAML::Comment(Note("", "plant")) << YAML::Value << YAML::BeginMap;
-  for (int i = 0; i < kNumPlantParams; ++i) Entry(out, "plant", kPlantParamNames[i], YamlFloat{PlantParamAt(p, i)});
-  out << YAML::EndMap;
-}
-
-void EmitController(YAML::Emitter& out) {
-  const ControllerOptions c;
-  out << YAML::Key << "controller" << YAML::Comment(Note("", "controller")) << YAML::Value << YAML::BeginMap;
-  Entry(out, "controller", "type", "ftsmc");
-  Entry(out, "controller", "Ts", YamlFloat{c.Ts});
-  Entry(out, "controller", "substeps", c.substeps);
-  Entry(out, "controller", "q1", c.q1);
-  Entry(out, "controller", "p1", c.p1);
-  Entry(out, "controller", "q2", c.q2);
-  Entry(out, "controller", "p2", c.p2);
-  Entry(out, "controller", "eps", YamlFloat{c.eps});
-  Entry(out, "controller", "boundary_layer", YamlFloat{c.boundary_layer});
-  Entry(out, "controller", "torque_limit", YAML::Null);
-  out << YAML::EndMap;
-}
-
-// The starting set of configs/paper.yaml (docs/tuning.md, "The starting gain set").
-void EmitGains(YAML::Emitter& out) {
-  const double start[kNumGains] = {0.72, 3.3, 0.0125, 0.012, 3.4, 0.0157, 2.07, 11.8, 1.04, 1.28, 14.6, 0.138, 0.14};
-  out << YAML::Key << "gains" << YAML::Comment(Note("", "gains")) << YAML::Value << YAML::BeginMap;
-  for (int i = 0; i < kNumGains; ++i) Entry(out, "gains", kGainNames[i], YamlFloat{start[i]});
-  out << YAML::EndMap;
-}
-
-void EmitScenarios(YAML::Emitter& out) {
-  const std::string s = "scenarios[]";
-  out << YAML::Key << "scenarios" << YAML::Comment(Note("", "scenarios")) << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
-  Entry(out, s, "name", "balance");
-  Entry(out, s, "duration", YamlFloat{10});
-  out << YAML::Key << "initial" << YAML::Comment(Note(s, "initial")) << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "alpha" << YAML::Value << YamlFloat{1} << YAML::EndMap;
-  out << YAML::Key << "reference" << YAML::Comment(Note(s, "reference")) << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "type" << YAML::Value << "hold" << YAML::EndMap;
-  out << YAML::EndMap << YAML::EndSeq;
-}
-
-void EmitTuning(YAML::Emitter& out) {
-  const std::string st = "tuning.stages[]";
-  out << YAML::Key << "tuning" << YAML::Comment(Note("", "tuning")) << YAML::Value << YAML::BeginMap;
-  Entry(out, "tuning", "seed", 1);
-  out << YAML::Key << "stages" << YAML::Comment(Note("tuning", "stages")) << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
-  Entry(out, st, "name", "balancing");
-  out << YAML::Key << "free" << YAML::Comment(Note(st, "free")) << YAML::Value << YAML::BeginMap;
-  const struct { const char* gain; double lower, upper; } free[] = {{"c3", 0.5, 20}, {"c4", 0.001, 5}, {"k2", 0.1, 50}, {"zeta", 0.01, 1}};
-  for (const auto& f : free) {
-    out << YAML::Key << f.gain << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "lower" << YAML::Value
-        << YamlFloat{f.lower} << YAML::Key << "upper" << YAML::Value << YamlFloat{f.upper} << YAML::Key << "scale"
-        << YAML::Value << "log" << YAML::EndMap;
-  }
-  out << YAML::EndMap;
-  out << YAML::Key << "cost" << YAML::Comment(Note(st, "cost")) << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "scenarios" << YAML::Value << YAML::Flow << YAML::BeginSeq << "balance" << YAML::EndSeq;
-  out << YAML::Key << "terms" << YAML::Comment(Note(st + ".cost", "terms")) << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "settle_alpha" << YAML::Value << YamlFloat{1} << YAML::Key << "itae_alpha" << YAML::Value
-      << YamlFloat{1} << YAML::EndMap;
-  out << YAML::Key << "requirements" << YAML::Comment(Note(st + ".cost", "requirements")) << YAML::Value << YAML::Flow
-      << YAML::BeginMap << YAML::Key << "overshoot_alpha" << YAML::Value << YAML::BeginMap << YAML::Key << "max"
-      << YAML::Value << YamlFloat{0.4} << YAML::EndMap << YAML::EndMap;
-  out << YAML::EndMap;
-  out << YAML::Key << "optimizers" << YAML::Comment(Note(st, "optimizers")) << YAML::Value << YAML::BeginSeq;
-  for (const auto& [algorithm, evals] : {std::pair{"GN_CRS2_LM", 2000}, std::pair{"LN_SBPLX", 1000}}) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "algorithm" << YAML::Value << algorithm << YAML::Key
-        << "max_evals" << YAML::Value << evals << YAML::EndMap;
-  }
-  out << YAML::EndSeq;
-  Entry(out, st, "starts", 4);
-  out << YAML::EndMap << YAML::EndSeq << YAML::EndMap;
-}
-
-std::string FormatJobTemplate() {
-  YAML::Emitter out;
-  out << YAML::Comment("A twbmr job to start from (twbmr template). docs/jobs.md lists every key;\n"
-                       "twbmr simulate JOB runs its scenario, twbmr tune JOB tunes its stage.")
-      << YAML::Newline;
-  out << YAML::BeginMap;
-  EmitPlant(out);
-  EmitController(out);
-  EmitGains(out);
-  EmitScenarios(out);
-  EmitTuning(out);
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
-}
-
-}  // namespace
 
 std::function<int()> AddTemplateCommand(CLI::App& app) {
   auto reference = std::make_shared<bool>(false);

@@ -93,12 +93,7 @@ int RunTune(const TuneCommandOptions& o) {
   }
   // The metrics and the report of the set as it was tuned: with its options.
   Job tuned = job;
-  if (r.options_tuned) {
-    tuned.controller.boundary_layer = r.best_set.boundary_layer;
-    tuned.controller.eps = r.best_set.eps;
-    tuned.controller.lowpass = r.best_set.lowpass;
-    for (Scenario& sc : tuned.scenarios) sc = WithOptions(sc, r.best_set);
-  }
+  if (r.options_tuned) ApplyControllerOptions(r.best_set, &tuned, out + "/gains.yaml");
   std::vector<RunMetrics> metrics;
   std::vector<std::string> names;
   // After a stop the best set is written at once. Its metrics and report

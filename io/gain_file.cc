@@ -1,5 +1,10 @@
 #include "io/gain_file.h"
 
+#include <fmt/format.h>
+
+#include "base/input_error.h"
+#include "io/job_reader.h"
+#include "io/yaml_reader.h"
 #include "io/yaml_writer.h"
 
 namespace twbmr {
@@ -40,6 +45,75 @@ std::string FormatGainFile(const GainFile& file, const std::string& comment) {
   }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
+}
+
+namespace {
+
+// Provenance keys are kept as their text: a hand-written gain file may say
+// anything there, and only export quotes them.
+std::string ScalarText(const YAML::Node& root, const char* key) {
+  const YAML::Node n = root[key];
+  return n && n.IsScalar() ? n.Scalar() : std::string();
+}
+
+}  // namespace
+
+GainFile ReadGainFile(const std::string& path) {
+  const YAML::Node node = LoadYamlFile(path);
+  MapReader root(node, "", path);
+  if (!root.Has("gains")) root.FailMissing("gains");
+  GainFile file;
+  file.path = path;
+  if (root.Has("controller")) {
+    MapReader c = root.Map("controller");
+    double value = 0;
+    if (c.Read("boundary_layer", &value)) {
+      RequireNonNegative(c, "boundary_layer", value);
+      file.boundary_layer = value;
+    }
+    if (c.Read("eps", &value)) {
+      RequirePositive(c, "eps", value);
+      file.eps = value;
+    }
+    if (c.Has("lowpass")) file.lowpass = ReadLowpass(c.Map("lowpass"));
+    c.Finish();
+  }
+  file.gains = ReadGains(root.Map("gains"));
+  if (root.Has("plant")) file.plant = ReadPlant(root.Map("plant"), PlantParams{});
+  file.job = ScalarText(node, "job");
+  file.job_hash = ScalarText(node, "job_hash");
+  file.cost = ScalarText(node, "cost");
+  return file;
+}
+
+void ApplyControllerOptions(const GainSet& set, Job* job, const std::string& source) {
+  job->controller.boundary_layer = set.boundary_layer;
+  job->controller.eps = set.eps;
+  job->controller.lowpass = set.lowpass;
+  for (Scenario& sc : job->scenarios) {
+    sc = WithOptions(sc, set);
+    const int i = ChannelAtNyquist(sc.controller.lowpass, sc.controller.Ts);
+    if (i >= 0) {
+      throw InputError(fmt::format("{}: controller.lowpass.{}: {} Hz is not below the Nyquist rate {} Hz of scenario "
+                                   "'{}' (Ts = {} s)", source, kStateNames[i], sc.controller.lowpass[i],
+                                   NyquistRate(sc.controller.Ts), sc.name, sc.controller.Ts));
+    }
+  }
+}
+
+void ApplyGainFileOptions(const GainFile& file, Job* job) {
+  GainSet set{file.gains, job->controller.boundary_layer, job->controller.eps, job->controller.lowpass};
+  if (file.boundary_layer) set.boundary_layer = *file.boundary_layer;
+  if (file.eps) set.eps = *file.eps;
+  if (file.lowpass) set.lowpass = *file.lowpass;
+  ApplyControllerOptions(set, job, file.path);
+}
+
+Gains LoadGainsFile(const std::string& path, Job* job) {
+  const GainFile file = ReadGainFile(path);
+  // The options the set was tuned with go with it (the gain file's controller:).
+  if (job && file.HasOptions()) ApplyGainFileOptions(file, job);
+  return file.gains;
 }
 
 }  // namespace twbmr

@@ -7,13 +7,15 @@
 
 #include <yaml-cpp/emitter.h>
 
+#include "core/gain_set.h"
 #include "core/gains.h"
 #include "core/lowpass.h"
 #include "core/plant_params.h"
+#include "io/job.h"
 
 namespace twbmr {
 
-// What a gain file holds, as read (io/job_reader.h: ReadGainFile).
+// What a gain file holds, as read.
 struct GainFile {
   std::string path;
   Gains gains;
@@ -39,5 +41,22 @@ std::string FormatGainsFlow(const Gains& g);
 // A gain file of the gains and the options it sets (what Python's
 // save_gains writes); comment goes on its first line.
 std::string FormatGainFile(const GainFile& file, const std::string& comment);
+
+// A gain set file (docs/model.md §8): a top-level `gains:` mapping of all 13
+// names; other top-level keys are allowed beside it, and `controller:` holds
+// the options the set was tuned with (boundary_layer, eps, lowpass).
+GainFile ReadGainFile(const std::string& path);
+
+// The set's controller options replace the job's and every scenario's; an
+// InputError naming `source` when a cutoff is not below a scenario's
+// Nyquist rate.
+void ApplyControllerOptions(const GainSet& set, Job* job, const std::string& source);
+
+// The file's options, where it sets them, replace the job's and every
+// scenario's.
+void ApplyGainFileOptions(const GainFile& file, Job* job);
+
+// ReadGainFile, with the options applied to job when given.
+Gains LoadGainsFile(const std::string& path, Job* job = nullptr);
 
 }  // namespace twbmr

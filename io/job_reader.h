@@ -16,17 +16,6 @@ namespace twbmr {
 // job's scale, else 1).
 Job LoadJob(const std::string& path, const std::string& plant_file = "", const std::string& identified_file = "");
 
-// A gain set file (docs/model.md §8): a top-level `gains:` mapping of all 13 names;
-// other top-level keys are allowed beside it, and `controller:` holds the
-// options the set was tuned with (boundary_layer, eps).
-GainFile ReadGainFile(const std::string& path);
-
-// The file's options replace the job's and every scenario's.
-void ApplyGainFileOptions(const GainFile& file, Job* job);
-
-// ReadGainFile, with the options applied to job when given.
-Gains LoadGainsFile(const std::string& path, Job* job = nullptr);
-
 // Building blocks, reused by the tuning and identification sections.
 PlantParams ReadPlant(MapReader r, PlantParams base);
 ControllerOptions ReadController(MapReader r, ControllerOptions base);

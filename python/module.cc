@@ -15,6 +15,7 @@
 #include "identify/identifier.h"
 #include "io/atomic_file.h"
 #include "io/job_reader.h"
+#include "io/job_selection.h"
 #include "io/log_csv.h"
 #include "io/run_csv.h"
 #include "objectives/metrics.h"
@@ -48,19 +49,13 @@ Gains ApplyGains(const py::handle& gains, Job* job) {
   return set.gains;
 }
 
-const Scenario& SelectScenario(const Job& job, const py::handle& name) {
-  if (job.scenarios.empty()) throw InputError(job.file + ": scenarios: missing (this job has none to simulate)");
-  if (name.is_none()) return job.scenarios.front();
-  const std::string wanted = name.cast<std::string>();
-  if (const Scenario* sc = job.FindScenario(wanted)) return *sc;
-  std::vector<std::string> have;
-  for (const Scenario& s : job.scenarios) have.push_back(s.name);
-  throw InputError(fmt::format("{}: no scenario named '{}' (the job has: {})", job.file, wanted, fmt::join(have, ", ")));
+const Scenario& ScenarioOf(const Job& job, const py::handle& name) {
+  return SelectScenario(job, name.is_none() ? std::string() : name.cast<std::string>(), "scenario");
 }
 
 Run RunScenario(Job job, const py::handle& gains, const py::handle& scenario) {
   const Gains g = ApplyGains(gains, &job);
-  const Scenario sc = SelectScenario(job, scenario);
+  const Scenario sc = ScenarioOf(job, scenario);
   RunSummary summary;
   RunMetrics m;
   std::vector<std::vector<double>> columns(kRunCsvColumns);
@@ -82,18 +77,7 @@ Run RunScenario(Job job, const py::handle& gains, const py::handle& scenario) {
 // A stage of the job's tuning by name, or a cost written as a dict (the
 // keys of a stage's `cost:`).
 CostSpec CostOf(const Job& job, const py::handle& stage) {
-  if (py::isinstance<py::str>(stage)) {
-    const std::string name = stage.cast<std::string>();
-    std::vector<std::string> have;
-    if (job.tuning) {
-      for (const StageSpec& s : job.tuning->stages) {
-        if (s.name == name) return s.cost;
-        have.push_back(s.name);
-      }
-    }
-    throw InputError(fmt::format("{}: tuning.stages: no stage named '{}' (the job has: {})", job.file, name,
-                                 have.empty() ? "none" : fmt::format("{}", fmt::join(have, ", "))));
-  }
+  if (py::isinstance<py::str>(stage)) return SelectStage(job, stage.cast<std::string>(), "tuning.stages").cost;
   if (!py::isinstance<py::dict>(stage)) throw InputError("cost: stage must be a stage name or a cost mapping (dict)");
   return ReadCost(MapReader(YamlFromPython(stage), "cost", "<python cost mapping>"), job);
 }

@@ -166,7 +166,7 @@ def test_bad_names_raise(source):
     job = twbmr.load_job(str(source / "configs/paper.yaml"))
     with pytest.raises(twbmr.InputError, match="no scenario named 'balanse'.*balance"):
         twbmr.simulate(job, scenario="balanse")
-    with pytest.raises(twbmr.InputError, match="no stage named 'inner'.*balancing"):
+    with pytest.raises(twbmr.InputError, match="no tuning stage named 'inner'.*balancing"):
         twbmr.cost(job, "inner", job.gains)
     with pytest.raises(twbmr.InputError, match="terms.setle_all"):
         twbmr.cost(job, {"scenarios": ["balance"], "terms": {"setle_all": 1}}, job.gains)

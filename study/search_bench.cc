@@ -1,6 +1,6 @@
-#include "apps/search_bench.h"
+#include "study/search_bench.h"
 
-#include "apps/search_strategy.h"
+#include "study/search_strategy.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,7 +16,9 @@
 #include "base/interrupt.h"
 #include "io/atomic_file.h"
 #include "io/job_reader.h"
+#include "io/job_selection.h"
 #include "report/gnuplot.h"
+#include "tuner/stage_outcome.h"
 #include "tuner/stage_variants.h"
 #include "tuner/tuner.h"
 
@@ -56,11 +58,8 @@ Problem ReadProblem(MapReader r) {
     }
   }
   p.job = LoadJob(Relative(r.file(), job), "", identified.empty() ? "" : Relative(r.file(), identified));
-  const StageSpec* found = nullptr;
-  if (p.job.tuning) {
-    for (const StageSpec& s : p.job.tuning->stages) found = s.name == stage ? &s : found;
-  }
-  if (!found) r.Fail("stage", "no tuning stage named '" + stage + "' in " + job);
+  const StageSpec* found = FindStage(p.job, stage);
+  if (!found) r.Fail("stage", "no tuning stage named '" + stage + "' in " + job + " (it has: " + StageNames(p.job) + ")");
   p.stage = *found;
   if (r.Has("bound")) {
     MapReader b = r.Map("bound");
@@ -130,13 +129,10 @@ Run RunOnce(const Problem& p, const Strategy& s, unsigned long seed, int threads
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.cost = r.final_cost;
   run.evaluations = r.evaluations;
-  const std::vector<Scenario> scenarios = ResolveScenarios(job, job.tuning->stages[0].cost);
-  for (const Scenario& sc : scenarios) {
-    const RunMetrics m = EvaluateScenario(job.plant, r.best_set.gains, WithOptions(sc, r.best_set));
-    run.up = run.up && !Failed(m.outcome);
-    run.settle = std::max(run.settle, ReportedMetric(m, "settle_all"));
-    if (!p.bound_metric.empty()) run.swept = std::max(run.swept, MetricByName(m, p.bound_metric));
-  }
+  const StageOutcome outcome = MeasureOnStage(job, job.tuning->stages[0].cost, r.best_set, p.bound_metric);
+  run.up = outcome.up;
+  run.settle = outcome.settle;
+  run.swept = outcome.swept;
   return run;
 }
 

@@ -1,4 +1,4 @@
-#include "apps/search_strategy.h"
+#include "study/search_strategy.h"
 
 #include <algorithm>
 

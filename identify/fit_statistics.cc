@@ -1,0 +1,228 @@
+#include "identify/fit_statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace twbmr {
+namespace {
+
+// A relative eigenvalue of the scaled information matrix below this is a
+// direction the equations cannot see at all (round-off level), as opposed to
+// one the data merely excites poorly.
+constexpr double kStructuralRcond = 1e-12;
+// Relative standard deviations above this are reported as poorly determined.
+constexpr double kPoorlyDetermined = 0.1;
+// An RMS whitened residual above this many noise standard deviations is a
+// misfit, not noise.
+constexpr double kResidualsFar = 3;
+// Newey-West estimate of cov(sum_k g_k), g_k = J_k' r_k the score of residual
+// block k: the smoothing filter correlates neighbouring samples' residuals, so
+// the plain J'J underestimates the spread of the estimates.
+Eigen::MatrixXd NeweyWestScoreCovariance(const ceres::CRSMatrix& J, const std::vector<double>& r, int rows_per_block, int n_free, int lags) {
+  const int blocks = J.num_rows / rows_per_block;
+  std::vector<Eigen::VectorXd> g(blocks, Eigen::VectorXd::Zero(n_free));
+  for (int row = 0; row < J.num_rows; ++row) {
+    for (int i = J.rows[row]; i < J.rows[row + 1]; ++i) {
+      if (J.cols[i] < n_free) g[row / rows_per_block][J.cols[i]] += J.values[i] * r[row];
+    }
+  }
+  Eigen::MatrixXd score_covariance = Eigen::MatrixXd::Zero(n_free, n_free);
+  for (int lag = 0; lag <= lags; ++lag) {
+    Eigen::MatrixXd acc = Eigen::MatrixXd::Zero(n_free, n_free);
+    for (int k = lag; k < blocks; ++k) acc += g[k] * g[k - lag].transpose();
+    const double w = 1.0 - static_cast<double>(lag) / (lags + 1);
+    score_covariance += lag == 0 ? acc : w * (acc + acc.transpose());
+  }
+  return score_covariance;
+}
+
+// "I_A, I_C and K in proportion 1 : 1 : -0.5": a direction in parameter space.
+std::string Combination(const IdentifySpec& spec, const Eigen::VectorXd& direction) {
+  std::vector<std::string> names, parts;
+  for (std::size_t i = 0; i < spec.free.size(); ++i) {
+    const double a = direction[static_cast<int>(i)];
+    if (std::abs(a) < 1e-3) continue;
+    names.push_back(RobotParamName(spec.free[i].param));
+    parts.push_back(fmt::format("{:.3g}", a));
+  }
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    list += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
+  return names.size() == 1 ? list : list + " in proportion " + fmt::format("{}", fmt::join(parts, " : "));
+}
+
+// Index of the first entry of d that is not negligible (to normalise by it).
+int FirstSignificant(const Eigen::VectorXd& d) {
+  const double big = d.cwiseAbs().maxCoeff();
+  for (int i = 0; i < d.size(); ++i) {
+    if (std::abs(d[i]) > 1e-3 * big) return i;
+  }
+  return 0;
+}
+
+bool AtBound(const FreeParameter& f, double value) {
+  return value <= f.lower + 1e-9 * (f.upper - f.lower) || value >= f.upper - 1e-9 * (f.upper - f.lower);
+}
+
+}  // namespace
+
+// J'J of the whitened problem over all parameter blocks (tangent space,
+// theta's free entries first), reduced onto the free plant parameters by
+// eliminating the segment states (a Schur complement).
+Information EvaluateInformation(IdentifyProblem* b, const IdentifySpec& spec) {
+  const int n_free = static_cast<int>(spec.free.size());
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks.assign(b->blocks.begin(), b->blocks.end());
+  eo.residual_blocks = b->residual_blocks;
+  eo.num_threads = 1;
+  ceres::CRSMatrix J;
+  double cost = 0;
+  Information info;
+  b->problem->Evaluate(eo, &cost, &info.residuals, nullptr, &J);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(J.num_cols, J.num_cols);
+  for (int row = 0; row < J.num_rows; ++row) {
+    for (int i = J.rows[row]; i < J.rows[row + 1]; ++i) {
+      for (int j = J.rows[row]; j < J.rows[row + 1]; ++j) H(J.cols[i], J.cols[j]) += J.values[i] * J.values[j];
+    }
+  }
+  if (spec.method == IdentifyMethod::kEquationError) {
+    info.score_covariance = NeweyWestScoreCovariance(J, info.residuals, static_cast<int>(b->channels.size()), n_free, b->correlation_lags);
+  }
+  const int n_other = J.num_cols - n_free;
+  if (n_other == 0) {
+    info.H = H;
+    return info;
+  }
+  const Eigen::MatrixXd Hss = H.bottomRightCorner(n_other, n_other);
+  const Eigen::MatrixXd Hst = H.bottomLeftCorner(n_other, n_free);
+  info.H = H.topLeftCorner(n_free, n_free) - Hst.transpose() * Hss.ldlt().solve(Hst);
+  return info;
+}
+
+double CheckIdentifiable(const IdentifySpec& all, const Eigen::MatrixXd& H_all, const double* theta, IdentifyResult* res) {
+  IdentifySpec spec = all;
+  spec.free.clear();
+  std::vector<int> inside;
+  for (std::size_t i = 0; i < all.free.size(); ++i) {
+    if (all.free[i].param == kActuatorTau && theta[kActuatorTau] <= kIdealLag) continue;
+    inside.push_back(static_cast<int>(i));
+    spec.free.push_back(all.free[i]);
+  }
+  const int n = static_cast<int>(spec.free.size());
+  if (n == 0) return 1;
+  Eigen::MatrixXd H(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) H(i, j) = H_all(inside[i], inside[j]);
+  }
+  Eigen::VectorXd scale(n);
+  for (int i = 0; i < n; ++i) {
+    const FreeParameter& f = spec.free[i];
+    scale[i] = std::max(std::abs(theta[f.param]), 1e-3 * (f.upper - f.lower));
+  }
+  const Eigen::MatrixXd Hs = scale.asDiagonal() * H * scale.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Hs);
+  const Eigen::VectorXd lambda = eig.eigenvalues();  // ascending
+  const double lmax = std::max(lambda[n - 1], 1e-300);
+  std::string problems;
+  for (int i = 0; i < n; ++i) {
+    if (lambda[i] > kStructuralRcond * lmax) break;
+    Eigen::VectorXd d = scale.asDiagonal() * eig.eigenvectors().col(i);
+    d /= d[FirstSignificant(d)];
+    problems += fmt::format("{}changing {} leaves the fit unchanged", problems.empty() ? "" : "; ", Combination(spec, d));
+  }
+  if (!problems.empty()) {
+    throw NotIdentifiable("the free parameters are not identifiable together: " + problems +
+                          " (free fewer of them, or fix one of each combination at a measured value)");
+  }
+  const double condition = std::sqrt(lmax / std::max(lambda[0], 1e-300));
+  if (condition > 1e4) {
+    Eigen::VectorXd d = scale.asDiagonal() * eig.eigenvectors().col(0);
+    d /= d[FirstSignificant(d)];
+    res->warnings.push_back(fmt::format("the log excites {} only weakly (condition {:.3g} in relative units): "
+                                        "add excitation or fix one of these parameters",
+                                        Combination(spec, d), condition));
+  }
+  return condition;
+}
+
+void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Information& info, IdentifyResult* res) {
+  ceres::Covariance::Options co;
+  co.num_threads = 1;
+  co.algorithm_type = ceres::SPARSE_QR;
+  res->covariance = "sparse_qr";
+  std::vector<std::pair<const double*, const double*>> blocks = {{b->block, b->block}};
+  auto cov = std::make_unique<ceres::Covariance>(co);
+  if (!cov->Compute(blocks, b->problem.get())) {
+    // Rank-deficient Jacobian: the SVD gives a pseudo-inverse instead.
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;
+    res->covariance = "dense_svd";
+    cov = std::make_unique<ceres::Covariance>(co);
+    if (!cov->Compute(blocks, b->problem.get())) throw NotIdentifiable("the covariance of the estimates cannot be computed");
+  }
+  double full[kNumRobotParams * kNumRobotParams];
+  cov->GetCovarianceBlock(b->block, b->block, full);
+  const int n = static_cast<int>(spec.free.size());
+  Eigen::MatrixXd c(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) c(i, j) = full[i * b->block_size + j];
+  }
+  if (info.score_covariance.size() > 0) {
+    c = c * info.score_covariance * c;  // sandwich: (J'J)^-1 cov(score) (J'J)^-1
+    res->covariance += "+newey_west";
+  } else {
+    c *= res->std_scale * res->std_scale;
+  }
+  res->correlation.resize(n, n);
+  for (int i = 0; i < n; ++i) {
+    res->estimates[i].std_dev = std::sqrt(std::max(0.0, c(i, i)));
+    for (int j = 0; j < n; ++j) {
+      const double d = std::sqrt(c(i, i) * c(j, j));
+      res->correlation(i, j) = d > 0 ? c(i, j) / d : (i == j ? 1.0 : 0.0);
+    }
+  }
+}
+
+void CheckResiduals(const IdentifyResult& r, std::vector<std::string>* warnings) {
+  for (std::size_t c = 0; c < r.channels.size(); ++c) {
+    const double ratio = r.rms_whitened[c];
+    if (ratio <= kResidualsFar) continue;
+    warnings->push_back(fmt::format("the fit leaves {} residuals {:.3g} times the stated noise: check that column's unit "
+                                    "and scale (degrees read as radians?), the noise levels, and that the log is of this robot",
+                                    r.channels[c], ratio));
+  }
+}
+
+void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res) {
+  const int channels = static_cast<int>(b.channels.size());
+  res->channels = b.channels;
+  res->rms.assign(channels, 0.0);
+  const int n = static_cast<int>(r.size()) / channels;
+  for (int k = 0; k < n; ++k) {
+    for (int c = 0; c < channels; ++c) res->rms[c] += r[k * channels + c] * r[k * channels + c];
+  }
+  res->rms_whitened.resize(channels);
+  for (int c = 0; c < channels; ++c) {
+    res->rms_whitened[c] = std::sqrt(res->rms[c] / n);
+    res->rms[c] = res->rms_whitened[c] * b.channel_sigma[c];
+  }
+  for (ParameterEstimate& e : res->estimates) {
+    const std::string name = RobotParamName(e.param);
+    const FreeParameter& f = *std::find_if(spec.free.begin(), spec.free.end(), [&](const FreeParameter& x) { return x.param == e.param; });
+    e.at_bound = AtBound(f, e.value);
+    if (e.at_bound) res->warnings.push_back(fmt::format("{} ended at a bound ({}): its std means little; widen the bounds", name, e.value));
+    const double rel = e.std_dev / std::max(std::abs(e.value), 1e-300);
+    const bool bias = e.param >= kBiasAlpha && e.param < kActuatorTau;  // near 0 by nature: its std is what counts
+    if (rel > kPoorlyDetermined && !bias) {
+      res->warnings.push_back(fmt::format("{} is poorly determined: {:.4g} +- {:.2g} ({})", name, e.value, e.std_dev, e.RelativeStd()));
+    }
+  }
+}
+
+}  // namespace twbmr

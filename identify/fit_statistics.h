@@ -1,0 +1,41 @@
+// The statistics of a solved identification problem: the information the
+// Jacobian holds about the free parameters, the identifiability check, the
+// covariance and the residuals' summary. Internal to identify/.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "identify/identifier.h"
+#include "identify/identify_problem.h"
+
+namespace twbmr {
+
+// What the Jacobian at the solution says about the free parameters.
+struct Information {
+  Eigen::MatrixXd H;     // J'J reduced onto the free parameters (segment states eliminated)
+  Eigen::MatrixXd score_covariance;  // HAC estimate of the score covariance (equation error), else empty
+  std::vector<double> residuals;
+};
+
+Information EvaluateInformation(IdentifyProblem* b, const IdentifySpec& spec);
+
+// Throws NotIdentifiable for a direction the fit cannot see; returns the
+// condition number of the Jacobian in relative units. A lag the fit drove
+// to the ideal actuator is not asked about: its derivative vanishes there
+// by construction, and Summarise says it ended at its bound.
+double CheckIdentifiable(const IdentifySpec& spec, const Eigen::MatrixXd& H, const double* theta, IdentifyResult* res);
+
+void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Information& info, IdentifyResult* res);
+
+// The RMS residual per channel, and warnings for estimates at a bound or
+// poorly determined.
+void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res);
+
+// Residuals far above the stated noise: the model does not describe the
+// log, and the commonest reason is a column in other units than it is read in.
+void CheckResiduals(const IdentifyResult& r, std::vector<std::string>* warnings);
+
+}  // namespace twbmr

@@ -10,7 +10,7 @@
 #include "apps/command.h"
 #include "base/input_error.h"
 #include "io/atomic_file.h"
-#include "report/regression.h"
+#include "verify/regression.h"
 
 namespace twbmr {
 namespace {

@@ -13,7 +13,7 @@
 #include "io/job_reader.h"
 #include "io/yaml_reader.h"
 #include "io/uncertainty_reader.h"
-#include "report/robustness.h"
+#include "report/robustness_report.h"
 
 namespace twbmr {
 namespace {

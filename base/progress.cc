@@ -14,8 +14,11 @@ double ProgressLine::Elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
 }
 
-void ProgressLine::Count(double best) {
-  const long done = ++done_;
+void ProgressLine::Count(double best) { Report(++done_, best); }
+
+void ProgressLine::Add(long n) { Report(done_ += n, std::numeric_limits<double>::infinity()); }
+
+void ProgressLine::Report(long done, double best) {
   if (!enabled_) return;
   std::unique_lock<std::mutex> lock(mu_, std::try_to_lock);
   if (!lock.owns_lock()) return;

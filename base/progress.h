@@ -19,11 +19,14 @@ class ProgressLine {
 
   // One more done; best (when finite) is shown as the best so far.
   void Count(double best = std::numeric_limits<double>::infinity());
+  // n more done at once.
+  void Add(long n);
   // Ends the line with the count and the time taken.
   void Finish();
 
  private:
   double Elapsed() const;
+  void Report(long done, double best);
 
   bool enabled_;
   std::string what_, unit_;

@@ -2,17 +2,9 @@
 
 #include <algorithm>
 
+#include "base/statistics.h"
+
 namespace twbmr {
-namespace {
-
-double Median(std::vector<double> x) {
-  const auto mid = x.begin() + static_cast<long>(x.size() / 2);
-  std::nth_element(x.begin(), mid, x.end());
-  return *mid;
-}
-
-}  // namespace
-
 void FindSegments(LogData* log, double max_gap) {
   std::vector<double> periods;
   for (int k = 0; k + 1 < log->size(); ++k) periods.push_back(log->h(k));

@@ -11,7 +11,8 @@ bash scripts/install_deps.sh
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_SANITIZE=ON -DTWBMR_PYTHON=OFF -DTWBMR_MPI=OFF >/dev/null
 targets=(plant_model_test sliding_terms_test simulator_test uncertainty_test sliding_linearisation_test robust_cost_test
          golden_test job_reader_test job_reference_test yaml_writer_test export_header_test batch_evaluator_test
-         tuner_test search_test checkpoint_test identify_test robot_log_test identify_residuals_test spectrum_test)
+         tuner_test search_test checkpoint_test identify_test robot_log_test identify_residuals_test spectrum_test
+         study_test statistics_test)
 cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "base/statistics.h"
 #include "base/interrupt.h"
 #include "io/atomic_file.h"
 #include "io/job_reader.h"
@@ -134,12 +135,6 @@ Run RunOnce(const Problem& p, const Strategy& s, unsigned long seed, int threads
   run.settle = outcome.settle;
   run.swept = outcome.swept;
   return run;
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 std::string ConvergenceScript(const BenchSpec& b, const Problem& p) {

@@ -143,6 +143,7 @@ std::string SweepScript(bool torque, double settle, const SweepFigure& f) {
 
 void FillFront(std::vector<SweepPoint>* points) {
   for (SweepPoint& p : *points) {
+    p.front = std::numeric_limits<double>::quiet_NaN();
     for (const SweepPoint& q : *points) {
       if (q.up && q.swept <= p.value && (std::isnan(p.front) || q.settle < p.front)) p.front = q.settle;
     }

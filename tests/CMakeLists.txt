@@ -59,6 +59,8 @@ twbmr_test(robot_log_test twbmr::identify identify/robot_log_test.cc)
 twbmr_test(identify_residuals_test twbmr::identify identify/identify_residuals_test.cc)
 target_link_libraries(identify_residuals_test PRIVATE Ceres::ceres)
 twbmr_test(spectrum_test twbmr::report report/spectrum_test.cc)
+twbmr_test(study_test twbmr::study study/study_test.cc)
+twbmr_test(statistics_test twbmr::base base/statistics_test.cc)
 twbmr_cli_test(cli_test apps/cli_test.cc)
 # The exported header is compiled by the machine's C++ compiler, as firmware would.
 target_compile_definitions(cli_test PRIVATE TWBMR_CXX="${CMAKE_CXX_COMPILER}")

@@ -1,7 +1,7 @@
 // Monte-Carlo verification of a gain set (`twbmr robustness`): every
-// scenario run on plant samples 0 .. n-1 of the job's uncertainty (docs/model.md §11),
-// then fall rates, requirement fractions with Wilson intervals, metric
-// quantiles, DIR/samples.csv and DIR/report.md with its figures.
+// scenario run on plant samples 0 .. n-1 of the job's uncertainty
+// (docs/model.md §11), each run's metrics and envelope trace kept.
+// report/robustness_report.h summarises them.
 #pragma once
 
 #include <string>
@@ -23,6 +23,14 @@ struct RobustnessOptions {
 };
 
 // One sample's run of one scenario.
+// Rows kept for the envelopes: one in kTraceStride.
+inline constexpr int kTraceStride = 10;
+
+// The metrics of one run, and its alpha and e_x every kTraceStride-th row
+// (with their times when t is given).
+RunMetrics TraceRun(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const Bands& bands,
+                    std::vector<float>* alpha, std::vector<float>* e_x, std::vector<float>* t = nullptr);
+
 struct SampleRun {
   int sample = 0;
   std::vector<std::pair<int, double>> drawn;  // plant parameters of the sample
@@ -52,13 +60,5 @@ inline constexpr double kMaxRobustnessBytes = 8.0 * (1 << 30);
 // On ranks other than 0 of an MPI job the runs are evaluated but not kept.
 std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains, const CostSpec& criteria,
                                               const RobustnessOptions& options);
-
-// Wilson score interval of k successes in n trials at 95 %.
-std::pair<double, double> WilsonInterval(int k, int n);
-
-// The printed summary; writes samples.csv and report.md (with figures) into
-// options.out_dir when it is not empty.
-std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncertainty& u, const CostSpec& criteria,
-                                const std::vector<ScenarioRobustness>& results, const RobustnessOptions& options);
 
 }  // namespace twbmr

@@ -1,4 +1,4 @@
-#include "report/regression.h"
+#include "verify/regression.h"
 
 #include <filesystem>
 #include <iterator>

@@ -1,0 +1,18 @@
+// The summary of a Monte-Carlo verification (verify/robustness.h): fall
+// rates, requirement fractions with Wilson intervals, metric quantiles, and
+// DIR/samples.csv, DIR/summary.csv and DIR/report.md with its figures.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "verify/robustness.h"
+
+namespace twbmr {
+
+// The printed summary; writes samples.csv and report.md (with figures) into
+// options.out_dir when it is not empty.
+std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncertainty& u, const CostSpec& criteria,
+                                const std::vector<ScenarioRobustness>& results, const RobustnessOptions& options);
+
+}  // namespace twbmr

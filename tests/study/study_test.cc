@@ -1,0 +1,68 @@
+// The arithmetic of studies: a sweep's front, and the budget a search
+// strategy spends, against values worked out by hand.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "study/search_strategy.h"
+#include "study/sweep.h"
+#include "tuner/tuner.h"
+
+namespace twbmr {
+namespace {
+
+SweepPoint At(double value, double swept, double settle, bool up = true) {
+  SweepPoint p;
+  p.value = value;
+  p.swept = swept;
+  p.settle = settle;
+  p.up = up;
+  p.front = up ? settle : NAN;
+  return p;
+}
+
+// For each bound the fastest set of the sweep that meets it: a looser
+// bound's own slower set is beaten by a tighter one's, a set over its own
+// bound counts only for looser ones, a fallen set for none.
+TEST(Sweep, TheFrontIsTheFastestSetOfTheSweepWithinEachBound) {
+  std::vector<SweepPoint> points = {At(0.2, 0.19, 5), At(0.3, 0.25, 3), At(0.4, 0.41, 2), At(0.5, 0.3, 4),
+                                    At(0.6, 0.1, 1, false)};
+  FillFront(&points);
+  EXPECT_EQ(points[0].front, 5);
+  EXPECT_EQ(points[1].front, 3);
+  EXPECT_EQ(points[2].front, 3);  // its own 2 s set overshoots 0.41 > 0.4
+  EXPECT_EQ(points[3].front, 2);
+  EXPECT_EQ(points[4].front, 2);  // the fallen set counts for none
+  std::vector<SweepPoint> none = {At(0.1, 0.2, 1)};
+  FillFront(&none);
+  EXPECT_TRUE(std::isnan(none[0].front));
+}
+
+// 1000 evaluations, 30.3 % screening, 24 starts of one subplex: 29 each
+// ((1000 - 303) / 24, rounded down), the screening takes the rest, 304.
+TEST(SearchStrategy, APosedStageSpendsExactlyItsBudget) {
+  StageSpec stage;
+  stage.name = "s";
+  Strategy s;
+  s.name = "screen_sbplx";
+  s.screen = 0.303;
+  s.starts = 24;
+  OptimizerSpec sbplx;
+  sbplx.algorithm = "LN_SBPLX";
+  s.optimizers = {{sbplx, 1.0}};
+  const StageSpec posed = Posed(stage, s, 1000);
+  EXPECT_EQ(posed.screen, 304);
+  EXPECT_EQ(posed.starts, 24);
+  ASSERT_EQ(posed.optimizers.size(), 1u);
+  EXPECT_EQ(posed.optimizers[0].max_evals, 29);
+  EXPECT_EQ(StageBudget(posed), 1000);
+  // Two optimizers sharing 40 : 60 of each start's 29: 11 and the rest, 18.
+  s.optimizers = {{sbplx, 0.4}, {sbplx, 0.6}};
+  const StageSpec shared = Posed(stage, s, 1000);
+  EXPECT_EQ(shared.optimizers[0].max_evals, 11);
+  EXPECT_EQ(shared.optimizers[1].max_evals, 18);
+  EXPECT_EQ(StageBudget(shared), 1000);
+}
+
+}  // namespace
+}  // namespace twbmr

@@ -83,6 +83,7 @@ struct Evaluation {
   double t_fail = 0;                    // when it fell
   std::vector<RunMetrics> metrics;      // per scenario, in spec order (empty when pruned)
   std::string Describe() const;         // "completed", "pruned", "fell at 0.42 s in balance", ...
+  bool StaysUp() const { return !pruned && worst == Outcome::kCompleted; }  // every run completed
 };
 
 }  // namespace twbmr

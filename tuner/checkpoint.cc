@@ -116,8 +116,11 @@ std::vector<HistoryRow> ReadCheckpoint(const std::string& path, const std::strin
   }
   std::vector<HistoryRow> history;
   for (const CsvRow<6>& row : rows) {
+    // The outcome column is Evaluation::Describe()'s text: "completed" is a
+    // set whose every run completed.
+    const bool stays_up = row.cells[5] == "completed";
     history.push_back({CsvInt(row, 0, path), CsvInt(row, 1, path), CsvInt(row, 2, path),
-                       CsvNumber(row.cells[3], path, row.line, "cost"), row.cells[5], ParsePoint(row, path)});
+                       CsvNumber(row.cells[3], path, row.line, "cost"), row.cells[5], ParsePoint(row, path), stays_up});
   }
   return history;
 }

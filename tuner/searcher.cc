@@ -18,14 +18,15 @@ const HistoryRow* Searcher::Replayed(const std::vector<double>& z, std::size_t a
   return &row;
 }
 
-void Searcher::Record(const std::vector<double>& z, double cost, const std::string& outcome, bool replayed) {
-  result_.history.push_back({stage_, start_, static_cast<int>(result_.history.size()), cost, outcome, z});
+void Searcher::Record(const std::vector<double>& z, double cost, const std::string& outcome, bool stays_up,
+                      bool replayed) {
+  result_.history.push_back({stage_, start_, static_cast<int>(result_.history.size()), cost, outcome, z, stays_up});
   if (!replayed && on_record_ && *on_record_) (*on_record_)(result_.history.back());
   ++spent_;
   if (cost < result_.best_cost) {
     result_.best_cost = cost;
     result_.z_best = z;
-    result_.best_stays_up = outcome == Evaluation{}.Describe();  // completed every scenario
+    result_.best_stays_up = stays_up;
   }
 }
 
@@ -52,9 +53,9 @@ std::vector<double> Searcher::Costs(const std::vector<std::vector<double>>& poin
   for (std::size_t i = 0; i < n; ++i) {
     if (replayed[i]) {
       ++result_.replayed;
-      Record(points[i], replayed[i]->cost, replayed[i]->outcome, true);
+      Record(points[i], replayed[i]->cost, replayed[i]->outcome, replayed[i]->stays_up, true);
     } else {
-      Record(points[i], answers[next].cost, answers[next].Describe(), false);
+      Record(points[i], answers[next].cost, answers[next].Describe(), answers[next].StaysUp(), false);
       ++next;
     }
     costs.push_back(result_.history.back().cost);

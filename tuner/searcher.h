@@ -18,8 +18,9 @@ struct HistoryRow {
   int start = 0;       // -1: the stage's screening design
   int evaluation = 0;  // within the start
   double cost = 0;
-  std::string outcome;
+  std::string outcome;    // Evaluation::Describe(), as the history and the checkpoint write it
   std::vector<double> z;  // the point, in search coordinates (checkpoints replay it)
+  bool stays_up = false;  // every run completed (Evaluation::StaysUp())
 };
 
 struct StartResult {
@@ -62,7 +63,7 @@ class Searcher {
   StartResult& result() { return result_; }
 
  private:
-  void Record(const std::vector<double>& z, double cost, const std::string& outcome, bool replayed);
+  void Record(const std::vector<double>& z, double cost, const std::string& outcome, bool stays_up, bool replayed);
   const HistoryRow* Replayed(const std::vector<double>& z, std::size_t ahead) const;
 
   CostBroker* broker_;

@@ -108,11 +108,13 @@ std::vector<double> Screen(const std::vector<std::vector<double>>& design, const
       if (next < asked.size() && asked[next] == i) {
         row.cost = answers[next].cost;
         row.outcome = answers[next].Describe();
+        row.stays_up = answers[next].StaysUp();
         ++next;
         if (on_record) on_record(row);
       } else {
         row.cost = (*replay)[i].cost;
         row.outcome = (*replay)[i].outcome;
+        row.stays_up = (*replay)[i].stays_up;
         ++out->replayed;
       }
       costs.push_back(row.cost);
@@ -300,7 +302,7 @@ TuneResult Tune(const Job& job, const TuningSpec& spec, const TuneOptions& optio
         if (out.history[i].cost < s.best_cost) {
           s.best_cost = out.history[i].cost;
           s.z_best = out.history[i].z;
-          s.best_stays_up = out.history[i].outcome == Evaluation{}.Describe();
+          s.best_stays_up = out.history[i].stays_up;
         }
       }
       s.terminations = {"FORCED_STOP"};

@@ -68,6 +68,7 @@ int RunTune(const TuneCommandOptions& o) {
   const std::string checkpoint = out + "/checkpoint.csv";
   if (!o.resume.empty()) options.replay = ReadCheckpoint(checkpoint, job_hash, options.seed);
   CheckTuning(job, *job.tuning);  // before any file is created
+  options.checked = true;
   // Every rank of an MPI job runs the search; rank 0 alone writes.
   const bool writes = IsRootProcess();
   std::unique_ptr<FolderLock> folder;

@@ -41,6 +41,8 @@ struct TuneOptions {
   // Serve the searchers in lockstep batches even in this process (the
   // result is the same either way; tests compare the two).
   bool lockstep = false;
+  // The caller has run CheckTuning on this job (before creating its files).
+  bool checked = false;
 };
 
 struct StageResult {

@@ -2,7 +2,6 @@
 // parse -> load and validate -> run -> write.
 #pragma once
 
-#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -30,12 +29,6 @@ std::function<int()> AddTemplateCommand(CLI::App& app);
 // More threads than this is a mistake, not a machine: OpenMP fails to create
 // them (or the run thrashes) long before.
 inline constexpr int kMaxThreads = 256;
-
-// --threads N, 0 (OpenMP's default) to kMaxThreads; beyond: a usage error
-// (exit 2) before any work.
-// A seed given on the command line: any whole number from 0 to 2^64 - 1,
-// exactly; InputError (exit 2) otherwise.
-std::uint64_t ParseSeedOption(const std::string& text);
 
 inline CLI::Option* AddThreadsOption(CLI::App* sub, int* threads, const std::string& help) {
   return sub->add_option("--threads", *threads, help)->check(CLI::Range(0, kMaxThreads));

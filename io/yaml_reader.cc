@@ -223,4 +223,12 @@ void RequireNonNegative(MapReader& r, const std::string& key, double value) {
   if (!(value >= 0)) r.Fail(key, fmt::format("must be >= 0, got {}", value));
 }
 
+std::uint64_t ParseSeedOption(const std::string& text) {
+  std::uint64_t seed = 0;
+  if (!ParseUint64(text, &seed)) {
+    throw InputError("--seed: expected a whole number from 0 to 18446744073709551615, got '" + text + "'");
+  }
+  return seed;
+}
+
 }  // namespace twbmr

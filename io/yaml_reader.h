@@ -85,6 +85,9 @@ void SetKeyObserver(KeyObserver observer);
 // in files and on the command line); false for anything else.
 bool ParseUint64(const std::string& text, std::uint64_t* out);
 
+// A --seed option's text as a seed; an InputError naming --seed otherwise.
+std::uint64_t ParseSeedOption(const std::string& text);
+
 // Scalar text of a node for messages.
 std::string Describe(const YAML::Node& node);
 

@@ -19,6 +19,8 @@
 #include "io/run_csv.h"
 #include "io/csv_columns.h"
 #include "report/metrics_table.h"
+#include "report/on_robot.h"
+#include "report/paper_claims.h"
 
 namespace twbmr {
 namespace {
@@ -30,22 +32,27 @@ struct Figure {
 
 std::string Csv(const std::string& scenario) { return GnuplotQuote("data/" + FileStem(scenario) + ".csv"); }
 
-// Column numbers of the run CSV (1-based for gnuplot).
-enum Col { cT = 1, cX, cY, cBeta, cAlpha, cV, cAlphaDot, cBetaDot, cU1, cU2, cTL, cTR, cEx, cEy, cEbeta, cXd, cYd };
+// The run CSV's column of that name (io/run_csv.h), 1-based for gnuplot.
+constexpr int Col(std::string_view name) {
+  for (int i = 0; i < kRunCsvColumns; ++i) {
+    if (name == kRunCsvNames[i]) return i + 1;
+  }
+  return 0;
+}
 
 std::string Line(const std::string& sc, int col, const std::string& title) {
-  return fmt::format("{} using {}:{} with lines lw 2 title {}", Csv(sc), static_cast<int>(cT), col, GnuplotQuote(title));
+  return fmt::format("{} using {}:{} with lines lw 2 title {}", Csv(sc), Col("t"), col, GnuplotQuote(title));
 }
 
 // Torques chatter: thin lines, so that the band they fill reads as a band.
 std::string ThinLine(const std::string& sc, int col, const std::string& title) {
-  return fmt::format("{} using {}:{} with lines lw 0.5 title {}", Csv(sc), static_cast<int>(cT), col, GnuplotQuote(title));
+  return fmt::format("{} using {}:{} with lines lw 0.5 title {}", Csv(sc), Col("t"), col, GnuplotQuote(title));
 }
 
 // The wheel torques of a scenario: the whole run, and its first half second
 // where the reaching phase is.
 std::string TorquePanels(const std::string& sc) {
-  const std::string both = ThinLine(sc, cTL, "T_L") + ", " + ThinLine(sc, cTR, "T_R");
+  const std::string both = ThinLine(sc, Col("T_L"), "T_L") + ", " + ThinLine(sc, Col("T_R"), "T_R");
   return "set ylabel 'torque (N m)'\nset title " + GnuplotQuote(sc) + "\nplot " + both + "\n" +
          "set title " + GnuplotQuote(sc + ", first 0.5 s") + "\nset xrange [0:0.5]\nplot " + both + "\nset xrange [*:*]\n";
 }
@@ -54,10 +61,10 @@ std::string TorquePanels(const std::string& sc) {
 // and torques, under its own name.
 std::string ScenarioFigure(const std::string& sc) {
   return "set multiplot layout 3,1 title " + GnuplotQuote("Scenario " + sc) + "\n" +
-         "set ylabel 'error (m, rad)'\nplot " + Line(sc, cEx, "e_x (m)") + ", " + Line(sc, cEy, "e_y (m)") + ", " +
-         Line(sc, cEbeta, "e_beta (rad)") + "\n"
-         "set ylabel 'v (m/s), alpha (rad)'\nplot " + Line(sc, cV, "v (m/s)") + ", " + Line(sc, cAlpha, "alpha (rad)") + "\n"
-         "set ylabel 'torque (N m)'\nplot " + ThinLine(sc, cTL, "T_L") + ", " + ThinLine(sc, cTR, "T_R") + "\n"
+         "set ylabel 'error (m, rad)'\nplot " + Line(sc, Col("e_x"), "e_x (m)") + ", " + Line(sc, Col("e_y"), "e_y (m)") + ", " +
+         Line(sc, Col("e_beta"), "e_beta (rad)") + "\n"
+         "set ylabel 'v (m/s), alpha (rad)'\nplot " + Line(sc, Col("v"), "v (m/s)") + ", " + Line(sc, Col("alpha"), "alpha (rad)") + "\n"
+         "set ylabel 'torque (N m)'\nplot " + ThinLine(sc, Col("T_L"), "T_L") + ", " + ThinLine(sc, Col("T_R"), "T_R") + "\n"
          "unset multiplot\n";
 }
 
@@ -117,16 +124,16 @@ std::vector<Figure> PaperFigures(const Job& job, const std::string& history_file
   const std::string balance = BalanceTitle(job), track = TrackTitle(job);
   f.push_back({"fig3_balance.png", "Fig. 3: " + balance,
                "set multiplot layout 2,1 title " + GnuplotQuote(balance) + "\n"
-               "set ylabel 'position error (m)'\nplot " + Line("balance", cEx, "e_x") + ", " + Line("balance", cEy, "e_y") + "\n"
-               "set ylabel 'v (m/s), alpha (rad)'\nplot " + Line("balance", cV, "v (m/s)") + ", " + Line("balance", cAlpha, "alpha (rad)") + "\n"
+               "set ylabel 'position error (m)'\nplot " + Line("balance", Col("e_x"), "e_x") + ", " + Line("balance", Col("e_y"), "e_y") + "\n"
+               "set ylabel 'v (m/s), alpha (rad)'\nplot " + Line("balance", Col("v"), "v (m/s)") + ", " + Line("balance", Col("alpha"), "alpha (rad)") + "\n"
                "unset multiplot\n", {"balance"}});
   f.push_back({"fig4_track.png", "Fig. 4: " + track,
                "set multiplot layout 2,2 title " + GnuplotQuote(track) + "\n"
                "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset title 'path'\nplot " + Csv("track") + " using 2:3 with lines lw 2 title 'robot', " +
                    Csv("track") + " using 16:17 with lines lw 2 dt 2 title 'reference'\n"
-               "set xlabel 't (s)'\nset ylabel 'error (m, rad)'\nset title 'errors'\nplot " + Line("track", cEx, "e_x (m)") + ", " + Line("track", cEy, "e_y (m)") + ", " + Line("track", cEbeta, "e_beta (rad)") + "\n"
-               "set ylabel 'v (m/s)'\nset title 'speed'\nplot " + Line("track", cV, "v") + "\n"
-               "set ylabel 'alpha (rad)'\nset title 'tilt'\nplot " + Line("track", cAlpha, "alpha") + "\n"
+               "set xlabel 't (s)'\nset ylabel 'error (m, rad)'\nset title 'errors'\nplot " + Line("track", Col("e_x"), "e_x (m)") + ", " + Line("track", Col("e_y"), "e_y (m)") + ", " + Line("track", Col("e_beta"), "e_beta (rad)") + "\n"
+               "set ylabel 'v (m/s)'\nset title 'speed'\nplot " + Line("track", Col("v"), "v") + "\n"
+               "set ylabel 'alpha (rad)'\nset title 'tilt'\nplot " + Line("track", Col("alpha"), "alpha") + "\n"
                "unset multiplot\n", {"track"}});
   for (const auto& [file, title, sc] : std::vector<std::tuple<std::string, std::string, std::string>>{
            {"fig5_disturbance.png", "Fig. 5: tracking under " + DisturbanceTitle(job, "robust_dist"), "robust_dist"},
@@ -134,16 +141,16 @@ std::vector<Figure> PaperFigures(const Job& job, const std::string& history_file
             "robust_payload"}}) {
     f.push_back({file, title,
                  "set multiplot layout 2,1 title " + GnuplotQuote(title) + "\n"
-                 "set ylabel 'alpha (rad)'\nplot " + Line(sc, cAlpha, "alpha, " + sc) + ", " + Line("track", cAlpha, "alpha, nominal") + "\n"
-                 "set ylabel 'beta (rad)'\nplot " + Line(sc, cBeta, "beta, " + sc) + ", " + Line("track", cBeta, "beta, nominal") + "\n"
+                 "set ylabel 'alpha (rad)'\nplot " + Line(sc, Col("alpha"), "alpha, " + sc) + ", " + Line("track", Col("alpha"), "alpha, nominal") + "\n"
+                 "set ylabel 'beta (rad)'\nplot " + Line(sc, Col("beta"), "beta, " + sc) + ", " + Line("track", Col("beta"), "beta, nominal") + "\n"
                  "unset multiplot\n", {sc, "track"}});
   }
   f.push_back({"fig7_compare.png", "Fig. 7: FTSMC against HSMC with the same gains",
                "set multiplot layout 2,2 title " + GnuplotQuote(CompareTitle(job)) + "\n"
-               "set ylabel 'alpha (rad)'\nset title " + GnuplotQuote(DisturbanceTitle(job, "compare")) + "\nplot " + Line("compare", cAlpha, "FTSMC") + ", " + Line("compare_hsmc", cAlpha, "HSMC") + "\n"
-               "set title " + GnuplotQuote(DisturbanceTitle(job, "compare_dist")) + "\nplot " + Line("compare_dist", cAlpha, "FTSMC") + ", " + Line("compare_dist_hsmc", cAlpha, "HSMC") + "\n"
-               "set ylabel 'beta (rad)'\nset title " + GnuplotQuote(DisturbanceTitle(job, "compare")) + "\nplot " + Line("compare", cBeta, "FTSMC") + ", " + Line("compare_hsmc", cBeta, "HSMC") + "\n"
-               "set title " + GnuplotQuote(DisturbanceTitle(job, "compare_dist")) + "\nplot " + Line("compare_dist", cBeta, "FTSMC") + ", " + Line("compare_dist_hsmc", cBeta, "HSMC") + "\n"
+               "set ylabel 'alpha (rad)'\nset title " + GnuplotQuote(DisturbanceTitle(job, "compare")) + "\nplot " + Line("compare", Col("alpha"), "FTSMC") + ", " + Line("compare_hsmc", Col("alpha"), "HSMC") + "\n"
+               "set title " + GnuplotQuote(DisturbanceTitle(job, "compare_dist")) + "\nplot " + Line("compare_dist", Col("alpha"), "FTSMC") + ", " + Line("compare_dist_hsmc", Col("alpha"), "HSMC") + "\n"
+               "set ylabel 'beta (rad)'\nset title " + GnuplotQuote(DisturbanceTitle(job, "compare")) + "\nplot " + Line("compare", Col("beta"), "FTSMC") + ", " + Line("compare_hsmc", Col("beta"), "HSMC") + "\n"
+               "set title " + GnuplotQuote(DisturbanceTitle(job, "compare_dist")) + "\nplot " + Line("compare_dist", Col("beta"), "FTSMC") + ", " + Line("compare_dist_hsmc", Col("beta"), "HSMC") + "\n"
                "unset multiplot\n", {"compare", "compare_hsmc", "compare_dist", "compare_dist_hsmc"}});
   f.push_back({"torques.png", "Wheel torques",
                "set multiplot layout 2,2 title 'Wheel torques'\n" + TorquePanels("balance") + TorquePanels("track") +
@@ -158,198 +165,6 @@ std::vector<Figure> PaperFigures(const Job& job, const std::string& history_file
                  {}});
   }
   return f;
-}
-
-const RunMetrics* Find(const Job& job, const std::vector<RunMetrics>& m, const std::string& name) {
-  for (std::size_t i = 0; i < job.scenarios.size(); ++i) {
-    if (job.scenarios[i].name == name) return &m[i];
-  }
-  return nullptr;
-}
-
-// The paper's claims (its Section 4), quoted: the targets its verdicts hold a
-// run of the scenario of that name against.
-constexpr double kPaperSettle = 3.0;      // s, "within about 3 s"
-constexpr double kPaperOvershoot = 0.4;   // rad, "overshoot about 0.4 rad"
-
-const char* YesNo(bool met) { return met ? "yes" : "no"; }
-
-// Stays up and inside every band before the run ends.
-bool StaysUpAndSettles(const RunMetrics& r) { return !Failed(r.outcome) && r.settle_all < r.t_end; }
-
-// The paper's claims hold for the paper's cases: a job whose `balance`
-// starts from rest at alpha(0) = 1 rad (docs/model.md §6). Other jobs get no verdicts.
-bool HasThePapersCases(const Job& job) {
-  const Scenario* b = job.FindScenario("balance");
-  if (!b) return false;
-  State start = State::Zero();
-  start[kAlpha] = 1;
-  return b->initial == start;
-}
-
-std::string Verdicts(const Job& job, const Gains& g, const std::vector<RunMetrics>& m) {
-  fmt::memory_buffer out;
-  auto o = std::back_inserter(out);
-  fmt::format_to(o, "| claim (paper) | paper | twbmr | met |\n|---|---|---|---|\n");
-  if (const RunMetrics* b = Find(job, m, "balance")) {
-    const double settle = BalanceSettle(*b);
-    fmt::format_to(o, "| balance: x, v, alpha in their bands by | about {} s | {:.3f} s | {} |\n", kPaperSettle, settle,
-                   YesNo(settle <= kPaperSettle));
-    fmt::format_to(o, "| balance: alpha overshoot | about {} rad | {:.3f} rad | {} |\n", kPaperOvershoot,
-                   b->overshoot_alpha, YesNo(b->overshoot_alpha <= kPaperOvershoot));
-  }
-  if (const RunMetrics* t = Find(job, m, "track")) {
-    const double settle = std::max(t->signal[kSigEx].settle, t->signal[kSigEy].settle);
-    fmt::format_to(o, "| track: e_x, e_y in their bands by | about {} s | {:.3f} s | {} |\n", kPaperSettle, settle,
-                   YesNo(settle <= kPaperSettle));
-  }
-  for (const char* sc : {"robust_dist", "robust_payload"}) {
-    if (const RunMetrics* r = Find(job, m, sc)) {
-      fmt::format_to(o, "| {}: stays up and settles | stable | {}, settles by {:.3f} s | {} |\n", sc,
-                     OutcomeName(r->outcome), r->settle_all, YesNo(StaysUpAndSettles(*r)));
-    }
-  }
-  const RunMetrics* f = Find(job, m, "compare");
-  const RunMetrics* h = Find(job, m, "compare_hsmc");
-  if (f && h) {
-    const bool faster = f->signal[kSigAlpha].settle < h->signal[kSigAlpha].settle;
-    const bool less = f->overshoot_alpha < h->overshoot_alpha;
-    fmt::format_to(o, "| compare: FTSMC settles alpha faster than HSMC | faster | {:.3f} s vs {:.3f} s | {} |\n",
-                   f->signal[kSigAlpha].settle, h->signal[kSigAlpha].settle, YesNo(faster));
-    fmt::format_to(o, "| compare: FTSMC overshoots less than HSMC | less | {:.4f} vs {:.4f} rad | {} |\n",
-                   f->overshoot_alpha, h->overshoot_alpha, YesNo(less));
-    if (g.c2 == 0 && g.c4 == 0) fmt::format_to(o, "\nWith c2 = c4 = 0 the two controllers are identical: the comparison confirms nothing.\n");
-  }
-  return fmt::to_string(out);
-}
-
-// One row of poles/tilt.csv (twbmr poles --tilts): the fastest linear
-// placement from that initial tilt within the overshoot bound.
-struct TiltRow {
-  double tilt, settle, overshoot_ratio, rho, singular_rho;
-};
-
-std::vector<TiltRow> ReadTilts(const std::string& path) {
-  const std::array<const char*, 5> columns = {"tilt", "fastest_settle", "fastest_overshoot_ratio", "fastest_rho",
-                                              "singular_rho"};
-  std::vector<TiltRow> rows;
-  for (const CsvRow<5>& r : ReadCsvColumns(path, columns)) {
-    double v[5];
-    for (int i = 0; i < 5; ++i) v[i] = CsvNumber(r.cells[i], path, r.line, columns[i]);
-    rows.push_back({v[0], v[1], v[2], v[3], v[4]});
-  }
-  return rows;
-}
-
-// The tightest overshoot bound of pareto/sweep.csv (twbmr sweep) at which
-// some set of the sweep settles by `settle`; nan when none does.
-double TightestBoundSettlingBy(const std::string& path, double settle, double* loosest) {
-  const std::array<const char*, 3> columns = {"overshoot_alpha_max", "stays_up", "front_settle_all"};
-  double tightest = std::nan("");
-  *loosest = std::nan("");
-  for (const CsvRow<3>& r : ReadCsvColumns(path, columns)) {
-    const double bound = CsvNumber(r.cells[0], path, r.line, columns[0]);
-    const double front = CsvNumber(r.cells[2], path, r.line, columns[2]);
-    if (!(*loosest >= bound)) *loosest = bound;
-    if (front <= settle && !(tightest <= bound)) tightest = bound;
-  }
-  return tightest;
-}
-
-// One scenario's row of a robustness summary.csv.
-struct RobotRow {
-  std::string scenario;
-  double samples, falls, settle_p5, settle_p50, settle_p95, peak_p50, late_p50, late_max, saturation_p95;
-};
-
-std::vector<RobotRow> ReadRobotSummary(const std::string& path) {
-  const std::array<const char*, 10> columns = {"scenario",        "samples",         "falls",
-                                               "settle_all_p5",   "settle_all_p50",  "settle_all_p95",
-                                               "peak_torque_p50", "chatter_u1_late_p50", "chatter_u1_late_max",
-                                               "saturation_p95"};
-  std::vector<RobotRow> rows;
-  for (const CsvRow<10>& r : ReadCsvColumns(path, columns)) {
-    double v[9];
-    for (int i = 1; i < 10; ++i) v[i - 1] = CsvNumber(r.cells[i], path, r.line, columns[i]);
-    rows.push_back({r.cells[0], v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]});
-  }
-  return rows;
-}
-
-// Gain sets on one robot's Monte-Carlo (`twbmr robustness` of each, left in
-// on_robot/ beside the report by scripts/main.sh): this set, the robot's
-// set tuned for an ideal actuator, and the robot's set tuned with its motor.
-std::string OnARobot(const std::string& dir) {
-  const std::pair<const char*, const char*> sets[] = {
-      {"paper", "paper_set"}, {"robot, ideal actuator", "ideal_actuator_set"}, {"robot, with its motor", "robot_set"}};
-  std::vector<std::pair<std::string, std::string>> found;
-  for (const auto& [name, folder] : sets) {
-    const std::string file = dir + "/on_robot/" + folder + "/summary.csv";
-    if (std::filesystem::exists(file)) found.emplace_back(name, file);
-  }
-  if (found.size() < 2) return "";
-  fmt::memory_buffer out;
-  auto o = std::back_inserter(out);
-  fmt::format_to(o, "## On a robot\n\nThis set and the sets tuned for the robot of `configs/robot.yaml` "
-                    "(`on_robot/` holds one folder a set), each run on the same fresh plant samples of that robot's "
-                    "uncertainty, with its sensors, delay, alpha bias, torque limit and motor lag, where it has one "
-                    "(`twbmr robustness`, `on_robot/*/samples.csv`). Quantiles are over the samples that "
-                    "stayed up; the torque rate is u1's over each run's second half (`chatter_u1_late`), saturation "
-                    "the fraction of samples at the torque limit.\n\n"
-                    "| scenario | set | falls | settle_all 5 / 50 / 95 % (s) | peak torque, median (N m) | "
-                    "steady torque rate, median / max (N m/s) | saturation, 95 % |\n"
-                    "|---|---|---:|---:|---:|---:|---:|\n");
-  for (const auto& [name, file] : found) {
-    for (const RobotRow& r : ReadRobotSummary(file)) {
-      fmt::format_to(o, "| {} | {} | {}/{} | {:.3f} / {:.3f} / {:.3f} | {:.1f} | {:.4g} / {:.4g} | {:.3g} |\n", r.scenario,
-                     name, r.falls, r.samples, r.settle_p5, r.settle_p50, r.settle_p95, r.peak_p50, r.late_p50, r.late_max,
-                     r.saturation_p95);
-    }
-  }
-  fmt::format_to(o, "\nThe robot's reports: `on_robot/*/report.md`.\n\n");
-  return fmt::to_string(out);
-}
-
-// Why a set misses the balance claim, with the figures of the runs of this
-// report and of the sweeps beside it (when scripts/paper.sh left them).
-std::string BalanceLimit(const Job& job, const std::vector<RunMetrics>& m, const std::string& dir) {
-  const RunMetrics* b = Find(job, m, "balance");
-  if (!b || (BalanceSettle(*b) <= kPaperSettle && b->overshoot_alpha <= kPaperOvershoot)) return "";
-  const double tilt = job.FindScenario("balance")->initial[kAlpha];
-  fmt::memory_buffer out;
-  auto o = std::back_inserter(out);
-  fmt::format_to(o, "\n**Not reproduced: balancing from {} rad by about {} s with about {} rad of overshoot.** "
-                    "This set settles in {:.2f} s with {:.2f} rad. On its sliding manifold the balancing loop, "
-                    "linearised upright, is third order, s^3 + a2 s^2 + a1 s + a0 with a1 = rho m_p g L / (A - B rho), "
-                    "a0 = kx a1, a2 = (c3 A - B rho kx) / (A - B rho), rho = gamma/zeta, A = R a11 + a12, "
-                    "B = R a12 + a22, and kx, rho and c3 place its poles anywhere. But the fast placements need rho "
-                    "near A/B, where the denominator of u1 vanishes, and A/B falls with the tilt (a12 = m_p L "
-                    "cos(alpha)): {:.3f} upright, {:.3f} at {} rad.\n",
-                 tilt, kPaperSettle, kPaperOvershoot, BalanceSettle(*b), b->overshoot_alpha, SingularRho(job.plant, 0.0),
-                 SingularRho(job.plant, tilt), tilt);
-  const std::string tilts = dir + "/poles/tilt.csv";
-  if (std::filesystem::exists(tilts)) {
-    fmt::format_to(o, "\nThe fastest linear placement from each initial tilt, bands and overshoot bound scaled with "
-                      "the tilt (`twbmr poles --tilts`, `poles/tilt.csv`):\n\n"
-                      "| tilt (rad) | settles in (s) | overshoot / tilt | rho | A/B at the tilt |\n|---:|---:|---:|---:|---:|\n");
-    for (const TiltRow& r : ReadTilts(tilts)) {
-      fmt::format_to(o, "| {} | {:.3f} | {:.3f} | {:.3f} | {:.3f} |\n", r.tilt, r.settle, r.overshoot_ratio, r.rho,
-                     r.singular_rho);
-    }
-  }
-  const std::string sweep = dir + "/pareto/sweep.csv";
-  if (std::filesystem::exists(sweep)) {
-    double loosest = 0;
-    const double tightest = TightestBoundSettlingBy(sweep, kPaperSettle, &loosest);
-    if (std::isnan(tightest)) {
-      fmt::format_to(o, "\nThe overshoot sweep (`pareto/sweep.csv`) found no set that settles by {} s with an "
-                        "overshoot bound up to {} rad.\n", kPaperSettle, loosest);
-    } else {
-      fmt::format_to(o, "\nThe overshoot sweep (`pareto/sweep.csv`) found sets that settle by {} s only from the "
-                        "overshoot bound {} rad on.\n", kPaperSettle, tightest);
-    }
-  }
-  return fmt::to_string(out);
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ std::string Script(const std::vector<Front>& fronts) {
 
 std::string Cell(const std::vector<FrontPoint>& points, double bound) {
   for (const FrontPoint& p : points) {
-    if (p.bound == bound) return std::isnan(p.front) ? "none stays up" : fmt::format("{:.3f} s ({:.0f} N m)", p.front, p.peak);
+    if (p.bound == bound) return std::isnan(p.front) ? "no set within the bound" : fmt::format("{:.3f} s ({:.0f} N m)", p.front, p.peak);
   }
   return "";
 }

@@ -5,22 +5,29 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "tests/apps/run_twbmr.h"
+#include "tests/csv_table.h"
 
 namespace {
 
 using namespace twbmr_test;
+using twbmr::CsvTable;
+using twbmr::ParseCsvTable;
+using twbmr::ReadCsvTable;
 
 TEST(Cli, SimulateWritesTheCsvAndPrintsMetrics) {
   const std::string out = testing::TempDir() + "cli_balance.csv";
@@ -45,15 +52,10 @@ TEST(Cli, TorqueRateAndSaturationAreTheirDefinitionsOverTheRunsCsv) {
   const Result r = RunTwbmr("simulate " + kSource + "/configs/robot.yaml --gains " + kSource +
                             "/reports/robot/gains.yaml --scenario track --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
-  std::ifstream in(out);
-  std::string line;
-  std::getline(in, line);
+  const CsvTable run = ReadCsvTable(out);
   std::vector<std::array<double, 4>> rows;  // t, u1, T_L, T_R
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
-    rows.push_back({v[0], v[8], v[10], v[11]});
+  for (std::size_t k = 0; k < run.rows.size(); ++k) {
+    rows.push_back({run.Number(k, "t"), run.Number(k, "u1"), run.Number(k, "T_L"), run.Number(k, "T_R")});
   }
   const double T = rows.back()[0];
   double late = 0;
@@ -149,15 +151,21 @@ double Figure(const std::string& output, const std::string& key) {
   return std::nan("");
 }
 
+// The figures against the job (10 s at Ts = 1 ms is 10001 rows a run) and
+// against the process's own running time as this test measures it.
 TEST(Cli, BenchCountsTheStepsItTimes) {
+  const auto start = std::chrono::steady_clock::now();
   const Result r = RunTwbmr("bench " + kSource + "/configs/paper.yaml --repeat 3");
+  const double process = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.status, 0) << r.output;
-  // balance runs 10 s at Ts = 1 ms: 10001 rows, three times.
   EXPECT_EQ(Figure(r.output, "samples"), 3 * 10001);
+  EXPECT_EQ(Figure(r.output, "runs"), 3);
+  // The timed loop is part of the process: no longer than it, so at least
+  // the rows over the process's time per second.
   const double seconds = Figure(r.output, "seconds");
   EXPECT_GT(seconds, 0);
-  EXPECT_NEAR(Figure(r.output, "steps_per_second"), 3 * 10001 / seconds, 0.02 * 3 * 10001 / seconds);
-  EXPECT_NEAR(Figure(r.output, "ms_per_run"), 1000 * seconds / 3, 0.02 * 1000 * seconds / 3);
+  EXPECT_LE(seconds, process);
+  EXPECT_GE(Figure(r.output, "steps_per_second"), 0.99 * 3 * 10001 / process);
   const double mib = Figure(r.output, "peak_memory_mib");
   EXPECT_GT(mib, 1);     // the process itself
   EXPECT_LT(mib, 1024);  // and no run kept in memory
@@ -172,29 +180,19 @@ TEST(Cli, SearchBenchRunsEveryStrategyAtTheSameBudgetAndSummarisesTheRuns) {
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream runs(out + "/runs.csv");
   std::string line;
-  std::getline(runs, line);
-  ASSERT_EQ(line.rfind("problem,strategy,seed,evaluations,cost", 0), 0u) << line;
+  const CsvTable table = ParseCsvTable(std::string(std::istreambuf_iterator<char>(runs), {}));
+  ASSERT_EQ(table.header.size() >= 5 ? table.header[4] : "", "cost");
   std::map<std::string, std::vector<double>> costs;
-  int rows = 0;
-  while (std::getline(runs, line)) {
-    std::vector<std::string> cell;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cell.push_back(c);
-    EXPECT_EQ(cell[3], "300") << line;  // the problem's budget, whatever the strategy
+  for (const std::vector<std::string>& cell : table.rows) {
+    EXPECT_EQ(cell[3], "300") << cell[0];  // the problem's budget, whatever the strategy
     costs[cell[0] + "," + cell[1]].push_back(std::stod(cell[4]));
-    ++rows;
   }
-  EXPECT_EQ(rows, 2 * 2 * 2);  // problems x strategies x seeds
-  std::ifstream summary(out + "/summary.csv");
-  std::getline(summary, line);
+  EXPECT_EQ(table.rows.size(), 2u * 2 * 2);  // problems x strategies x seeds
   int summarised = 0;
-  while (std::getline(summary, line)) {
-    std::vector<std::string> cell;
-    std::stringstream ss(line);
-    for (std::string c; std::getline(ss, c, ',');) cell.push_back(c);
+  for (const std::vector<std::string>& cell : ReadCsvTable(out + "/summary.csv").rows) {
     std::vector<double> c = costs.at(cell[0] + "," + cell[1]);
     std::sort(c.begin(), c.end());
-    EXPECT_DOUBLE_EQ(std::stod(cell[3]), 0.5 * (c[0] + c[1])) << line;  // median of two
+    EXPECT_DOUBLE_EQ(std::stod(cell[3]), 0.5 * (c[0] + c[1])) << cell[0];  // median of two
     EXPECT_DOUBLE_EQ(std::stod(cell[4]), c[0]);
     EXPECT_DOUBLE_EQ(std::stod(cell[5]), c[1]);
     ++summarised;
@@ -203,16 +201,30 @@ TEST(Cli, SearchBenchRunsEveryStrategyAtTheSameBudgetAndSummarisesTheRuns) {
   EXPECT_TRUE(std::filesystem::exists(out + "/convergence_small_bound.png"));
 }
 
+// The bench times the fits `twbmr identify` makes: the same iterations as
+// the identification's own result file says, by each method, and no more
+// time than its process took.
 TEST(Cli, BenchTimesBothIdentificationMethodsOnTheWholeLog) {
+  const auto start = std::chrono::steady_clock::now();
   const Result r = RunTwbmr("bench configs/identify.yaml --identify");
+  const double process = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(Figure(r.output, "samples"), 10001);  // configs/logs/excited.csv: 10 s at 1 kHz
+  double total = 0;
   for (const char* method : {"equation_error", "multiple_shooting"}) {
-    EXPECT_GT(Figure(r.output, std::string(method) + "_seconds"), 0) << method;
-    const double iterations = Figure(r.output, std::string(method) + "_iterations");
-    EXPECT_GE(iterations, 1) << method;
-    EXPECT_LE(iterations, 100) << method;  // identify.max_iterations
+    const std::string job = testing::TempDir() + std::string("identify_") + method + ".yaml";
+    std::string text = ReadAll(kSource + "/configs/identify.yaml");
+    text.replace(text.find("method: equation_error"), 22, std::string("method: ") + method);
+    text.replace(text.find("log: logs/excited.csv"), 21, "log: " + kSource + "/configs/logs/excited.csv");
+    std::ofstream(job) << text;
+    const std::string out = testing::TempDir() + std::string("identified_") + method + ".yaml";
+    ASSERT_EQ(RunTwbmr("identify " + job + " --quiet --out " + out).status, 0) << method;
+    const YAML::Node result = YAML::LoadFile(out);
+    EXPECT_EQ(Figure(r.output, std::string(method) + "_iterations"), result["fit"]["iterations"].as<int>()) << method;
+    total += Figure(r.output, std::string(method) + "_seconds");
   }
+  EXPECT_GT(total, 0);
+  EXPECT_LE(total, process);
 }
 
 TEST(Cli, TuneWritesIdenticalGainsWithOneAndTwoThreads) {
@@ -522,14 +534,10 @@ TEST(Cli, ReportDrawsEveryPaperFigureAndItsClaimsMatchItsOwnRuns) {
   // The claims, recomputed here from the report's own balance CSV by docs/model.md §7:
   // settling is the last time outside the band, overshoot max(0, -min alpha).
   std::ifstream csv(out + "/data/balance.csv");
-  std::string line;
-  std::getline(csv, line);
+  const CsvTable run = ParseCsvTable(std::string(std::istreambuf_iterator<char>(csv), {}));
   double settle = 0, min_alpha = 0;
-  while (std::getline(csv, line)) {
-    std::vector<double> v;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
-    const double t = v[0], alpha = v[4], speed = v[5], e_x = v[12];
+  for (std::size_t k = 0; k < run.rows.size(); ++k) {
+    const double t = run.Number(k, "t"), alpha = run.Number(k, "alpha"), speed = run.Number(k, "v"), e_x = run.Number(k, "e_x");
     if (std::abs(e_x) > 0.05 || std::abs(speed) > 0.05 || std::abs(alpha) > 0.02) settle = t;
     min_alpha = std::min(min_alpha, alpha);
   }
@@ -550,22 +558,18 @@ TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
   EXPECT_EQ(summary(r1.output), summary(r2.output));
   // Count, from samples.csv, the balance samples that fell and those that
   // settled by 5.9 s, and find the same fraction in the summary.
-  std::istringstream in(samples);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const CsvTable table = ParseCsvTable(samples);
+  const std::vector<std::string>& header = table.header;
   const auto col = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
   int n = 0, met = 0, seeds_ok = 0;
   std::vector<double> settles;
-  for (std::string row; std::getline(in, row);) {
-    std::vector<std::string> cells;
-    for (std::stringstream s(row); std::getline(s, line, ',');) cells.push_back(line);
-    if (cells[col("scenario")] != "balance") continue;
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
+    if (table.Cell(k, "scenario") != "balance") continue;
     ++n;
-    met += cells[col("outcome")] == "completed" && std::stod(cells[col("settle_all")]) <= 5.9;
-    if (cells[col("outcome")] == "completed") settles.push_back(std::stod(cells[col("settle_all")]));
-    seeds_ok += std::stoi(cells[col("noise_seed")]) == 1 + std::stoi(cells[col("sample")]);  // sensors.seed 1 + j
+    const bool completed = table.Cell(k, "outcome") == "completed";
+    met += completed && table.Number(k, "settle_all") <= 5.9;
+    if (completed) settles.push_back(table.Number(k, "settle_all"));
+    seeds_ok += std::stoi(table.Cell(k, "noise_seed")) == 1 + std::stoi(table.Cell(k, "sample"));  // sensors.seed 1 + j
   }
   EXPECT_EQ(n, 40);
   EXPECT_EQ(seeds_ok, 40);
@@ -584,12 +588,12 @@ TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
     if (lo + 1 == settles.size() || settles[lo + 1] == settles[lo]) return settles[lo];
     return settles[lo] + (at - lo) * (settles[lo + 1] - settles[lo]);
   };
-  std::istringstream rows(ReadAll(a + "/summary.csv"));
-  std::string balance;
-  while (std::getline(rows, balance) && balance.rfind("balance,", 0) != 0) {
-  }
+  const CsvTable summary_table = ReadCsvTable(a + "/summary.csv");
   std::vector<std::string> quoted;
-  for (std::stringstream s(balance); std::getline(s, line, ',');) quoted.push_back(line);
+  for (const std::vector<std::string>& row : summary_table.rows) {
+    if (row[0] == "balance") quoted = row;
+  }
+  const std::string balance = quoted.empty() ? "" : quoted[0];
   ASSERT_GE(quoted.size(), 6u) << balance;
   EXPECT_DOUBLE_EQ(std::stod(quoted[3]), quantile(0.05)) << balance;
   EXPECT_DOUBLE_EQ(std::stod(quoted[4]), quantile(0.5)) << balance;

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/csv_table.h"
+
 #include "identify/identifier.h"
 #include "io/job_reader.h"
 #include "io/log_csv.h"
@@ -26,13 +28,8 @@ struct RobotLog {
 
 // The n-th field of the file's line (0-based), as the file writes it.
 double Field(const std::string& path, int line, int n) {
-  std::ifstream in(path);
-  std::string text;
-  for (int i = 0; i <= line; ++i) std::getline(in, text);
-  std::stringstream fields(text);
-  std::string cell;
-  for (int i = 0; i <= n; ++i) std::getline(fields, cell, ',');
-  return std::stod(cell);
+  const CsvTable table = ReadCsvTable(path);
+  return std::stod(line == 0 ? table.header.at(n) : table.rows.at(line - 1).at(n));
 }
 
 TEST(RobotLog, ReadsTheFirmwaresColumnsInSIUnitsOnItsOwnClock) {

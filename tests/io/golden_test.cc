@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/csv_table.h"
+
 #include "core/simulator.h"
 #include "io/job_reader.h"
 
@@ -15,18 +17,11 @@ namespace {
 const std::string kSource = TWBMR_SOURCE_DIR;
 
 std::vector<std::map<std::string, double>> ReadCsv(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
+  const CsvTable table = ReadCsvTable(path);
   std::vector<std::map<std::string, double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
+  for (std::size_t k = 0; k < table.rows.size(); ++k) {
     std::map<std::string, double> row;
-    std::string cell;
-    for (std::size_t i = 0; std::getline(ls, cell, ','); ++i) row[header.at(i)] = std::stod(cell);
+    for (const std::string& name : table.header) row[name] = table.Number(k, name);
     rows.push_back(row);
   }
   return rows;

@@ -1,6 +1,7 @@
 // twbmr sweep JOB --stage NAME (--requirement METRIC --values a,b,... | --torque-limits a,b,...)
 //   [--settle S] [--budget F] [--strategy NAME] [--out DIR] [--threads N]
 #include <memory>
+#include <string>
 
 #include "apps/command.h"
 #include "study/sweep.h"
@@ -20,7 +21,8 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
                   "Per-wheel torque limit (N m) of every scenario in a requirement sweep: a front a motor can drive")
       ->check(CLI::PositiveNumber);
   sub->add_option("--strategy", o->strategy,
-                  "Search each point with this strategy of --strategies (at the stage's budget) instead of the stage's own");
+                  "Search each point with this strategy of --strategies, at the stage's budget; 'stage': the stage's "
+                  "own search (default: the file's sweep_strategy where its bounded problems pose this stage)");
   sub->add_option("--strategies", o->strategies, "Strategies file (twbmr bench --search's)")->capture_default_str();
   sub->add_option("--settle", o->settle, "Settling bound of the torque-limit search (s)")->capture_default_str();
   sub->add_option("--budget", o->budget, "Fraction of the stage's evaluations per value")

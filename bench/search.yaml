@@ -17,6 +17,10 @@ problems:
      budget: 1800}
   # The same at the stage's own budget (3600), for the two that lead at half of it.
   - {name: robot_robust_full, job: ../configs/robot.yaml, identified: ../configs/robot_identified.yaml, stage: robust}
+# What `twbmr sweep` searches a stage of a bounded problem above with when
+# no --strategy is given: the strategy that won those problems
+# (reports/search/linear/).
+sweep_strategy: screen_sbplx_linear
 strategies:
   # The shipped jobs' search: CRS2 then a subplex polish.
   - name: crs2_sbplx

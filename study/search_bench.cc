@@ -86,7 +86,16 @@ BenchSpec ReadBench(const std::string& path) {
   BenchSpec b;
   const YAML::Node seeds = root.Node("seeds");
   if (!seeds.IsSequence() || seeds.size() == 0) root.Fail("seeds", "expected a non-empty list of seeds");
-  for (const YAML::Node& s : seeds) b.seeds.push_back(s.as<unsigned long>());
+  for (const YAML::Node& s : seeds) {
+    std::uint64_t seed = 0;
+    if (!s.IsScalar() || !ParseUint64(s.Scalar(), &seed)) {
+      throw InputError(Where(path, s) + ": seeds: expected whole numbers from 0 to 18446744073709551615, got " + Describe(s));
+    }
+    b.seeds.push_back(seed);
+  }
+  // Read by twbmr sweep (study/search_strategy.h: SweepDefaultStrategy).
+  std::string sweep_strategy;
+  root.Read("sweep_strategy", &sweep_strategy);
   for (const char* key : {"problems", "strategies"}) {
     const YAML::Node list = root.Node(key);
     if (!list.IsSequence() || list.size() == 0) root.Fail(key, "expected a non-empty list");

@@ -1,6 +1,7 @@
 #include "study/search_strategy.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -76,6 +77,21 @@ StageSpec Posed(const StageSpec& stage, const Strategy& s, long budget) {
     posed.optimizers.push_back(o);
   }
   return posed;
+}
+
+std::string SweepDefaultStrategy(const std::string& file, const std::string& job_path, const std::string& stage) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (!fs::exists(file, error) || !fs::exists(job_path, error)) return "";
+  const YAML::Node root = LoadYamlFile(file);
+  if (!root["sweep_strategy"] || !root["problems"].IsSequence()) return "";
+  const fs::path job = fs::weakly_canonical(job_path);
+  for (const YAML::Node& p : root["problems"]) {
+    if (!p["bound"] || !p["job"] || !p["stage"] || p["stage"].Scalar() != stage) continue;
+    const fs::path named = fs::weakly_canonical(fs::path(file).parent_path() / p["job"].Scalar(), error);
+    if (!error && named == job) return root["sweep_strategy"].Scalar();
+  }
+  return "";
 }
 
 }  // namespace twbmr

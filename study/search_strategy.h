@@ -35,4 +35,10 @@ Strategy LoadStrategy(const std::string& file, const std::string& name);
 // leave over).
 StageSpec Posed(const StageSpec& stage, const Strategy& s, long budget);
 
+// The strategy a sweep of `stage` of the job at job_path searches with when
+// none is named: FILE's `sweep_strategy`, where one of FILE's problems with
+// a `bound:` poses that job's stage (what the strategy won); empty otherwise,
+// and when FILE does not exist.
+std::string SweepDefaultStrategy(const std::string& file, const std::string& job_path, const std::string& stage);
+
 }  // namespace twbmr

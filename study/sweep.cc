@@ -1,6 +1,8 @@
 #include "study/sweep.h"
 
+#include <algorithm>
 #include <array>
+#include <filesystem>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -26,11 +28,21 @@
 namespace twbmr {
 namespace {
 
+// The strategy the points are searched with, or nullopt for the stage's own.
+std::optional<Strategy> SweepStrategy(const SweepSpec& o) {
+  if (o.strategy == "stage") return std::nullopt;
+  if (!o.strategy.empty()) return LoadStrategy(o.strategies, o.strategy);
+  const std::string fallback = SweepDefaultStrategy(o.strategies, o.job, o.stage);
+  if (fallback.empty()) return std::nullopt;
+  return LoadStrategy(o.strategies, fallback);
+}
+
 // The job with one value applied: the stage alone, its budget scaled.
-Job Variant(const Job& base, const StageSpec& stage, const SweepSpec& o, double value, bool torque) {
+Job Variant(const Job& base, const StageSpec& stage, const std::optional<Strategy>& strategy, const SweepSpec& o,
+            double value, bool torque) {
   Job job = base;
   // Another strategy spends the stage's own budget its way.
-  const StageSpec searched = o.strategy.empty() ? stage : Posed(stage, LoadStrategy(o.strategies, o.strategy), StageBudget(stage));
+  const StageSpec searched = strategy ? Posed(stage, *strategy, StageBudget(stage)) : stage;
   StageSpec s = WithBudgetScaled(searched, o.budget);
   if (torque) {
     LimitTorque(&job, value);
@@ -160,7 +172,11 @@ int RunSweep(const SweepSpec& o) {
   const Job base = LoadJob(o.job);
   if (!base.gains) throw InputError(o.job + ": gains: missing; the sweep starts from the job's gains");
   const StageSpec& stage = SelectStage(base, o.stage);
-  if (!o.strategy.empty()) LoadStrategy(o.strategies, o.strategy);  // before any output
+  const std::optional<Strategy> strategy = SweepStrategy(o);  // before any output
+  if (!o.quiet) {
+    std::cout << fmt::format("searching each point with {}\n",
+                             strategy ? "the strategy " + strategy->name + " of " + o.strategies : "the stage's own search");
+  }
   MakeDirectories(o.out, "output");
   InstallInterruptHandlers();
   const std::vector<double>& values = torque ? o.torque_limits : o.values;
@@ -168,7 +184,7 @@ int RunSweep(const SweepSpec& o) {
   // the points come back to every rank in order.
   const int ranks = ProcessCount();
   const auto tune_point = [&](int i) -> std::optional<std::vector<double>> {
-    const Job job = Variant(base, stage, o, values[i], torque);
+    const Job job = Variant(base, stage, strategy, o, values[i], torque);
     TuneOptions t;
     t.threads = o.threads;
     t.seed = base.tuning->seed;

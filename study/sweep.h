@@ -21,7 +21,11 @@ struct SweepSpec {
   double settle = 3.0;  // s, the settling bound the torque-limit search asks for
   double budget = 1.0;  // fraction of the stage's evaluations
   double torque_limit = 0;  // N m per wheel for a requirement sweep (0: none)
-  std::string strategy;     // a strategy of `strategies` instead of the stage's own search
+  // The strategy of `strategies` each point is searched with: empty, the
+  // file's default for this job's stage (its `sweep_strategy`, the winner
+  // of its bounded problems), else the stage's own search; "stage", the
+  // stage's own.
+  std::string strategy;
   std::string strategies = "bench/search.yaml";
   int threads = 0;
   bool quiet = false;

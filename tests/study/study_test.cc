@@ -64,5 +64,16 @@ TEST(SearchStrategy, APosedStageSpendsExactlyItsBudget) {
   EXPECT_EQ(StageBudget(shared), 1000);
 }
 
+// A sweep searches a stage of the benchmark's bounded problems with the
+// strategy the file names for them, and any other stage with its own.
+TEST(SearchStrategy, ASweepDefaultsToTheWinnerOfTheBoundedProblemsOfItsStage) {
+  const std::string source = TWBMR_SOURCE_DIR;
+  const std::string file = source + "/bench/search.yaml";
+  EXPECT_EQ(SweepDefaultStrategy(file, source + "/configs/paper.yaml", "balancing"), "screen_sbplx_linear");
+  EXPECT_EQ(SweepDefaultStrategy(file, source + "/configs/paper.yaml", "heading"), "");
+  EXPECT_EQ(SweepDefaultStrategy(file, source + "/configs/robot.yaml", "robust"), "");  // no bound there
+  EXPECT_EQ(SweepDefaultStrategy(source + "/no_such_file.yaml", source + "/configs/paper.yaml", "balancing"), "");
+}
+
 }  // namespace
 }  // namespace twbmr

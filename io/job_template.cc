@@ -41,7 +41,8 @@ void EmitController(YAML::Emitter& out) {
   Entry(out, "controller", "q2", c.q2);
   Entry(out, "controller", "p2", c.p2);
   Entry(out, "controller", "eps", YamlFloat{c.eps});
-  Entry(out, "controller", "boundary_layer", YamlFloat{c.boundary_layer});
+  // A boundary layer: sgn(S) itself would chatter at the torque limit.
+  Entry(out, "controller", "boundary_layer", YamlFloat{0.05});
   Entry(out, "controller", "torque_limit", YAML::Null);
   out << YAML::EndMap;
 }
@@ -73,29 +74,38 @@ void EmitTuning(YAML::Emitter& out) {
   out << YAML::Key << "stages" << YAML::Comment(Note("tuning", "stages")) << YAML::Value << YAML::BeginSeq << YAML::BeginMap;
   Entry(out, st, "name", "balancing");
   out << YAML::Key << "free" << YAML::Comment(Note(st, "free")) << YAML::Value << YAML::BeginMap;
-  const struct { const char* gain; double lower, upper; } free[] = {{"c3", 0.5, 20}, {"c4", 0.001, 5}, {"k2", 0.1, 50}, {"zeta", 0.01, 1}};
+  const struct { const char* gain; double lower, upper; } free[] = {
+      {"kx", 0.1, 5}, {"c3", 0.5, 20}, {"c4", 0.001, 5}, {"k1", 0.01, 50}, {"k2", 0.1, 50}, {"gamma", 0.01, 2}, {"zeta", 0.01, 2}};
   for (const auto& f : free) {
     out << YAML::Key << f.gain << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "lower" << YAML::Value
         << YamlFloat{f.lower} << YAML::Key << "upper" << YAML::Value << YamlFloat{f.upper} << YAML::Key << "scale"
         << YAML::Value << "log" << YAML::EndMap;
   }
   out << YAML::EndMap;
+  // Settling and a smooth torque are asked for, not only rewarded: a set that
+  // never settles or chatters pays past its bound.
   out << YAML::Key << "cost" << YAML::Comment(Note(st, "cost")) << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "scenarios" << YAML::Value << YAML::Flow << YAML::BeginSeq << "balance" << YAML::EndSeq;
   out << YAML::Key << "terms" << YAML::Comment(Note(st + ".cost", "terms")) << YAML::Value << YAML::Flow << YAML::BeginMap
-      << YAML::Key << "settle_alpha" << YAML::Value << YamlFloat{1} << YAML::Key << "itae_alpha" << YAML::Value
-      << YamlFloat{1} << YAML::EndMap;
+      << YAML::Key << "settle_all" << YAML::Value << YamlFloat{1} << YAML::Key << "itae_alpha" << YAML::Value
+      << YamlFloat{0.5} << YAML::EndMap;
   out << YAML::Key << "requirements" << YAML::Comment(Note(st + ".cost", "requirements")) << YAML::Value << YAML::Flow
-      << YAML::BeginMap << YAML::Key << "overshoot_alpha" << YAML::Value << YAML::BeginMap << YAML::Key << "max"
-      << YAML::Value << YamlFloat{0.4} << YAML::EndMap << YAML::EndMap;
+      << YAML::BeginMap;
+  const struct { const char* metric; double max, weight; } required[] = {
+      {"settle_all", 6, 100}, {"overshoot_alpha", 0.5, 10}, {"chatter_u1", 300, 10}};
+  for (const auto& q : required) {
+    out << YAML::Key << q.metric << YAML::Value << YAML::BeginMap << YAML::Key << "max" << YAML::Value
+        << YamlFloat{q.max} << YAML::Key << "weight" << YAML::Value << YamlFloat{q.weight} << YAML::EndMap;
+  }
+  out << YAML::EndMap;
   out << YAML::EndMap;
   out << YAML::Key << "optimizers" << YAML::Comment(Note(st, "optimizers")) << YAML::Value << YAML::BeginSeq;
-  for (const auto& [algorithm, evals] : {std::pair{"GN_CRS2_LM", 2000}, std::pair{"LN_SBPLX", 1000}}) {
+  for (const auto& [algorithm, evals] : {std::pair{"GN_CRS2_LM", 1000}, std::pair{"LN_SBPLX", 500}}) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "algorithm" << YAML::Value << algorithm << YAML::Key
         << "max_evals" << YAML::Value << evals << YAML::EndMap;
   }
   out << YAML::EndSeq;
-  Entry(out, st, "starts", 4);
+  Entry(out, st, "starts", 2);
   out << YAML::EndMap << YAML::EndSeq << YAML::EndMap;
 }
 

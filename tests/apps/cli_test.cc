@@ -88,6 +88,30 @@ TEST(Cli, TheTemplateIsAJobThatSimulatesAndTunes) {
   EXPECT_NE(ReadAll(dir + "/out/gains.yaml").find("interrupted: true"), std::string::npos);
 }
 
+// The template's own tuning gives a set that settles in every scenario it
+// names, with a torque that does not chatter: the whole tuning, run.
+TEST(Cli, TheTemplatesTuningSettlesEveryScenarioWithoutChatter) {
+  const std::string dir = FreshDir("template_tuned");
+  std::filesystem::create_directories(dir);
+  const Result t = RunTwbmr("template");
+  ASSERT_EQ(t.status, 0) << t.output;
+  std::ofstream(dir + "/job.yaml") << t.output;
+  const Result tune = RunTwbmr("tune " + dir + "/job.yaml --quiet --no-report --threads 2 --out " + dir + "/out");
+  ASSERT_EQ(tune.status, 0) << tune.output;
+  const YAML::Node job = YAML::LoadFile(dir + "/job.yaml");
+  const YAML::Node metrics = YAML::LoadFile(dir + "/out/gains.yaml")["metrics"];
+  ASSERT_EQ(metrics.size(), job["scenarios"].size());
+  for (const YAML::Node& sc : job["scenarios"]) {
+    const std::string name = sc["name"].as<std::string>();
+    const YAML::Node m = metrics[name];
+    EXPECT_EQ(m["outcome"].as<std::string>(), "completed") << name;
+    // settle_all is the run's end when a signal never enters its band.
+    EXPECT_LT(m["settle_all"].as<double>(), sc["duration"].as<double>()) << name;
+    // A set chattering at +-20 N m for the run changes u1 by tens of kN m/s.
+    EXPECT_LT(m["chatter_u1"].as<double>(), 300) << name;
+  }
+}
+
 // Half a second from 1 rad is too short to settle: every settling time of
 // such a run is "never", in tables, in sweep's lines and as inf in its CSV.
 TEST(Cli, ASettlingTimeThatNeverCameIsNever) {

@@ -1,4 +1,4 @@
-# Identification example (issue 4): the nominal plant is the paper's; the
+# Identification example: the nominal plant is the paper's; the
 # robot that made the log is heavier, with more bearing friction and heavier
 # wheels (the `excited` scenario's plant). Make the log with
 #   build/twbmr log configs/identify.yaml --out configs/logs/excited.csv

@@ -28,7 +28,7 @@ warnings:
   - "I_B is poorly determined: 0.00629 +- 0.0029 (46 %)"
 plant: {D: 0.6, L: 0.5, R: 0.15, m_p: 30.055705474697216, m_w: 2.0, J: 0.029950629771546663, K: 0.015, I_A: 0.005, I_B: 0.006289682889853719, I_C: 0.002, g: 9.81, c: 0.9001655655496744}
 job: "configs/identify.yaml"
-job_hash: fnv1a64:df94b896aafd91bf
+job_hash: fnv1a64:3928d837a2947e41
 log: "configs/logs/excited.csv"
 log_hash: fnv1a64:50ac6a424e58ae44
 versions: {twbmr: "0.1.0", ceres: "2.1.0"}

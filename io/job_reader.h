@@ -6,6 +6,7 @@
 
 #include "io/gain_file.h"
 #include "io/job.h"
+#include "io/tuning_reader.h"
 #include "io/yaml_reader.h"
 
 namespace twbmr {
@@ -28,17 +29,4 @@ LowpassCutoffs ReadLowpass(MapReader r);
 // Every cutoff below the Nyquist rate 1/(2 Ts) of the options' Ts.
 void RequireBelowNyquist(MapReader& r, const ControllerOptions& c);
 ActuatorModel ReadActuator(MapReader r);
-// A cost: `scenarios: [names]`, `terms: {metric: weight}`,
-// `requirements: {metric: {max, weight}}`, `combine: sum|worst`, `weights`.
-CostSpec ReadCost(MapReader r, const Job& job);
-TuningSpec ReadTuning(MapReader r, const Job& job);
-// A stage's `free:` mapping: gain (or boundary_layer, eps, lowpass.<channel>)
-// -> {lower, upper, scale}; a cutoff's bounds below the Nyquist rate of Ts.
-std::vector<GainBound> ReadFree(MapReader free, double Ts);
-// A stage's (or a strategy's) `hold:`: gains and the values they are set to.
-std::vector<GainHold> ReadHold(MapReader hold);
-
-// The job's scenarios named by a cost, in its order.
-std::vector<Scenario> ResolveScenarios(const Job& job, const CostSpec& cost);
-
 }  // namespace twbmr

@@ -1,4 +1,5 @@
-// Reading of costs and of the `tuning:` section; see job_reader.h.
+#include "io/tuning_reader.h"
+
 #include <algorithm>
 #include <cmath>
 #include <set>

@@ -36,19 +36,15 @@ FreeParameter ReadFreeParameter(MapReader r, int index, double nominal) {
   const bool initial = r.Read("initial", &f.initial);
   if (!r.Read("lower", &f.lower)) r.FailMissing("lower");
   if (!r.Read("upper", &f.upper)) r.FailMissing("upper");
-  // A lag without a start: a tenth of its upper bound, inside the bounds.
-  if (!initial && index == kActuatorTau) f.initial = std::clamp(0.1 * f.upper, f.lower, f.upper);
+  // The lag's effect vanishes with all its derivatives at 0: a fit started
+  // there cannot move. A lag without a start, or started at 0, starts at a
+  // tenth of its upper bound, inside the bounds.
+  if (index == kActuatorTau && (!initial || f.initial <= 0)) f.initial = std::clamp(0.1 * f.upper, f.lower, f.upper);
   const bool bias = index >= kBiasAlpha && index < kActuatorTau;
   if (!bias && f.lower < 0) r.Fail("lower", fmt::format("a physical parameter cannot be negative, got {}", f.lower));
   if (!(f.lower < f.upper)) r.Fail("upper", fmt::format("must be above lower ({}), got {}", f.lower, f.upper));
   if (!(f.initial >= f.lower && f.initial <= f.upper)) {
     r.Fail("initial", fmt::format("must lie in [{}, {}], got {}", f.lower, f.upper, f.initial));
-  }
-  // The lag's effect vanishes with all its derivatives at 0: a fit started
-  // there cannot move.
-  if (index == kActuatorTau && !(f.initial > 0)) {
-    r.Fail("initial", fmt::format("must be > 0 (the fit cannot move a lag started at 0; start from a sample period "
-                                  "or a datasheet's value), got {}", f.initial));
   }
   r.Finish();
   return f;

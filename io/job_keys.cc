@@ -235,7 +235,7 @@ void AddIdentify(std::vector<JobKey>* t) {
       {"identify", "segment", "number > 0", "s", Num(s.segment), "multiple shooting: segment length"},
       {"identify", "max_iterations", "integer >= 1", "", Num(s.max_iterations), "Ceres iterations"},
       {"identify.free", "<estimate>", "mapping", "", "", "m_p c I_A I_B I_C J K L m_w, sensors.bias.<alpha|v|alpha_dot|beta_dot>, actuator.time_constant"},
-      {"identify.free.<estimate>", "initial", "number", "the parameter's", "the nominal value (the lag: upper / 10)", "where the solver starts (within the bounds; > 0 for the lag)"},
+      {"identify.free.<estimate>", "initial", "number", "the parameter's", "the nominal value (the lag: upper / 10)", "where the solver starts (within the bounds; a lag at 0 starts at upper / 10)"},
       {"identify.free.<estimate>", "lower", "number", "the parameter's", "required", "lower bound (>= 0 but for a bias)"},
       {"identify.free.<estimate>", "upper", "number > lower", "the parameter's", "required", "upper bound"},
       {"identify.latency", "max", "integer 0 to 100", "samples", "required", "the largest latency tried; each of 0 .. max is fitted"},

@@ -201,3 +201,23 @@ TEST(IdentifiedRobot, AJobDistributionOverAnIdentifiedParameterIsAWarning) {
 
 }  // namespace
 }  // namespace twbmr
+
+namespace twbmr {
+namespace {
+
+// A lag's derivatives vanish at 0: a free lag without a start, or started
+// at 0, starts at a tenth of its upper bound.
+TEST(IdentifyReader, AFreeLagStartedAtZeroStartsAtATenthOfItsUpperBound) {
+  for (const char* free : {"{lower: 0, upper: 0.05}", "{initial: 0, lower: 0, upper: 0.05}"}) {
+    const std::string path = WriteTemp(std::string(kGood) + "identify:\n  log: log.csv\n  free:\n    actuator.time_constant: " +
+                                       free + "\n");
+    const Job job = LoadJob(path);
+    std::remove(path.c_str());
+    ASSERT_EQ(job.identify->free.size(), 1u);
+    EXPECT_EQ(job.identify->free[0].param, kActuatorTau);
+    EXPECT_DOUBLE_EQ(job.identify->free[0].initial, 0.005) << free;
+  }
+}
+
+}  // namespace
+}  // namespace twbmr

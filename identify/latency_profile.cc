@@ -28,8 +28,8 @@ namespace {
 constexpr double kTellsApart = 3.84;
 // A candidate's solve stops after this many iterations: a wrong latency's
 // fit converges slowly and is not needed exactly. The best one and its
-// neighbours are solved to convergence.
-constexpr int kCandidateIterations = 30;
+// neighbours are solved to convergence, and the best chosen again.
+constexpr int kCandidateIterations = 15;
 
 // The spec started from a fit's estimates.
 IdentifySpec StartedFrom(const IdentifySpec& spec, const IdentifyResult& fit) {
@@ -206,15 +206,26 @@ IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, co
   if (spec.latency_max == 0) return FitAtDelay(nominal, spec, AlignReadings(log, 0, 0), progress);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<IdentifyResult> fits = FitEveryDelay(nominal, spec, log, progress);
-  int best = 0;
-  for (int d = 0; d < static_cast<int>(fits.size()); ++d) {
-    if (fits[d].final_cost < fits[best].final_cost) best = d;
-  }
-  // The neighbours to convergence (their costs give the latency's spread),
-  // then the best with its statistics.
-  for (int d : {best - 1, best + 1}) {
-    if (d < 0 || d >= static_cast<int>(fits.size()) || fits[d].termination != "NO_CONVERGENCE") continue;
-    fits[d] = FitAtDelay(nominal, StartedFrom(spec, fits[d]), AlignReadings(log, d, spec.latency_max), false, false);
+  // The least cost's delay, with it and its neighbours solved to
+  // convergence (their costs give the latency's spread); a candidate that
+  // drops below the best once converged is the best, and so on.
+  const int n = static_cast<int>(fits.size());
+  const auto least = [&] {
+    int best = 0;
+    for (int d = 0; d < n; ++d) {
+      if (fits[d].final_cost < fits[best].final_cost) best = d;
+    }
+    return best;
+  };
+  int best = least();
+  for (bool changed = true; changed;) {
+    for (int d : {best - 1, best, best + 1}) {
+      if (d < 0 || d >= n || fits[d].termination != "NO_CONVERGENCE") continue;
+      fits[d] = FitAtDelay(nominal, StartedFrom(spec, fits[d]), AlignReadings(log, d, spec.latency_max), false, false);
+    }
+    const int again = least();
+    changed = again != best;
+    best = again;
   }
   fits[best] = FitAtDelay(nominal, StartedFrom(spec, fits[best]), AlignReadings(log, best, spec.latency_max), false);
   IdentifyResult r = fits[best];

@@ -2,17 +2,19 @@
 # The libraries' tests again, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (build-asan/): any report fails the run. The
 # command-line tests (whole tuning runs through the twbmr binary) are left to
-# the Release build: under the sanitizers they take most of CI's time and
-# exercise the same library code; the parsers get the sanitizers through the
-# fuzzing run (scripts/fuzz.sh).
+# the Release build: built and run under the sanitizers they took most of
+# CI's time, on the same library code; the parsers get the sanitizers
+# through the fuzzing run (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_SANITIZE=ON -DTWBMR_PYTHON=OFF -DTWBMR_MPI=OFF >/dev/null
+# The libraries' tests but the exported header's (it needs the whole binary)
+# and identify_test's and the spectrum's (slow to build under the
+# sanitizers, and covered by the Release run).
 targets=(plant_model_test sliding_terms_test simulator_test uncertainty_test sliding_linearisation_test robust_cost_test
-         golden_test job_reader_test job_reference_test yaml_writer_test export_header_test batch_evaluator_test
-         tuner_test search_test checkpoint_test identify_test robot_log_test identify_residuals_test spectrum_test
-         study_test statistics_test)
+         golden_test job_reader_test job_reference_test yaml_writer_test batch_evaluator_test
+         tuner_test search_test checkpoint_test robot_log_test identify_residuals_test study_test statistics_test)
 cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"

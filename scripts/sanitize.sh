@@ -18,4 +18,5 @@ targets=(plant_model_test sliding_terms_test simulator_test uncertainty_test sli
 cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E '^(Cli|IdentifyCli|BadInput|BadInputCorpus|Corpus|Hostile|HostileCorpus|Python|PyYaml|Mpi)[./]'
+# A test executable not built here stands in ctest as TARGET_NOT_BUILT.
+ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E '^(Cli|IdentifyCli|BadInput|BadInputCorpus|Corpus|Hostile|HostileCorpus|Python|PyYaml|Mpi)[./]|_NOT_BUILT$'

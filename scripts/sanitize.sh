@@ -18,5 +18,8 @@ targets=(plant_model_test sliding_terms_test simulator_test uncertainty_test sli
 cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-# A test executable not built here stands in ctest as TARGET_NOT_BUILT.
-ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E '^(Cli|IdentifyCli|BadInput|BadInputCorpus|Corpus|Hostile|HostileCorpus|Python|PyYaml|Mpi)[./]|_NOT_BUILT$'
+# A test executable not built here stands in ctest as TARGET_NOT_BUILT. The
+# worked example's whole identification (a latency profile of six fits)
+# takes minutes under the sanitizers; its reading of the log runs here, its
+# fits in the Release run.
+ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -E '^(Cli|IdentifyCli|BadInput|BadInputCorpus|Corpus|Hostile|HostileCorpus|Python|PyYaml|Mpi)[./]|_NOT_BUILT$|^RobotLog[.]IdentifiesTheLatency'

@@ -10,6 +10,7 @@
 #include <exception>
 #include <optional>
 #include <thread>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -273,10 +274,7 @@ std::vector<Eigen::Vector4d> ResimulateInSegments(const IdentifyResult& r, const
       const bool ideal = r.time_constant <= kIdealLag;
       const LaggedInputs<double> inputs(log.u1(k), log.u2(k), w1, w2, r.time_constant, log.t[k], log.h(k), ideal);
       s = Rk4Step(r.plant, s, log.t[k], log.h(k), inputs);
-      if (!ideal) {
-        w1 = log.u1(k) + (w1 - log.u1(k)) * inputs.Full();
-        w2 = log.u2(k) + (w2 - log.u2(k)) * inputs.Full();
-      }
+      std::tie(w1, w2) = inputs.End();
     }
   }
   return out;

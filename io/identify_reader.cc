@@ -222,21 +222,24 @@ LogSpec ReadLogSpec(MapReader r) {
 
 namespace {
 
-// "scenarios balance, track" where the job's value differs from the identified one.
-template <class Differs>
-std::string ScenariosWhere(const Job& job, Differs differs) {
-  std::vector<std::string> names;
-  for (const Scenario& sc : job.scenarios) {
-    if (differs(sc)) names.push_back(sc.name);
+// Sets every scenario's field (field(sc) returns a reference to it) to the
+// identified value, with a warning naming the key, the job's values and the
+// scenarios where the job said otherwise.
+template <class T, class Field>
+void Override(Job* job, const std::string& key, T identified, const std::string& file, Field field) {
+  std::vector<std::string> where;
+  std::set<T> says;
+  for (Scenario& sc : job->scenarios) {
+    if (field(sc) != identified) {
+      where.push_back(sc.name);
+      says.insert(field(sc));
+    }
+    field(sc) = identified;
   }
-  return names.empty() ? "" : fmt::format("{}", fmt::join(names, ", "));
-}
-
-void Overridden(Job* job, const std::string& key, const std::string& where, const std::string& says, double identified,
-                const std::string& file) {
   if (where.empty()) return;
   job->warnings.push_back(fmt::format("{}: {}: the job says {} (scenarios {}), {} identified {:.6g}: the identification wins",
-                                      job->file, key, says, where, file, identified));
+                                      job->file, key, fmt::join(says, " or "), fmt::join(where, ", "), file,
+                                      static_cast<double>(identified)));
 }
 
 }  // namespace
@@ -248,18 +251,9 @@ void ApplyIdentifiedRobot(const std::string& path, Job* job) {
     int delay = -1;
     if (sensors.Read("delay", &delay)) {
       if (delay < 0) sensors.Fail("delay", fmt::format("must be >= 0, got {}", delay));
-      const auto differs = [&](const Scenario& sc) { return sc.sensors.delay != delay; };
-      const std::string where = ScenariosWhere(*job, differs);
-      std::set<int> says;
-      for (const Scenario& sc : job->scenarios) {
-        if (differs(sc)) says.insert(sc.sensors.delay);
-      }
-      Overridden(job, "sensors.delay", where, fmt::format("{}", fmt::join(says, " or ")), delay, path);
+      Override(job, "sensors.delay", delay, path, [](Scenario& sc) -> int& { return sc.sensors.delay; });
       job->sensors.delay = delay;
-      for (Scenario& sc : job->scenarios) {
-        sc.sensors.delay = delay;
-        sc.sensors.present = true;
-      }
+      for (Scenario& sc : job->scenarios) sc.sensors.present = true;
     }
     if (sensors.Has("bias")) {
       MapReader bias = sensors.Map("bias");
@@ -267,18 +261,10 @@ void ApplyIdentifiedRobot(const std::string& path, Job* job) {
         double value = 0;
         if (!bias.Read(kBiasChannelNames[b], &value)) continue;
         const int i = kBiasStateIndex[b];
-        const auto differs = [&](const Scenario& sc) { return sc.sensors.bias[i] != value; };
-        std::set<double> says;
-        for (const Scenario& sc : job->scenarios) {
-          if (differs(sc)) says.insert(sc.sensors.bias[i]);
-        }
-        Overridden(job, std::string("sensors.bias.") + kBiasChannelNames[b], ScenariosWhere(*job, differs),
-                   fmt::format("{}", fmt::join(says, " or ")), value, path);
+        Override(job, std::string("sensors.bias.") + kBiasChannelNames[b], value, path,
+                 [i](Scenario& sc) -> double& { return sc.sensors.bias[i]; });
         job->sensors.bias[i] = value;
-        for (Scenario& sc : job->scenarios) {
-          sc.sensors.bias[i] = value;
-          sc.sensors.present = true;
-        }
+        for (Scenario& sc : job->scenarios) sc.sensors.present = true;
       }
       bias.Finish();
     }
@@ -289,15 +275,8 @@ void ApplyIdentifiedRobot(const std::string& path, Job* job) {
     double tau = 0;
     if (actuator.Read("time_constant", &tau)) {
       RequireNonNegative(actuator, "time_constant", tau);
-      const auto differs = [&](const Scenario& sc) { return sc.actuator.time_constant != tau; };
-      std::set<double> says;
-      for (const Scenario& sc : job->scenarios) {
-        if (differs(sc)) says.insert(sc.actuator.time_constant);
-      }
-      Overridden(job, "actuator.time_constant", ScenariosWhere(*job, differs), fmt::format("{}", fmt::join(says, " or ")),
-                 tau, path);
+      Override(job, "actuator.time_constant", tau, path, [](Scenario& sc) -> double& { return sc.actuator.time_constant; });
       job->actuator.time_constant = tau;
-      for (Scenario& sc : job->scenarios) sc.actuator.time_constant = tau;
     }
   }
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -191,6 +192,12 @@ struct LaggedInputs {
   }
   // exp(-h / tau), the decay over the whole period.
   T Full() const { return half * half; }
+  // w at the period's end: the next period's start.
+  std::pair<T, T> End() const {
+    if (ideal) return {u1, u2};
+    const T e = Full();
+    return {u1 + (w1 - u1) * e, u2 + (w2 - u2) * e};
+  }
 
   std::pair<T, T> operator()(double t) const {
     if (ideal) return {u1, u2};
@@ -237,11 +244,7 @@ struct SegmentResidual {
       const T u1(log->u1(k)), u2(log->u2(k));
       const LaggedInputs<T> inputs(u1, u2, w1, w2, tau, log->t[k], log->h(k), ideal);
       s = Rk4Step(p, s, log->t[k], log->h(k), inputs);
-      if (!ideal) {
-        const T e = inputs.Full();
-        w1 = u1 + (w1 - u1) * e;
-        w2 = u2 + (w2 - u2) * e;
-      }
+      std::tie(w1, w2) = inputs.End();
     }
     for (int c = 0; c < kShootSize; ++c) {
       r[kShootSize * length + c] = (s[kShootStateIndex[c]] - z1[c]) / T(continuity_sigma[c]);

@@ -22,6 +22,8 @@ find_package(yaml-cpp REQUIRED CONFIG)
 find_package(OpenMP REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
+# Highway (Debian's libhwy-dev): the vectors and vectorised functions of the lanes.
+find_package(hwy REQUIRED CONFIG)
 # FFTW (Debian's libfftw3-dev) for the torque spectra of reports, through pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

@@ -25,7 +25,11 @@ std::function<int()> AddBenchCommand(CLI::App& app) {
                                           "of a batch under mpirun)")->check(CLI::PositiveNumber);
   sub->add_option("--batch-size", o->batch_size, "Tasks in each of --batches")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_flag("--tune", o->tune, "Time the job's tuning with 1 and 2 threads: evaluations per second and speedup");
-  return [o] { return RunBench(*o); };
+  AddLanesOption(sub, &o->lanes);
+  return [o] {
+    SetLanes(o->lanes);
+    return RunBench(*o);
+  };
 }
 
 }  // namespace twbmr

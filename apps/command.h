@@ -8,6 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/lanes.h"
+
 namespace twbmr {
 
 // Registers a subcommand on app and returns what runs it (exit status).
@@ -32,6 +34,15 @@ inline constexpr int kMaxThreads = 256;
 
 inline CLI::Option* AddThreadsOption(CLI::App* sub, int* threads, const std::string& help) {
   return sub->add_option("--threads", *threads, help)->check(CLI::Range(0, kMaxThreads));
+}
+
+// --lanes N: runs per vector of a batched evaluation (core/lanes.h), 1 to the
+// machine's width; 0 (the default) is the width. Results do not depend on it.
+inline CLI::Option* AddLanesOption(CLI::App* sub, int* lanes) {
+  return sub->add_option("--lanes", *lanes,
+                         "Runs per vector, 1 to " + std::to_string(MachineLanes()) + " on this machine (" +
+                             LaneInstructionSet() + "); default: all (the result does not depend on it)")
+      ->check(CLI::Range(1, MachineLanes()));
 }
 
 }  // namespace twbmr

@@ -22,7 +22,12 @@ std::function<int()> AddPolesCommand(CLI::App& app) {
       ->delimiter(',')->check(CLI::PositiveNumber);
   sub->add_option("--out", o->out, "With --tilts: write DIR/tilt.csv and DIR/tilt.png");
   sub->add_flag("--quiet", o->quiet, "No progress line on stderr");
-  return [o] { return RunPoles(*o); };
+  auto lanes = std::make_shared<int>(0);
+  AddLanesOption(sub, lanes.get());
+  return [o, lanes] {
+    SetLanes(*lanes);
+    return RunPoles(*o);
+  };
 }
 
 }  // namespace twbmr

@@ -86,7 +86,12 @@ std::function<int()> AddRobustnessCommand(CLI::App& app) {
   AddThreadsOption(sub, &o->threads, "Threads; default: OpenMP's (the result does not depend on it)");
   sub->add_option("--out", o->out, "Write samples.csv, report.md and its figures here");
   sub->add_flag("--quiet", o->quiet, "No progress line");
-  return [o] { return RunRobustnessCommand(*o); };
+  auto lanes = std::make_shared<int>(0);
+  AddLanesOption(sub, lanes.get());
+  return [o, lanes] {
+    SetLanes(*lanes);
+    return RunRobustnessCommand(*o);
+  };
 }
 
 }  // namespace twbmr

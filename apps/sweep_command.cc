@@ -30,7 +30,12 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
   sub->add_option("--out", o->out, "Output directory")->capture_default_str();
   AddThreadsOption(sub, &o->threads, "Threads (0: all cores)");
   sub->add_flag("--quiet", o->quiet, "No progress lines");
-  return [o] { return RunSweep(*o); };
+  auto lanes = std::make_shared<int>(0);
+  AddLanesOption(sub, lanes.get());
+  return [o, lanes] {
+    SetLanes(*lanes);
+    return RunSweep(*o);
+  };
 }
 
 }  // namespace twbmr

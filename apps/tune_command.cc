@@ -21,7 +21,12 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   sub->add_option("--resume", o->resume, "Continue the interrupted run in DIR from DIR/checkpoint.csv (writes into DIR)");
   sub->add_option("--stop-after", o->stop_after, "Stop as if interrupted after N evaluations (exit 130)")
       ->check(CLI::PositiveNumber);
-  return [o] { return TuneIntoFolder(*o); };
+  auto lanes = std::make_shared<int>(0);
+  AddLanesOption(sub, lanes.get());
+  return [o, lanes] {
+    SetLanes(*lanes);
+    return TuneIntoFolder(*o);
+  };
 }
 
 }  // namespace twbmr

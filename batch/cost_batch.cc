@@ -2,6 +2,9 @@
 
 #include "batch/run_codec.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace twbmr {
 namespace {
 
@@ -32,22 +35,35 @@ Evaluation Decode(const double* in, const Objective& objective) {
   return ev;
 }
 
-// Over plant samples, every run of every request is a task of its own (a
-// robust cost of 3 scenarios x 8 samples is 24 independent runs), combined
-// per request afterwards exactly as Objective::Evaluate combines them.
+// Over plant samples, every lane batch of every request is a task of its own
+// (a robust cost of 3 scenarios x 8 samples is 6 batches of 4 runs on a
+// machine of 4 lanes), combined per request afterwards exactly as
+// Objective::Evaluate combines them.
 std::vector<Evaluation> EvaluateRuns(const BatchEvaluator& evaluator, const Objective& objective,
                                      const std::vector<CostRequest>& requests) {
   const std::size_t runs = objective.scenarios().size();
-  const std::vector<double> flat =
-      evaluator.Map(static_cast<int>(requests.size() * runs), kMetricsWidth, [&](int t, double* out) {
-        const CostRequest& r = requests[static_cast<std::size_t>(t) / runs];
-        EncodeMetrics(objective.EvaluateRun(r.set, r.apply_options, static_cast<std::size_t>(t) % runs), out);
+  const std::vector<std::pair<std::size_t, std::size_t>> batches = objective.RunBatches();
+  std::size_t widest = 1;
+  for (const auto& [begin, end] : batches) widest = std::max(widest, end - begin);
+  const int width = static_cast<int>(widest) * kMetricsWidth;
+  const std::vector<double> flat = evaluator.Map(
+      static_cast<int>(requests.size() * batches.size()), width, [&](int t, double* out) {
+        const CostRequest& r = requests[static_cast<std::size_t>(t) / batches.size()];
+        const auto [begin, end] = batches[static_cast<std::size_t>(t) % batches.size()];
+        const std::vector<RunMetrics> metrics = objective.EvaluateRuns(r.set, r.apply_options, begin, end);
+        for (std::size_t i = 0; i < metrics.size(); ++i) EncodeMetrics(metrics[i], out + i * kMetricsWidth);
       });
   std::vector<Evaluation> out;
   out.reserve(requests.size());
   for (std::size_t i = 0; i < requests.size(); ++i) {
     std::vector<RunMetrics> metrics;
-    for (std::size_t k = 0; k < runs; ++k) metrics.push_back(DecodeMetrics(flat.data() + (i * runs + k) * kMetricsWidth));
+    for (std::size_t b = 0; b < batches.size(); ++b) {
+      const double* row = flat.data() + (i * batches.size() + b) * static_cast<std::size_t>(width);
+      for (std::size_t k = batches[b].first; k < batches[b].second; ++k) {
+        metrics.push_back(DecodeMetrics(row + (k - batches[b].first) * kMetricsWidth));
+      }
+    }
+    if (metrics.size() != runs) throw std::logic_error("EvaluateRuns: batches do not cover the runs");
     Evaluation ev = objective.FromRuns(metrics);
     ev.metrics.clear();  // as the other costs of a batch: without per-scenario metrics
     out.push_back(std::move(ev));

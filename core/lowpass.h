@@ -37,27 +37,4 @@ inline int ChannelAtNyquist(const LowpassCutoffs& f, double Ts) {
 // The filter's coefficient a_i for cutoff f (Hz) at sample period Ts.
 inline double LowpassCoefficient(double f, double Ts) { return f > 0 ? 1 - std::exp(-2 * M_PI * f * Ts) : 1.0; }
 
-class MeasurementFilter {
- public:
-  MeasurementFilter(const LowpassCutoffs& cutoffs, double Ts) {
-    for (int i = 0; i < kStateSize; ++i) a_[i] = LowpassCoefficient(cutoffs[i], Ts);
-  }
-
-  // y_k from h_k; the first call starts the filter at h_0.
-  const State& Filter(const State& h) {
-    if (!started_) {
-      y_ = h;
-      started_ = true;
-      return y_;
-    }
-    for (int i = 0; i < kStateSize; ++i) y_[i] = a_[i] == 1.0 ? h[i] : y_[i] + a_[i] * (h[i] - y_[i]);
-    return y_;
-  }
-
- private:
-  std::array<double, kStateSize> a_{};
-  State y_ = State::Zero();
-  bool started_ = false;
-};
-
 }  // namespace twbmr

@@ -65,18 +65,19 @@ AffineDynamics<T> AffineFromMechanics(const PlantParamsT<T>& p, const Mechanics<
   return a;
 }
 
-template <typename T>
-AffineDynamics<T> ComputeAffineDynamics(const PlantParamsT<T>& p, const StateT<T>& s) {
+// S is the state's container: StateT<T>, or the lanes' (core/lanes.h).
+template <typename T, class S>
+AffineDynamics<T> ComputeAffineDynamics(const PlantParamsT<T>& p, const S& s) {
   return AffineFromMechanics(p, ComputeMechanics(p, s[kAlpha], s[kV], s[kAlphaDot], s[kBetaDot]));
 }
 
 // ds/dt for wheel-torque sums u1 = T_L + T_R and u2 = T_R - T_L (N m).
-template <typename T>
-StateT<T> StateDerivative(const PlantParamsT<T>& p, const StateT<T>& s, const T& u1, const T& u2) {
+template <typename T, class S>
+S StateDerivative(const PlantParamsT<T>& p, const S& s, const T& u1, const T& u2) {
   using std::cos;
   using std::sin;
   const AffineDynamics<T> a = ComputeAffineDynamics(p, s);
-  StateT<T> ds;
+  S ds;
   ds[kX] = s[kV] * cos(s[kBeta]);
   ds[kY] = s[kV] * sin(s[kBeta]);
   ds[kBeta] = s[kBetaDot];

@@ -12,6 +12,9 @@ class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : s_(seed) {}
 
+  // The stream's state: SplitMix64(state()) goes on where this one is.
+  std::uint64_t state() const { return s_; }
+
   std::uint64_t Next() {
     std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;

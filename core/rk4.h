@@ -12,16 +12,17 @@ namespace twbmr {
 // that identification (ceres::Jet) integrates exactly the model the tuner
 // simulates. inputs(tau) gives (u1, u2) at a stage time: the held torques,
 // plus a disturbance where the scenario has one.
-template <typename T, class Inputs>
-StateT<T> Rk4Step(const PlantParamsT<T>& p, const StateT<T>& s, double t, double h, const Inputs& inputs) {
-  const auto f = [&](const StateT<T>& x, double tau) {
+// S is the state's container (StateT<T>, or the lanes').
+template <typename T, class S, class Inputs>
+S Rk4Step(const PlantParamsT<T>& p, const S& s, double t, double h, const Inputs& inputs) {
+  const auto f = [&](const S& x, double tau) {
     const auto [u1, u2] = inputs(tau);
     return StateDerivative(p, x, u1, u2);
   };
-  const StateT<T> k1 = f(s, t);
-  const StateT<T> k2 = f(StateT<T>(s + T(0.5 * h) * k1), t + 0.5 * h);
-  const StateT<T> k3 = f(StateT<T>(s + T(0.5 * h) * k2), t + 0.5 * h);
-  const StateT<T> k4 = f(StateT<T>(s + T(h) * k3), t + h);
+  const S k1 = f(s, t);
+  const S k2 = f(S(s + T(0.5 * h) * k1), t + 0.5 * h);
+  const S k3 = f(S(s + T(0.5 * h) * k2), t + 0.5 * h);
+  const S k4 = f(S(s + T(h) * k3), t + h);
   return s + T(h / 6.0) * (k1 + T(2) * k2 + T(2) * k3 + k4);
 }
 

@@ -13,6 +13,31 @@ const char* OutcomeName(Outcome o) {
   return "unknown";
 }
 
+Sample SampleOf(const LaneRows& rows, int i, bool with_sensors) {
+  Sample row;
+  row.k = rows.k;
+  row.t = rows.t;
+  row.ref = rows.ref;
+  for (int c = 0; c < kStateSize; ++c) {
+    row.s[c] = rows.s[c][i];
+    row.seen[c] = with_sensors ? rows.seen[c][i] : 0.0;
+  }
+  ControlOutput& u = row.control;
+  u.u1 = rows.u1[i];
+  u.u2 = rows.u2[i];
+  u.T_L = rows.T_L[i];
+  u.T_R = rows.T_R[i];
+  u.e_x = rows.e_x[i];
+  u.e_y = rows.e_y[i];
+  u.e_beta = rows.e_beta[i];
+  u.V_r = rows.V_r[i];
+  u.beta_dot_r = rows.beta_dot_r[i];
+  u.S = rows.S[i];
+  u.S_beta = rows.S_beta[i];
+  u.singular = rows.singular[i] != 0;
+  return row;
+}
+
 std::vector<Sample> RecordRun(const PlantParams& nominal, const Gains& gains, const Scenario& sc, RunSummary* summary) {
   std::vector<Sample> rows;
   rows.reserve(static_cast<std::size_t>(SampleCount(sc.duration, sc.controller.Ts)));

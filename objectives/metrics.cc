@@ -71,67 +71,17 @@ bool IsMetricName(const std::string& name) {
 }
 
 MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const Bands& bands)
-    : duration_(sc.duration), Ts_(sc.controller.Ts), torque_limit_(sc.controller.torque_limit), bands_(bands) {
-  m_.duration = duration_;
-}
+    : observer_(sc.duration, sc.controller.Ts, bands, sc.controller.torque_limit.value_or(0.0),
+                sc.controller.torque_limit.has_value()) {}
 
 void MetricsAccumulator::Observe(const Sample& row) {
   const ControlOutput& c = row.control;
   const double z[kNumSignals] = {c.e_x, c.e_y, c.e_beta, row.s[kAlpha], row.s[kV] - row.ref.V_d};
-  const double band[kNumSignals] = {bands_.position, bands_.position, bands_.angle, bands_.angle, bands_.speed};
-  if (!have_prev_) alpha0_ = row.s[kAlpha];
-  if (have_prev_) {
-    // Left rectangle rule: the previous sample holds over [t_{k-1}, t_k).
-    for (int i = 0; i < kNumSignals; ++i) {
-      const double a = std::abs(prev_z_[i]);
-      m_.signal[i].iae += a * Ts_;
-      m_.signal[i].ise += a * a * Ts_;
-      m_.signal[i].itae += prev_t_ * a * Ts_;
-    }
-    m_.effort += prev_effort_ * Ts_;
-    chatter1_sum_ += std::abs(c.u1 - prev_u1_);
-    chatter2_sum_ += std::abs(c.u2 - prev_u2_);
-    if (prev_t_ >= 0.5 * duration_) {
-      late1_sum_ += std::abs(c.u1 - prev_u1_);
-      late2_sum_ += std::abs(c.u2 - prev_u2_);
-    }
-  }
-  ++rows_;
-  if (torque_limit_ && (std::abs(c.T_L) >= *torque_limit_ || std::abs(c.T_R) >= *torque_limit_)) ++saturated_;
-  for (int i = 0; i < kNumSignals; ++i) {
-    if (std::abs(z[i]) > band[i]) m_.signal[i].settle = row.t;
-    prev_z_[i] = z[i];
-  }
-  const double alpha = row.s[kAlpha];
-  const double against = alpha0_ >= 0 ? -alpha : alpha;
-  m_.overshoot_alpha = std::max(m_.overshoot_alpha, against);
-  m_.max_abs_alpha = std::max(m_.max_abs_alpha, std::abs(alpha));
-  m_.peak_torque = std::max({m_.peak_torque, std::abs(c.T_L), std::abs(c.T_R)});
-  prev_effort_ = c.T_L * c.T_L + c.T_R * c.T_R;
-  prev_t_ = row.t;
-  prev_u1_ = c.u1;
-  prev_u2_ = c.u2;
-  m_.t_end = row.t;
-  have_prev_ = true;
+  observer_.Observe(row.t, z, row.s[kAlpha], c.u1, c.u2, c.T_L, c.T_R, true);
 }
 
 RunMetrics MetricsAccumulator::Current(const RunSummary* summary) const {
-  RunMetrics m = m_;
-  if (summary) m.outcome = summary->outcome;
-  m.settle_all = 0;
-  for (const SignalMetrics& s : m.signal) m.settle_all = std::max(m.settle_all, s.settle);
-  const double T = duration_ > 0 ? duration_ : 1.0;
-  m.chatter_u1 = chatter1_sum_ / T;
-  m.chatter_u2 = chatter2_sum_ / T;
-  m.chatter_u1_late = late1_sum_ / (0.5 * T);
-  m.chatter_u2_late = late2_sum_ / (0.5 * T);
-  m.saturation = rows_ > 0 ? static_cast<double>(saturated_) / rows_ : 0.0;
-  if (Failed(m.outcome)) {
-    // A run that fell never settled.
-    for (SignalMetrics& s : m.signal) s.settle = duration_;
-    m.settle_all = duration_;
-  }
-  return m;
+  return FinishMetrics(observer_.sums(), observer_.duration(), summary ? summary->outcome : Outcome::kCompleted);
 }
 
 RunMetrics EvaluateScenario(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const Bands& bands) {

@@ -21,9 +21,24 @@ double Objective::Combine(double total, double part, std::size_t i) const {
   return total + spec_.scenario_weights[i] * part;
 }
 
-RunMetrics Objective::EvaluateRun(const GainSet& set, bool apply_options, std::size_t k) const {
-  const Scenario& sc = scenarios_[k];
-  return EvaluateScenario(nominal_, set.gains, apply_options ? WithOptions(sc, set) : sc, spec_.bands);
+std::vector<RunMetrics> Objective::EvaluateRuns(const GainSet& set, bool apply_options, std::size_t begin,
+                                                std::size_t end) const {
+  std::vector<Scenario> with_options;
+  if (apply_options) {
+    for (std::size_t k = begin; k < end; ++k) with_options.push_back(WithOptions(scenarios_[k], set));
+  }
+  std::vector<LaneRun> runs;
+  for (std::size_t k = begin; k < end; ++k) {
+    runs.push_back({apply_options ? &with_options[k - begin] : &scenarios_[k], &set.gains});
+  }
+  return EvaluateInLanes(nominal_, runs, spec_.bands);
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> Objective::RunBatches() const {
+  std::vector<LaneRun> runs;
+  const Gains none;
+  for (const Scenario& sc : scenarios_) runs.push_back({&sc, &none});
+  return LaneBatches(runs);
 }
 
 Evaluation Objective::FromRuns(const std::vector<RunMetrics>& runs) const {
@@ -54,9 +69,7 @@ Evaluation Objective::Evaluate(const Gains& gains, double bound) const {
   // Over plant samples the cost is not a sum that only grows along one run:
   // no pruning there.
   if (OverSamples()) {
-    std::vector<RunMetrics> runs;
-    for (std::size_t k = 0; k < scenarios_.size(); ++k) runs.push_back(EvaluateRun({gains}, false, k));
-    return FromRuns(runs);
+    return FromRuns(EvaluateRuns({gains}, false, 0, scenarios_.size()));
   }
   Evaluation ev;
   ev.metrics.reserve(scenarios_.size());

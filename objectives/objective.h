@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/gain_set.h"
+#include "core/lanes.h"
 #include "objectives/cost.h"
 
 namespace twbmr {
@@ -24,8 +25,12 @@ class Objective {
 
   // Over plant samples (spec.samples > 0) an evaluation is its runs, one per
   // resolved scenario, combined: the runs are independent, so a batch
-  // evaluator may spread them (batch/cost_batch.h). Run k of scenarios():
-  RunMetrics EvaluateRun(const GainSet& set, bool apply_options, std::size_t k) const;
+  // evaluator may spread them (batch/cost_batch.h), a vector's lanes at a
+  // time (core/lanes.h). The runs [begin, end) of scenarios():
+  std::vector<RunMetrics> EvaluateRuns(const GainSet& set, bool apply_options, std::size_t begin,
+                                       std::size_t end) const;
+  // The runs of scenarios() as lane batches [begin, end), in order.
+  std::vector<std::pair<std::size_t, std::size_t>> RunBatches() const;
   // The evaluation of its runs, in scenarios() order: what Evaluate gives.
   Evaluation FromRuns(const std::vector<RunMetrics>& runs) const;
   bool OverSamples() const { return spec_.samples > 0; }

@@ -10,6 +10,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   gnuplot-nox
   libfftw3-dev
+  libhwy-dev
 )
 # Extra packages some scripts need (e.g. clang for scripts/fuzz.sh).
 for p in ${EXTRA_PACKAGES:-}; do packages+=("$p"); done

@@ -12,6 +12,7 @@
 
 #include "batch/batch_evaluator.h"
 #include "batch/processes.h"
+#include "core/lanes.h"
 #include "io/job_selection.h"
 #include "study/search_bench.h"
 #include "objectives/metrics.h"
@@ -101,18 +102,24 @@ int RunBench(const BenchSpec& o) {
   if (o.identify) return RunIdentifyBench(job);
   const Gains gains = ResolveGains(&job, o.gains);
   const Scenario& sc = SelectScenario(job, o.scenario);
+  // The runs differ in their sensors' seeds, as the plant samples of a
+  // robust cost do, and are run Lanes() at a time with their metrics.
+  std::vector<Scenario> runs(static_cast<std::size_t>(o.repeat), sc);
+  for (int i = 0; i < o.repeat; ++i) runs[static_cast<std::size_t>(i)].sensors.seed = sc.sensors.seed + i;
+  std::vector<LaneRun> lanes;
+  for (const Scenario& run : runs) lanes.push_back({&run, &gains});
   long long samples = 0;
   double checksum = 0;  // keeps the work observable to the optimiser
   const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < o.repeat; ++i) {
-    const RunSummary s = Simulate(job.plant, gains, sc, [&](const Sample& row) {
-      checksum += row.control.u1;
-      return true;
-    });
-    samples += s.rows;
+  const std::vector<RunMetrics> metrics = EvaluateInLanes(job.plant, lanes, Bands{});
+  for (const RunMetrics& m : metrics) {
+    samples += std::lround(m.t_end / sc.controller.Ts) + 1;
+    checksum += m.effort;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << fmt::format("scenario: {}\nruns: {}\nsamples: {}\nseconds: {:.4f}\n", sc.name, o.repeat, samples, seconds);
+  std::cout << fmt::format("scenario: {}\nlanes: {}\ninstruction_set: {}\nruns: {}\n", sc.name, Lanes(),
+                           LaneInstructionSet(), o.repeat);
+  std::cout << fmt::format("samples: {}\nseconds: {:.4f}\n", samples, seconds);
   std::cout << fmt::format("ms_per_run: {:.4f}\n", 1e3 * seconds / o.repeat);
   std::cout << fmt::format("steps_per_second: {:.0f}\n", samples / seconds);
   std::cout << fmt::format("peak_memory_mib: {:.1f}\n", PeakMebibytes());

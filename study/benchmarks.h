@@ -1,5 +1,6 @@
-// twbmr bench [JOB] [--scenario NAME] [--repeat N]: controller samples per
-// second of the simulation core, one thread, no I/O.
+// twbmr bench [JOB] [--scenario NAME] [--repeat N] [--lanes N]: lane-steps
+// (controller samples of one run) per second of the simulation core with its
+// metrics, one thread, no I/O.
 // twbmr bench JOB --tune: the job's whole tuning with 1 and then 2 threads in
 // one run: cost evaluations per second, the speedup, and whether the gains
 // are identical.
@@ -25,6 +26,7 @@ struct BenchSpec {
   int threads = 0;
   int batches = 0;     // time this many empty batches through the batch evaluator
   int batch_size = 8;  // tasks in each
+  int lanes = 0;       // runs per vector; 0: the machine's width
 };
 
 // Runs the benchmark the spec asks for and prints its figures, one

@@ -26,6 +26,15 @@ struct RobustnessOptions {
 // Rows kept for the envelopes: one in kTraceStride.
 inline constexpr int kTraceStride = 10;
 
+// What a run keeps every kTraceStride-th row.
+struct RunTrace {
+  std::vector<float> alpha, e_x, t;
+};
+
+// The metrics of runs that share a lane batch (core/lanes.h), and their traces.
+std::vector<RunMetrics> TraceRuns(const PlantParams& nominal, const Gains& gains, const std::vector<Scenario>& runs,
+                                  const Bands& bands, std::vector<RunTrace>* traces);
+
 // The metrics of one run, and its alpha and e_x every kTraceStride-th row
 // (with their times when t is given).
 RunMetrics TraceRun(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const Bands& bands,

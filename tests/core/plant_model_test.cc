@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/disturbance.h"
+#include "core/rk4.h"
 #include "core/simulator.h"
 
 namespace twbmr {

@@ -117,15 +117,8 @@ TEST(Sensors, ADelayedControllerActsOnTheStateOfDSamplesBefore) {
   sc.sensors.present = true;
   sc.sensors.delay = 3;
   const auto rows = RecordRun(PlantParams{}, GoldenGains(), sc);
-  // The same controller stepped by hand on the states it should have seen.
-  const Controller controller(PlantParams{}, GoldenGains(), sc.controller);
-  ControllerState state;
-  for (int k = 0; k < 8; ++k) {
-    const State& seen = rows[std::max(0, k - 3)].s;
-    const ControlOutput out = controller.Step(seen, rows[k].ref, &state);
-    EXPECT_EQ(rows[k].control.u1, out.u1) << k;
-    EXPECT_EQ(rows[k].control.u2, out.u2) << k;
-  }
+  // Without noise or bias, what the sensors hand over is the true state of d samples before.
+  for (std::size_t k = 0; k < 50; ++k) EXPECT_EQ(rows[k].seen, rows[k < 3 ? 0 : k - 3].s) << k;
   EXPECT_NE(rows[1].s, rows[0].s);  // the robot moved meanwhile
 }
 

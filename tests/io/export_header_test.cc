@@ -60,12 +60,16 @@ TEST(ExportedHeader, TheFilterIsTheSimulatorsOnAFixedSequence) {
   const twbmr::GainFile file = twbmr::ReadGainFile(kGains);
   const twbmr::Job job = twbmr::LoadJob(kJob);
   ASSERT_TRUE(file.lowpass.has_value());
-  twbmr::MeasurementFilter simulator(*file.lowpass, job.controller.Ts);
+  // docs/model.md §12: y_0 = h_0, y_k = y_{k-1} + a (h_k - y_{k-1}), a = 1 - exp(-2 pi f Ts).
+  twbmr::State want;
   double y[exported::Filter::kChannels] = {};
   for (int k = 0; k < 500; ++k) {
     twbmr::State h;
     for (int i = 0; i < twbmr::kStateSize; ++i) h[i] = std::sin(0.37 * k + i) + (k % 7 == 0 ? 0.5 : 0.0);
-    const twbmr::State& want = simulator.Filter(h);
+    for (int i = 0; i < twbmr::kStateSize; ++i) {
+      const double a = 1 - std::exp(-2 * M_PI * (*file.lowpass)[i] * job.controller.Ts);
+      want[i] = k == 0 || (*file.lowpass)[i] == 0 ? h[i] : want[i] + a * (h[i] - want[i]);
+    }
     for (int i = 0; i < exported::Filter::kChannels; ++i) {
       y[i] = k == 0 ? h[i] : y[i] + exported::Filter::a[i] * (h[i] - y[i]);
       // An unfiltered channel (a = 1) passes h through; so does the firmware's line to round-off.

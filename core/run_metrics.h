@@ -1,0 +1,151 @@
+// The metrics of a run (docs/model.md §7), accumulated row by row: a partial
+// run already gives lower bounds of its final values, which pruning relies on.
+// The accumulation is written once for any lane type: T = double with
+// M = bool for one run, or a vector of runs with its mask (core/lanes.h), so
+// that one run's metrics are the same bits in either.
+#pragma once
+
+#include <cmath>
+
+#include "core/run_outcome.h"
+
+namespace twbmr {
+
+// Settling bands (docs/model.md §7 defaults).
+struct Bands {
+  double position = 0.05;  // m, for e_x and e_y
+  double speed = 0.05;     // m/s, for v - V_d
+  double angle = 0.02;     // rad, for alpha and e_beta
+};
+
+// The error signals the metrics watch.
+enum Signal : int { kSigEx = 0, kSigEy, kSigEbeta, kSigAlpha, kSigV, kNumSignals };
+inline constexpr const char* kSignalNames[kNumSignals] = {"e_x", "e_y", "e_beta", "alpha", "v"};
+
+struct SignalMetrics {
+  double iae = 0;     // int |z| dt
+  double ise = 0;     // int z^2 dt
+  double itae = 0;    // int t |z| dt
+  double settle = 0;  // s, last time |z| > band (0 when never)
+};
+
+struct RunMetrics {
+  Outcome outcome = Outcome::kCompleted;
+  double duration = 0;      // s, the scenario's
+  double t_end = 0;         // s, last row; when it fell for a failed run
+  SignalMetrics signal[kNumSignals];
+  double settle_all = 0;    // s, max of the five settling times
+  double overshoot_alpha = 0;  // rad, swing of alpha past 0 against the sign of alpha(0)
+  double max_abs_alpha = 0;    // rad
+  double effort = 0;        // N^2 m^2 s, int (T_L^2 + T_R^2) dt
+  double peak_torque = 0;   // N m, max |T_L|, |T_R|
+  double chatter_u1 = 0;    // N m/s, sum |u1[k] - u1[k-1]| / T
+  double chatter_u2 = 0;
+  // The same over the run's second half, [T/2, T] (the pairs of samples from
+  // t_{k-1} >= T/2 on, divided by T/2): the steady state, without the
+  // reaching transient a whole-run figure mixes in.
+  double chatter_u1_late = 0;
+  double chatter_u2_late = 0;
+  double saturation = 0;    // fraction of the samples at which either wheel's command is at torque_limit
+};
+
+// The lane operations the accumulation uses, for one run. A lane type
+// provides the same names beside itself.
+inline double IfElse(bool c, double a, double b) { return c ? a : b; }
+inline double AbsOf(double x) { return std::abs(x); }
+inline double MaxOf(double a, double b) { return a < b ? b : a; }  // std::max's choice, NaN included
+inline bool BothOf(bool a, bool b) { return a && b; }
+inline bool EitherOf(bool a, bool b) { return a || b; }
+
+// The running sums behind RunMetrics.
+template <typename T>
+struct MetricSumsT {
+  T iae[kNumSignals], ise[kNumSignals], itae[kNumSignals], settle[kNumSignals];
+  T overshoot_alpha, max_abs_alpha, effort, peak_torque;
+  T chatter_u1, chatter_u2, late_u1, late_u2;  // sums of |u[k] - u[k-1]|
+  T rows, saturated, t_end;
+};
+using MetricSums = MetricSumsT<double>;
+
+// The metrics from the sums of a run of that duration and outcome.
+RunMetrics FinishMetrics(const MetricSums& sums, double duration, Outcome outcome);
+
+// Integrals use the left rectangle rule over the samples (the
+// zero-order-hold integral of the sampled signal over [0, T]). Rows come at
+// the same times for every lane; a lane takes part in a row while `active`.
+template <typename T, typename M>
+class MetricsObserverT {
+ public:
+  // torque_limit counts for saturation where has_limit.
+  MetricsObserverT(double duration, double Ts, const Bands& bands, const T& torque_limit, const M& has_limit)
+      : duration_(duration), Ts_(Ts), limit_(torque_limit), has_limit_(has_limit),
+        band_{T(bands.position), T(bands.position), T(bands.angle), T(bands.angle), T(bands.speed)} {
+    const T zero(0.0);
+    for (int i = 0; i < kNumSignals; ++i) s_.iae[i] = s_.ise[i] = s_.itae[i] = s_.settle[i] = prev_z_[i] = zero;
+    s_.overshoot_alpha = s_.max_abs_alpha = s_.effort = s_.peak_torque = zero;
+    s_.chatter_u1 = s_.chatter_u2 = s_.late_u1 = s_.late_u2 = zero;
+    s_.rows = s_.saturated = s_.t_end = zero;
+    alpha0_ = prev_u1_ = prev_u2_ = prev_effort_ = zero;
+  }
+
+  // The row at time t: the error signals z (in Signal order), the tilt, the
+  // controls the plant receives and the wheel torques.
+  void Observe(double t, const T (&z)[kNumSignals], const T& alpha, const T& u1, const T& u2, const T& T_L,
+               const T& T_R, const M& active) {
+    if (!have_prev_) alpha0_ = alpha;
+    if (have_prev_) {
+      // Left rectangle rule: the previous sample holds over [t_{k-1}, t_k).
+      const T Ts(Ts_), prev_t(prev_t_);
+      for (int i = 0; i < kNumSignals; ++i) {
+        const T a = AbsOf(prev_z_[i]);
+        Add(active, &s_.iae[i], a * Ts);
+        Add(active, &s_.ise[i], a * a * Ts);
+        Add(active, &s_.itae[i], prev_t * a * Ts);
+      }
+      Add(active, &s_.effort, prev_effort_ * Ts);
+      const T d1 = AbsOf(u1 - prev_u1_), d2 = AbsOf(u2 - prev_u2_);
+      Add(active, &s_.chatter_u1, d1);
+      Add(active, &s_.chatter_u2, d2);
+      if (prev_t_ >= 0.5 * duration_) {
+        Add(active, &s_.late_u1, d1);
+        Add(active, &s_.late_u2, d2);
+      }
+    }
+    const T one(1.0), now(t);
+    Add(active, &s_.rows, one);
+    const M at_limit = BothOf(has_limit_, EitherOf(AbsOf(T_L) >= limit_, AbsOf(T_R) >= limit_));
+    Add(BothOf(active, at_limit), &s_.saturated, one);
+    for (int i = 0; i < kNumSignals; ++i) {
+      s_.settle[i] = IfElse(BothOf(active, AbsOf(z[i]) > band_[i]), now, s_.settle[i]);
+      prev_z_[i] = z[i];
+    }
+    const T against = IfElse(alpha0_ >= T(0.0), -alpha, alpha);
+    s_.overshoot_alpha = IfElse(active, MaxOf(s_.overshoot_alpha, against), s_.overshoot_alpha);
+    s_.max_abs_alpha = IfElse(active, MaxOf(s_.max_abs_alpha, AbsOf(alpha)), s_.max_abs_alpha);
+    s_.peak_torque = IfElse(active, MaxOf(MaxOf(s_.peak_torque, AbsOf(T_L)), AbsOf(T_R)), s_.peak_torque);
+    s_.t_end = IfElse(active, now, s_.t_end);
+    prev_effort_ = T_L * T_L + T_R * T_R;
+    prev_t_ = t;
+    prev_u1_ = u1;
+    prev_u2_ = u2;
+    have_prev_ = true;
+  }
+
+  const MetricSumsT<T>& sums() const { return s_; }
+  double duration() const { return duration_; }
+
+ private:
+  static void Add(const M& active, T* sum, const T& x) { *sum = IfElse(active, *sum + x, *sum); }
+
+  double duration_, Ts_;
+  T limit_;
+  M has_limit_;
+  T band_[kNumSignals];
+  MetricSumsT<T> s_;
+  bool have_prev_ = false;
+  T prev_z_[kNumSignals];
+  double prev_t_ = 0;
+  T alpha0_, prev_u1_, prev_u2_, prev_effort_;
+};
+
+}  // namespace twbmr

@@ -76,15 +76,29 @@ std::vector<Evaluation> EvaluateRuns(const BatchEvaluator& evaluator, const Obje
 std::vector<Evaluation> EvaluateCosts(const BatchEvaluator& evaluator, const Objective& objective,
                                       const std::vector<CostRequest>& requests) {
   if (objective.OverSamples()) return EvaluateRuns(evaluator, objective, requests);
-  const std::vector<double> flat =
-      evaluator.Map(static_cast<int>(requests.size()), kWidth, [&](int i, double* out) {
-        const CostRequest& r = requests[static_cast<std::size_t>(i)];
-        const Evaluation ev = r.apply_options ? objective.Evaluate(r.set, r.bound) : objective.Evaluate(r.set.gains, r.bound);
-        Encode(ev, objective, out);
-      });
+  // Candidates as lanes: a task is Lanes() consecutive requests.
+  const std::size_t lanes = static_cast<std::size_t>(Lanes());
+  const std::size_t tasks = (requests.size() + lanes - 1) / lanes;
+  const int width = static_cast<int>(lanes) * kWidth;
+  const std::vector<double> flat = evaluator.Map(static_cast<int>(tasks), width, [&](int t, double* out) {
+    const std::size_t begin = static_cast<std::size_t>(t) * lanes, end = std::min(requests.size(), begin + lanes);
+    std::vector<GainSet> sets;
+    std::vector<bool> apply;
+    std::vector<double> bounds;
+    for (std::size_t i = begin; i < end; ++i) {
+      sets.push_back(requests[i].set);
+      apply.push_back(requests[i].apply_options);
+      bounds.push_back(requests[i].bound);
+    }
+    const std::vector<Evaluation> evs = objective.EvaluateEach(sets, apply, bounds);
+    for (std::size_t i = 0; i < evs.size(); ++i) Encode(evs[i], objective, out + i * kWidth);
+  });
   std::vector<Evaluation> out;
   out.reserve(requests.size());
-  for (std::size_t i = 0; i < requests.size(); ++i) out.push_back(Decode(flat.data() + i * kWidth, objective));
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const double* task = flat.data() + (i / lanes) * static_cast<std::size_t>(width);
+    out.push_back(Decode(task + (i % lanes) * kWidth, objective));
+  }
   return out;
 }
 

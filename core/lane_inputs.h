@@ -51,8 +51,7 @@ struct LaneSharedInputs {
   int row_stride = 0;               // rows handed to the sink every row_stride samples; 0: none
 };
 
-// The inputs that depend only on time, and the random streams: evaluated
-// outside the lanes' code.
+// The inputs that depend only on time, evaluated outside the lanes' code.
 class LaneTimeline {
  public:
   virtual ReferenceSample Reference(double t) const = 0;
@@ -60,8 +59,6 @@ class LaneTimeline {
   virtual double ExcitationU1(double t) const = 0;
   virtual double ExcitationU2(double t) const = 0;
   virtual double NextOffset() = 0;
-  // n uniforms in [0, 1) of the SplitMix64 stream whose state is *state.
-  virtual void Uniforms(std::uint64_t* state, double* out, int n) const = 0;
   virtual void CheckInterrupt() const = 0;
 
  protected:

@@ -68,8 +68,6 @@ inline L exp(const L& x) { return L(hn::Exp(D(), x.v)); }
 inline L log(const L& x) { return L(hn::Log(D(), x.v)); }
 inline L atan(const L& x) { return L(hn::Atan(D(), x.v)); }
 inline L sqrt(const L& x) { return L(hn::Sqrt(x.v)); }
-// x^r for x > 0; 0 at x = 0.
-inline L PowOf(const L& x, const L& r) { return IfElse(x > L(0.0), exp(r * log(x)), L(0.0)); }
 inline M FiniteOf(const L& x) { return (x - x) == L(0.0); }
 
 inline int Width() { return static_cast<int>(hn::Lanes(D())); }
@@ -106,6 +104,50 @@ void StoreTo(const L& x, double* out) {
   for (int i = 0; i < Width(); ++i) out[i] = lanes[i];
 }
 
+// SplitMix64 (core/random.h) in every lane, each lane its own stream.
+using DU = hn::RebindToUnsigned<D>;
+using VU = hn::Vec<DU>;
+
+// a * b modulo 2^64.
+VU Mul64(const VU& a, const VU& b) {
+#if HWY_TARGET == HWY_SCALAR
+  return hn::Mul(a, b);
+#else
+  const hn::Repartition<std::uint32_t, DU> d32;
+  const VU low = hn::MulEven(hn::BitCast(d32, a), hn::BitCast(d32, b));
+  const VU cross = hn::Add(hn::MulEven(hn::BitCast(d32, hn::ShiftRight<32>(a)), hn::BitCast(d32, b)),
+                           hn::MulEven(hn::BitCast(d32, a), hn::BitCast(d32, hn::ShiftRight<32>(b))));
+  return hn::Add(low, hn::ShiftLeft<32>(cross));
+#endif
+}
+
+class LaneRandom {
+ public:
+  explicit LaneRandom(const VU& seeds) : s_(seeds) {}
+  VU Next() {
+    const DU du;
+    s_ = hn::Add(s_, hn::Set(du, 0x9E3779B97F4A7C15ull));
+    VU z = s_;
+    z = Mul64(hn::Xor(z, hn::ShiftRight<30>(z)), hn::Set(du, 0xBF58476D1CE4E5B9ull));
+    z = Mul64(hn::Xor(z, hn::ShiftRight<27>(z)), hn::Set(du, 0x94D049BB133111EBull));
+    return hn::Xor(z, hn::ShiftRight<31>(z));
+  }
+  // Uniform in [0, 1), 53 random bits.
+  L Uniform() {
+    const hn::RebindToSigned<D> di;
+    return L(hn::ConvertTo(D(), hn::BitCast(di, hn::ShiftRight<11>(Next())))) * L(0x1.0p-53);
+  }
+  // Standard normal by Box-Muller (one of the pair).
+  L Normal() {
+    const L u1 = L(1.0) - Uniform();  // in (0, 1]
+    const L u2 = Uniform();
+    return sqrt(L(-2.0) * log(u1)) * cos(L(2.0 * M_PI) * u2);
+  }
+
+ private:
+  VU s_;
+};
+
 struct LaneState {
   L x[kStateSize];
   L& operator[](int i) { return x[i]; }
@@ -125,9 +167,18 @@ LaneState operator*(const L& c, const LaneState& a) {
 L Sign(const L& e) { return IfElse(e > L(0.0), L(1.0), IfElse(e < L(0.0), L(-1.0), L(0.0))); }
 // std::clamp(v, lo, hi).
 L Clamp(const L& v, const L& lo, const L& hi) { return IfElse(v < lo, lo, IfElse(hi < v, hi, v)); }
-// sig(e, r) = sign(e) |e|^r, and d sig/de with |e| floored at eps (docs/model.md §3).
-L Sig(const L& e, const L& r) { return Sign(e) * PowOf(AbsOf(e), r); }
-L DPow(const L& e, const L& r, const L& eps) { return r * PowOf(MaxOf(AbsOf(e), eps), r - L(1.0)); }
+// The terminal terms of e (docs/model.md §3): sig(e, r) = sign(e) |e|^r, and
+// its slope r |e|^(r-1) with |e| floored at eps. Both powers are
+// exp(p ln x); the two share ln |e| where |e| >= eps.
+struct Terminal {
+  L sig, slope;
+};
+Terminal TerminalTerms(const L& e, const L& r, const L& eps, const L& ln_eps) {
+  const L a = AbsOf(e);
+  const L ln_a = log(a);
+  const L ln_floored = IfElse(a < eps, ln_eps, ln_a);  // ln max(|e|, eps)
+  return {Sign(e) * IfElse(a > L(0.0), exp(r * ln_a), L(0.0)), r * exp((r - L(1.0)) * ln_floored)};
+}
 
 // An angle wrapped to (-pi, pi].
 L WrapAngle(const L& a) {
@@ -175,6 +226,7 @@ class LaneController {
     c2_ = Gather(n, [&](int i) { return lanes[i].c2; });
     c4_ = Gather(n, [&](int i) { return lanes[i].c4; });
     eps_ = Gather(n, [&](int i) { return lanes[i].eps; });
+    ln_eps_ = log(eps_);
     const L phi = Gather(n, [&](int i) { return lanes[i].boundary_layer; });
     layered_ = phi > L(0.0);
     phi_ = IfElse(layered_, phi, L(1.0));
@@ -196,11 +248,17 @@ class LaneController {
 
     // Backstepping kinematic law (eq. 40, corrected).
     const L Vd(ref.V_d);
-    out.V_r = k_[kx] * e_x + beta_dot * e_y + Vd * cos(e_beta);
-    out.beta_dot_r = L(ref.beta_dot_d) +
-                     (L(ref.V_d_dot) * e_y + Vd * Vd * sin(e_beta) - Vd * beta_dot * e_x) /
-                         (L(1.0) + (e_y * Vd) * (e_y * Vd)) +
-                     k_[kbeta] * (e_beta + atan(e_y * Vd));
+    if (ref.V_d == 0 && ref.V_d_dot == 0) {
+      // Standing still: the terms in V_d vanish (and so does atan(e_y V_d)).
+      out.V_r = k_[kx] * e_x + beta_dot * e_y;
+      out.beta_dot_r = L(ref.beta_dot_d) + k_[kbeta] * e_beta;
+    } else {
+      out.V_r = k_[kx] * e_x + beta_dot * e_y + Vd * cos(e_beta);
+      out.beta_dot_r = L(ref.beta_dot_d) +
+                       (L(ref.V_d_dot) * e_y + Vd * Vd * sin(e_beta) - Vd * beta_dot * e_x) /
+                           (L(1.0) + (e_y * Vd) * (e_y * Vd)) +
+                       k_[kbeta] * (e_beta + atan(e_y * Vd));
+    }
 
     // Backward differences over one sample; zero at the first sample.
     const L Ts(Ts_);
@@ -212,13 +270,14 @@ class LaneController {
     // Two-layer fast terminal sliding surface (eqs. 45-46) and the law for u1 (eq. 47).
     const L e_alpha = -s[kAlpha], e_alpha_dot = -s[kAlphaDot];
     const L e_x1_dot = out.V_r - v;
-    const L S_x = e_x1_dot + k_[c1] * e_x1_ + c2_ * Sig(e_x1_, r1_);
-    const L S_alpha = e_alpha_dot + k_[c3] * e_alpha + c4_ * Sig(e_alpha, r2_);
+    const Terminal tx = TerminalTerms(e_x1_, r1_, eps_, ln_eps_), ta = TerminalTerms(e_alpha, r2_, eps_, ln_eps_);
+    const L S_x = e_x1_dot + k_[c1] * e_x1_ + c2_ * tx.sig;
+    const L S_alpha = e_alpha_dot + k_[c3] * e_alpha + c4_ * ta.sig;
     out.S = k_[zeta] * S_alpha + k_[gamma] * S_x;
     const L den = k_[zeta] * a.g1 + k_[gamma] * a.g2;
     out.singular = AbsOf(den) < L(1e-12);
-    const L u1 = (k_[zeta] * (-a.f1 + k_[c3] * e_alpha_dot + c4_ * DPow(e_alpha, r2_, eps_) * e_alpha_dot) +
-                  k_[gamma] * (V_r_dot - a.f2 + k_[c1] * e_x1_dot + c2_ * DPow(e_x1_, r1_, eps_) * e_x1_dot) +
+    const L u1 = (k_[zeta] * (-a.f1 + k_[c3] * e_alpha_dot + c4_ * ta.slope * e_alpha_dot) +
+                  k_[gamma] * (V_r_dot - a.f2 + k_[c1] * e_x1_dot + c2_ * tx.slope * e_x1_dot) +
                   k_[k1] * Switch(out.S) + k_[k2] * out.S) /
                  den;
 
@@ -246,7 +305,7 @@ class LaneController {
   double Ts_;
   PlantParamsT<L> nominal_;
   L k_[kNumGains];
-  L r1_, r2_, c2_, c4_, eps_, phi_, limit_;
+  L r1_, r2_, c2_, c4_, eps_, ln_eps_, phi_, limit_;
   M layered_, has_limit_;
   L e_x1_, e_beta1_, V_r_prev_, beta_dot_r_prev_;
   bool has_prev_ = false;
@@ -256,39 +315,33 @@ class LaneController {
 class LaneSensors {
  public:
   LaneSensors(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n)
-      : delay_(shared.delay), history_(static_cast<std::size_t>(shared.delay + 1)) {
+      : delay_(shared.delay), rng_(SeedsOf(lanes, n)), history_(static_cast<std::size_t>(shared.delay + 1)) {
     for (int c = 0; c < kStateSize; ++c) {
       noise_[c] = Gather(n, [&](int i) { return lanes[i].noise[c]; });
       bias_[c] = Gather(n, [&](int i) { return lanes[i].bias[c]; });
     }
-    for (int i = 0; i < Width(); ++i) rng_[i] = lanes[i < n ? i : 0].seed;
   }
 
   // What the controller gets at sample k: the measurement of k - delay
   // (of 0 while k < delay). Seven normals are drawn per sample.
-  const LaneState& Measure(int k, const LaneState& truth, const LaneTimeline& timeline) {
-    HWY_ALIGN double u[2 * kStateSize][kMaxLanes];
-    double draws[2 * kStateSize];
-    for (int i = 0; i < Width(); ++i) {
-      timeline.Uniforms(&rng_[i], draws, 2 * kStateSize);
-      for (int j = 0; j < 2 * kStateSize; ++j) u[j][i] = draws[j];
-    }
+  const LaneState& Measure(int k, const LaneState& truth) {
     const int slots = static_cast<int>(history_.size());
     LaneState& m = history_[static_cast<std::size_t>(k % slots)];
-    for (int c = 0; c < kStateSize; ++c) {
-      // Box-Muller, one of the pair.
-      const L u1 = L(1.0) - L(hn::Load(D(), u[2 * c])), u2(hn::Load(D(), u[2 * c + 1]));
-      const L normal = sqrt(L(-2.0) * log(u1)) * cos(L(2.0 * M_PI) * u2);
-      m[c] = truth[c] + bias_[c] + noise_[c] * normal;
-    }
+    for (int c = 0; c < kStateSize; ++c) m[c] = truth[c] + bias_[c] + noise_[c] * rng_.Normal();
     const int seen = k < delay_ ? 0 : k - delay_;
     return history_[static_cast<std::size_t>(seen % slots)];
   }
 
  private:
+  static VU SeedsOf(const LaneRunInputs* lanes, int n) {
+    HWY_ALIGN std::uint64_t seeds[kMaxLanes];
+    for (int i = 0; i < Width(); ++i) seeds[i] = lanes[i < n ? i : 0].seed;
+    return hn::Load(DU(), seeds);
+  }
+
   int delay_;
   L noise_[kStateSize], bias_[kStateSize];
-  std::uint64_t rng_[kMaxLanes];
+  LaneRandom rng_;
   std::vector<LaneState> history_;
 };
 
@@ -318,29 +371,28 @@ class LaneFilter {
   bool started_ = false;
 };
 
-// The motor's lag (docs/model.md §12), lane by lane.
+// The motor's lag (docs/model.md §12), lane by lane. On the grid t_k = k Ts
+// the RK4 stages sit at m h / 2 after the sample (m = 0 .. 2 substeps), so
+// their decays exp(-m h / (2 tau)) are computed once.
 class LaneActuator {
  public:
-  LaneActuator(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n) {
+  LaneActuator(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n) : half_step_(0.5 * shared.Ts / shared.substeps) {
     const L tau = Gather(n, [&](int i) { return lanes[i].time_constant; });
     ideal_ = tau <= L(0.0);
     any_lag_ = BitsOf(NotOf(ideal_)) != 0;
     tau_ = IfElse(ideal_, L(1.0), tau);
     decay_per_sample_ = exp(L(-shared.Ts) / tau_);
+    if (any_lag_ && !shared.jittered) {
+      for (int m = 0; m <= 2 * shared.substeps; ++m) stage_decay_.push_back(exp(L(-(m * half_step_)) / tau_));
+    }
   }
 
   // What the wheels receive dt after the sample, for the command u.
   L Received(const L& w, const L& u, const L& decay) const { return IfElse(ideal_, u, u + (w - u) * decay); }
-  L Decay(double dt) const {
-    if (dt != cached_dt_) {
-      cached_dt_ = dt;
-      cached_decay_ = exp(L(-dt) / tau_);
-    }
-    return cached_decay_;
-  }
   std::pair<L, L> At(const L& u1, const L& u2, double dt) const {
     if (!any_lag_) return {u1, u2};
-    const L decay = Decay(dt);
+    const L decay = stage_decay_.empty() ? exp(L(-dt) / tau_)
+                                         : stage_decay_[static_cast<std::size_t>(std::lround(dt / half_step_))];
     return {Received(w1_, u1, decay), Received(w2_, u2, decay)};
   }
   void Advance(const L& u1, const L& u2) {
@@ -350,18 +402,18 @@ class LaneActuator {
   }
   void AdvanceOver(const L& u1, const L& u2, double h) {
     if (!any_lag_) return;
-    const L decay = Decay(h);
+    const L decay = exp(L(-h) / tau_);
     w1_ = Received(w1_, u1, decay);
     w2_ = Received(w2_, u2, decay);
   }
 
  private:
+  double half_step_;
   M ideal_;
   bool any_lag_ = false;
   L tau_, decay_per_sample_;
+  std::vector<L> stage_decay_;
   L w1_, w2_;
-  mutable double cached_dt_ = std::nan("");
-  mutable L cached_decay_;
 };
 
 class Progress final : public LaneProgress {
@@ -462,7 +514,7 @@ void RunLanes(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n,
     const LaneState* seen = nullptr;
     if (!sensors.empty() || !filter.empty()) {
       // What the controller is handed (late and noisy, or the truth), then filtered.
-      const LaneState& handed = sensors.empty() ? s : sensors.front().Measure(k, s, timeline);
+      const LaneState& handed = sensors.empty() ? s : sensors.front().Measure(k, s);
       if (!sensors.empty()) seen = &handed;
       c = controller.Step(filter.empty() ? handed : filter.front().Filter(handed), ref);
       // The row's errors are the robot's true ones; the controller's were of what it saw.

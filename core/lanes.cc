@@ -53,11 +53,6 @@ class ScenarioTimeline final : public LaneTimeline {
   double ExcitationU1(double t) const override { return sc_.excitation.u1.At(t); }
   double ExcitationU2(double t) const override { return sc_.excitation.u2.At(t); }
   double NextOffset() override { return clock_.NextOffset(); }
-  void Uniforms(std::uint64_t* state, double* out, int n) const override {
-    SplitMix64 rng(*state);
-    for (int i = 0; i < n; ++i) out[i] = rng.Uniform();
-    *state = rng.state();
-  }
   void CheckInterrupt() const override { ThrowIfInterrupted(); }
 
  private:

@@ -1,6 +1,7 @@
 // A small, fully specified random generator (SplitMix64), so that start points
 // and synthetic noise are the same on every platform and standard library
-// (std::normal_distribution is not specified bit for bit).
+// (std::normal_distribution is not specified bit for bit). The sensors' noise
+// of the lanes (core/lane_kernel.cc) draws the same stream, a lane each.
 #pragma once
 
 #include <cmath>
@@ -11,9 +12,6 @@ namespace twbmr {
 class SplitMix64 {
  public:
   explicit SplitMix64(std::uint64_t seed) : s_(seed) {}
-
-  // The stream's state: SplitMix64(state()) goes on where this one is.
-  std::uint64_t state() const { return s_; }
 
   std::uint64_t Next() {
     std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ull);

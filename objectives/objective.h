@@ -23,6 +23,12 @@ class Objective {
   // that frees boundary_layer or eps).
   Evaluation Evaluate(const GainSet& set, double bound = std::numeric_limits<double>::infinity()) const;
 
+  // Candidates as lanes (core/lanes.h): each set's evaluation with its
+  // bound, sets[i] run with its controller options where apply_options[i].
+  // Every evaluation is what Evaluate gives for that set alone.
+  std::vector<Evaluation> EvaluateEach(const std::vector<GainSet>& sets, const std::vector<bool>& apply_options,
+                                       const std::vector<double>& bounds) const;
+
   // Over plant samples (spec.samples > 0) an evaluation is its runs, one per
   // resolved scenario, combined: the runs are independent, so a batch
   // evaluator may spread them (batch/cost_batch.h), a vector's lanes at a

@@ -1,11 +1,14 @@
 #include "batch/batch_evaluator.h"
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "batch/cost_batch.h"
+#include "core/lanes.h"
 #include "io/job_reader.h"
 
 namespace twbmr {
@@ -65,6 +68,52 @@ TEST(CostBatch, EvaluatesEachCandidateAsTheObjectiveDoesAlone) {
   }
   EXPECT_TRUE(got[2].pruned);
   EXPECT_GT(got[2].cost, 1e-3);
+}
+
+// Costs of candidates and of plant samples are the same bits with one run
+// per vector and with the machine's width, pruned or not.
+TEST(CostBatch, CostsDoNotDependOnTheLaneCount) {
+  for (const bool robust : {false, true}) {
+    const std::string file = robust ? "over 6 plant samples" : "tune_small.yaml";
+    Job job = LoadJob(std::string(TWBMR_SOURCE_DIR) + "/tests/data/tune_small.yaml");
+    CostSpec cost = job.tuning->stages[0].cost;
+    if (robust) {
+      Uncertainty u;
+      u.samples = 6;
+      u.seed = 2;
+      ParameterDistribution m_p;
+      m_p.param = PlantParamIndex("m_p");
+      m_p.kind = ParameterDistribution::Kind::kRelative;
+      m_p.std_dev = 0.1;
+      u.parameters.push_back(m_p);
+      job.uncertainty = u;
+      cost.samples = 6;
+    }
+    const Objective objective(job.plant, cost, ResolveScenarios(job, cost));
+    ASSERT_EQ(objective.OverSamples(), robust);
+    std::vector<CostRequest> batch;
+    for (int i = 0; i < 11; ++i) {
+      CostRequest r;
+      r.set.gains = *job.gains;
+      r.set.gains.k2 *= 0.2 + 0.3 * i;
+      r.set.boundary_layer = 0.02 * i;
+      r.apply_options = i % 2 == 1;
+      r.bound = i % 3 == 0 ? 1e-3 : std::numeric_limits<double>::infinity();
+      batch.push_back(r);
+    }
+    SetLanes(1);
+    const std::vector<Evaluation> one = EvaluateCosts(OpenMpEvaluator(2), objective, batch);
+    SetLanes(0);
+    const std::vector<Evaluation> wide = EvaluateCosts(OpenMpEvaluator(2), objective, batch);
+    ASSERT_EQ(one.size(), wide.size());
+    int pruned = 0;
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      EXPECT_EQ(std::memcmp(&one[i].cost, &wide[i].cost, sizeof(double)), 0) << file << " " << i;
+      EXPECT_EQ(one[i].Describe(), wide[i].Describe()) << file << " " << i;
+      pruned += one[i].pruned ? 1 : 0;
+    }
+    if (!objective.OverSamples()) EXPECT_GT(pruned, 0) << file;
+  }
 }
 
 }  // namespace

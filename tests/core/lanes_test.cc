@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/random.h"
 #include "core/simulator.h"
 
 namespace twbmr {
@@ -165,6 +166,34 @@ TEST(Lanes, BatchesFollowTheTimeLineAndTheLaneCount) {
   }
   SetLanes(0);
   EXPECT_THROW(SetLanes(MachineLanes() + 1), std::invalid_argument);
+}
+
+// The sensors' noise of every lane is SplitMix64's normal stream of its seed
+// (core/random.h), seven normals a sample in channel order.
+TEST(Lanes, TheNoiseOfEveryLaneIsSplitMix64sStreamOfItsSeed) {
+  std::vector<Scenario> runs(static_cast<std::size_t>(MachineLanes()), Robot());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].sensors.noise.fill(0.0);
+    runs[i].sensors.noise[kAlpha] = 1.0;
+    runs[i].sensors.bias.fill(0.0);
+    runs[i].sensors.delay = 0;
+    runs[i].sensors.seed = 1000 + 7 * i;
+    runs[i].duration = 0.05;
+  }
+  const std::vector<Gains> gains(runs.size(), GoldenGains());
+  Recorder rec(runs.size());
+  Batch(runs, gains, &rec, 1);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    SplitMix64 rng(runs[i].sensors.seed);
+    for (const Sample& row : rec.rows[i]) {
+      double normal = 0;
+      for (int c = 0; c < kStateSize; ++c) {
+        const double draw = rng.Normal();
+        if (c == kAlpha) normal = draw;
+      }
+      EXPECT_NEAR(row.seen[kAlpha] - row.s[kAlpha], normal, 1e-12) << "lane " << i << " row " << row.k;
+    }
+  }
 }
 
 }  // namespace

@@ -80,11 +80,9 @@ double LaneOf(const L& x, int i) {
 }
 // The lanes of a mask as bits.
 unsigned BitsOf(const M& m) {
-  HWY_ALIGN double out[kMaxLanes];
-  hn::Store(hn::IfThenElseZero(m.m, hn::Set(D(), 1.0)), D(), out);
-  unsigned bits = 0;
-  for (int i = 0; i < Width(); ++i) bits |= out[i] != 0 ? 1u << i : 0u;
-  return bits;
+  std::uint8_t bits[8] = {};
+  hn::StoreMaskBits(D(), m.m, bits);
+  return bits[0];
 }
 M MaskOf(unsigned bits) {
   HWY_ALIGN double in[kMaxLanes];
@@ -167,17 +165,16 @@ LaneState operator*(const L& c, const LaneState& a) {
 L Sign(const L& e) { return IfElse(e > L(0.0), L(1.0), IfElse(e < L(0.0), L(-1.0), L(0.0))); }
 // std::clamp(v, lo, hi).
 L Clamp(const L& v, const L& lo, const L& hi) { return IfElse(v < lo, lo, IfElse(hi < v, hi, v)); }
-// The terminal terms of e (docs/model.md §3): sig(e, r) = sign(e) |e|^r, and
-// its slope r |e|^(r-1) with |e| floored at eps. Both powers are
-// exp(p ln x); the two share ln |e| where |e| >= eps.
+// The terminal terms of e (docs/model.md §3, §13): sig(e, r) = sign(e) |e|^r,
+// |e|^r = exp(r ln |e|), and its slope r |e|^(r-1), which is r |e|^r / |e|
+// where |e| >= eps and the lane's constant r eps^(r-1) below.
 struct Terminal {
   L sig, slope;
 };
-Terminal TerminalTerms(const L& e, const L& r, const L& eps, const L& ln_eps) {
+Terminal TerminalTerms(const L& e, const L& r, const L& eps, const L& floor_slope) {
   const L a = AbsOf(e);
-  const L ln_a = log(a);
-  const L ln_floored = IfElse(a < eps, ln_eps, ln_a);  // ln max(|e|, eps)
-  return {Sign(e) * IfElse(a > L(0.0), exp(r * ln_a), L(0.0)), r * exp((r - L(1.0)) * ln_floored)};
+  const L power = IfElse(a > L(0.0), exp(r * log(a)), L(0.0));
+  return {Sign(e) * power, IfElse(a < eps, floor_slope, r * power / a)};
 }
 
 // An angle wrapped to (-pi, pi].
@@ -226,7 +223,8 @@ class LaneController {
     c2_ = Gather(n, [&](int i) { return lanes[i].c2; });
     c4_ = Gather(n, [&](int i) { return lanes[i].c4; });
     eps_ = Gather(n, [&](int i) { return lanes[i].eps; });
-    ln_eps_ = log(eps_);
+    floor_slope1_ = r1_ * exp((r1_ - L(1.0)) * log(eps_));
+    floor_slope2_ = r2_ * exp((r2_ - L(1.0)) * log(eps_));
     const L phi = Gather(n, [&](int i) { return lanes[i].boundary_layer; });
     layered_ = phi > L(0.0);
     phi_ = IfElse(layered_, phi, L(1.0));
@@ -270,7 +268,7 @@ class LaneController {
     // Two-layer fast terminal sliding surface (eqs. 45-46) and the law for u1 (eq. 47).
     const L e_alpha = -s[kAlpha], e_alpha_dot = -s[kAlphaDot];
     const L e_x1_dot = out.V_r - v;
-    const Terminal tx = TerminalTerms(e_x1_, r1_, eps_, ln_eps_), ta = TerminalTerms(e_alpha, r2_, eps_, ln_eps_);
+    const Terminal tx = TerminalTerms(e_x1_, r1_, eps_, floor_slope1_), ta = TerminalTerms(e_alpha, r2_, eps_, floor_slope2_);
     const L S_x = e_x1_dot + k_[c1] * e_x1_ + c2_ * tx.sig;
     const L S_alpha = e_alpha_dot + k_[c3] * e_alpha + c4_ * ta.sig;
     out.S = k_[zeta] * S_alpha + k_[gamma] * S_x;
@@ -305,7 +303,7 @@ class LaneController {
   double Ts_;
   PlantParamsT<L> nominal_;
   L k_[kNumGains];
-  L r1_, r2_, c2_, c4_, eps_, ln_eps_, phi_, limit_;
+  L r1_, r2_, c2_, c4_, eps_, floor_slope1_, floor_slope2_, phi_, limit_;
   M layered_, has_limit_;
   L e_x1_, e_beta1_, V_r_prev_, beta_dot_r_prev_;
   bool has_prev_ = false;
@@ -528,10 +526,15 @@ void RunLanes(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n,
     }
     M finite_state = FiniteOf(s[0]);
     for (int i = 1; i < kStateSize; ++i) finite_state = BothOf(finite_state, FiniteOf(s[i]));
-    const unsigned non_finite_state = BitsOf(NotOf(finite_state)) & active;
-    const unsigned fell = BitsOf(AbsOf(s[kAlpha]) >= L(M_PI / 2)) & active;
-    const unsigned singular = BitsOf(c.singular) & active;
-    const unsigned non_finite_u = BitsOf(NotOf(BothOf(FiniteOf(c.u1), FiniteOf(c.u2)))) & active;
+    const M fell_mask = AbsOf(s[kAlpha]) >= L(M_PI / 2);
+    const M finite_u = BothOf(FiniteOf(c.u1), FiniteOf(c.u2));
+    // The lanes' masks are read one by one only when some lane fails here.
+    const bool any_failure = BitsOf(EitherOf(EitherOf(NotOf(finite_state), fell_mask),
+                                             EitherOf(c.singular, NotOf(finite_u)))) & active;
+    const unsigned non_finite_state = any_failure ? BitsOf(NotOf(finite_state)) & active : 0u;
+    const unsigned fell = any_failure ? BitsOf(fell_mask) & active : 0u;
+    const unsigned singular = any_failure ? BitsOf(c.singular) & active : 0u;
+    const unsigned non_finite_u = any_failure ? BitsOf(NotOf(finite_u)) & active : 0u;
     if (shared.metrics) {
       const L z[kNumSignals] = {c.e.e_x, c.e.e_y, c.e.e_beta, s[kAlpha], s[kV] - L(ref.V_d)};
       observer.Observe(t, z, s[kAlpha], c.u1, c.u2, c.T_L, c.T_R, active_mask);

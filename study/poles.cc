@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "core/lanes.h"
+
 #include "base/progress.h"
 #include "batch/batch_evaluator.h"
 #include "io/job_selection.h"
@@ -54,13 +56,17 @@ Gains Placed(const Job& job, Gains g, double r, double sg, double w) {
   return PlaceBalancingPoles(job.plant, g, {r + 2 * sg, 2 * sg * r + q, r * q});
 }
 
-// Settling and overshoot (relative to the scale) of the design on the case.
-// The switching gain k1 scales too: it is a torque, and unscaled it would
-// chatter across bands scaled far below it.
-void MeasureDesign(const Job& job, const ScaledCase& c, Design* d) {
-  Gains g = d->gains;
+// The gains a design runs with on the case. The switching gain k1 scales
+// too: it is a torque, and unscaled it would chatter across bands scaled far
+// below it.
+Gains RunGains(const Design& d, const ScaledCase& c) {
+  Gains g = d.gains;
   g.k1 *= c.scale;
-  const RunMetrics m = EvaluateScenario(job.plant, g, c.scenario, c.bands);
+  return g;
+}
+
+// Settling and overshoot (relative to the scale) of the design from its run.
+void Measured(const RunMetrics& m, const ScaledCase& c, Design* d) {
   d->up = !Failed(m.outcome);
   if (!d->up) return;
   d->settle = BalanceSettle(m);
@@ -68,14 +74,24 @@ void MeasureDesign(const Job& job, const ScaledCase& c, Design* d) {
   d->peak = m.peak_torque;
 }
 
-Design PlacedDesign(const Job& job, const Gains& base, const ScaledCase& c, double r, double sg, double w) {
+// The designs on the case, the machine's lanes at a time (core/lanes.h).
+void MeasureDesigns(const Job& job, const ScaledCase& c, const std::vector<Design*>& designs) {
+  std::vector<Gains> gains;
+  for (const Design* d : designs) gains.push_back(RunGains(*d, c));
+  std::vector<LaneRun> runs;
+  for (const Gains& g : gains) runs.push_back({&c.scenario, &g});
+  const std::vector<RunMetrics> metrics = EvaluateInLanes(job.plant, runs, c.bands);
+  for (std::size_t i = 0; i < designs.size(); ++i) Measured(metrics[i], c, designs[i]);
+}
+
+// A design of the grid, not yet measured; gains_valid when it can run.
+Design PlacedDesign(const Job& job, const Gains& base, double r, double sg, double w, bool* gains_valid) {
   Design d;
   d.real = r;
   d.sigma = sg;
   d.omega = w;
   d.gains = Placed(job, base, r, sg, w);
-  if (!(d.gains.c3 > 0 && d.gains.kx > 0 && d.gains.gamma > 0)) return d;
-  MeasureDesign(job, c, &d);
+  *gains_valid = d.gains.c3 > 0 && d.gains.kx > 0 && d.gains.gamma > 0;
   return d;
 }
 
@@ -102,10 +118,18 @@ Design FastestDesign(const Job& job, const Gains& base, const ScaledCase& c, con
   const int total = n * n * (n + 1);  // omega also takes 0
   std::vector<Design> designs(static_cast<std::size_t>(total));
   ProgressLine progress(!o.quiet, fmt::format("poles from {:.3g} x the tilt", c.scale), "designs", total);
-  MakeEvaluator(0)->Map(total, 0, [&](int i, double*) {
-    const int a = i / (n * (n + 1)), b = (i / (n + 1)) % n, k = i % (n + 1);
-    designs[static_cast<std::size_t>(i)] = PlacedDesign(job, base, c, grid[a], grid[b], k == 0 ? 0.0 : grid[k - 1]);
-    progress.Count();
+  const int lanes = Lanes();
+  MakeEvaluator(0)->Map((total + lanes - 1) / lanes, 0, [&](int t, double*) {
+    std::vector<Design*> valid;
+    for (int i = t * lanes; i < std::min(total, (t + 1) * lanes); ++i) {
+      const int a = i / (n * (n + 1)), b = (i / (n + 1)) % n, k = i % (n + 1);
+      bool gains_valid = false;
+      Design& d = designs[static_cast<std::size_t>(i)];
+      d = PlacedDesign(job, base, grid[a], grid[b], k == 0 ? 0.0 : grid[k - 1], &gains_valid);
+      if (gains_valid) valid.push_back(&d);
+      progress.Count();
+    }
+    MeasureDesigns(job, c, valid);
   });
   progress.Finish();
   // Reduced in grid order: the answer does not depend on the threads.
@@ -191,7 +215,7 @@ int RunTilts(const Job& job, const Gains& base, const Scenario& sc, const PolesS
       row.linear_optimum = row.fastest;
     } else {
       row.linear_optimum.gains = rows.front().fastest.gains;
-      MeasureDesign(job, c, &row.linear_optimum);
+      MeasureDesigns(job, c, {&row.linear_optimum});
     }
     rows.push_back(row);
     const Design& f = row.fastest;

@@ -24,6 +24,7 @@ build/twbmr sweep configs/paper.yaml --stage balancing --torque-limits 10,20,30,
   --settle 2.95 --budget 0.5 --quiet --out reports/paper/torque_limit
 build/twbmr poles configs/paper.yaml --tilts 0.01,0.25,0.5,0.75,1 --step 0.5 --out reports/paper/poles
 # The robot's log as a robot writes it, and what identification finds in it.
+build/twbmr log configs/identify.yaml --out configs/logs/excited.csv
 build/twbmr log configs/identify_robot_log.yaml --columns-of configs/identify_robot_log.yaml --out configs/logs/robot.csv
 build/twbmr identify configs/identify_robot_log.yaml --out configs/robot_log_identified.yaml --quiet
 bash scripts/main.sh "$@"

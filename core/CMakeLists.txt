@@ -1,7 +1,13 @@
 # The simulation core. The lanes' code (lane_kernel.cc) is compiled once per
 # x86 instruction set, each into its own namespace; lanes.cc picks at run time
 # the widest one the processor has (Highway's detection).
-set(TWBMR_LANE_SETS baseline avx2 avx3)
+# TWBMR_LANE_SETS (a cache variable) may leave out avx2 or avx3 (the
+# sanitizer builds leave out avx3, which their machine does not run);
+# baseline is always built, the fallback of every other processor.
+set(TWBMR_LANE_SETS "baseline;avx2;avx3" CACHE STRING "Instruction sets the lanes' code is compiled for")
+if(NOT "baseline" IN_LIST TWBMR_LANE_SETS)
+  list(PREPEND TWBMR_LANE_SETS baseline)
+endif()
 set(TWBMR_LANE_FLAGS_baseline "")
 set(TWBMR_LANE_FLAGS_avx2 -mavx2 -mfma -mbmi -mbmi2 -mf16c -mlzcnt -mpclmul -maes -msse4.2 -mpopcnt)
 set(TWBMR_LANE_FLAGS_avx3 ${TWBMR_LANE_FLAGS_avx2} -mavx512f -mavx512vl -mavx512dq -mavx512bw)
@@ -22,4 +28,8 @@ add_library(twbmr_core lanes.cc run_metrics.cc simulator.cc uncertainty.cc ${TWB
 add_library(twbmr::core ALIAS twbmr_core)
 target_include_directories(twbmr_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(twbmr_core PUBLIC Eigen3::Eigen twbmr::base PRIVATE hwy::hwy)
+foreach(set_name IN LISTS TWBMR_LANE_SETS)
+  string(TOUPPER ${set_name} upper)
+  target_compile_definitions(twbmr_core PRIVATE TWBMR_LANES_${upper}=1)
+endforeach()
 twbmr_target_defaults(twbmr_core)

@@ -20,41 +20,36 @@ namespace twbmr {
                 LaneSink* sink, LaneResult* out);                                                \
   }
 TWBMR_DECLARE_LANES(lanes_baseline)
+#if TWBMR_LANES_AVX2
 TWBMR_DECLARE_LANES(lanes_avx2)
+#endif
+#if TWBMR_LANES_AVX3
 TWBMR_DECLARE_LANES(lanes_avx3)
+#endif
 #undef TWBMR_DECLARE_LANES
 
 namespace {
 
 struct LaneCode {
+  const char* name;
   int (*width)();
   void (*run)(const LaneSharedInputs&, const LaneRunInputs*, int, LaneTimeline&, LaneSink*, LaneResult*);
 };
 
-// The codes this processor runs, narrowest first, and the instruction set's name.
-struct MachineLaneCodes {
-  const char* name;
-  std::vector<LaneCode> codes;
-};
-
-const MachineLaneCodes& Machine() {
-  static const MachineLaneCodes machine = [] {
+// The widest code this processor runs.
+const LaneCode& MachineCode() {
+  static const LaneCode code = [] {
     const std::int64_t supported = hwy::SupportedTargets();
-    if (supported & HWY_AVX3) return MachineLaneCodes{"AVX-512", {{lanes_avx3::LaneWidth, lanes_avx3::RunLanes}}};
-    if (supported & HWY_AVX2) {
-      return MachineLaneCodes{"AVX2", {{lanes_avx2::LaneWidth, lanes_avx2::RunLanes}}};
-    }
-    return MachineLaneCodes{"baseline", {{lanes_baseline::LaneWidth, lanes_baseline::RunLanes}}};
+#if TWBMR_LANES_AVX3
+    if (supported & HWY_AVX3) return LaneCode{"AVX-512", lanes_avx3::LaneWidth, lanes_avx3::RunLanes};
+#endif
+#if TWBMR_LANES_AVX2
+    if (supported & HWY_AVX2) return LaneCode{"AVX2", lanes_avx2::LaneWidth, lanes_avx2::RunLanes};
+#endif
+    (void)supported;
+    return LaneCode{"baseline", lanes_baseline::LaneWidth, lanes_baseline::RunLanes};
   }();
-  return machine;
-}
-
-// The narrowest code that holds n runs.
-const LaneCode& CodeFor(std::size_t n) {
-  for (const LaneCode& code : Machine().codes) {
-    if (static_cast<std::size_t>(code.width()) >= n) return code;
-  }
-  throw std::logic_error("RunBatch: at most " + std::to_string(MachineLanes()) + " runs");
+  return code;
 }
 
 int lanes_setting = 0;  // 0: the machine's width
@@ -131,8 +126,8 @@ bool SameMultisine(const Multisine& a, const Multisine& b) {
 
 }  // namespace
 
-int MachineLanes() { return Machine().codes.back().width(); }
-const char* LaneInstructionSet() { return Machine().name; }
+int MachineLanes() { return MachineCode().width(); }
+const char* LaneInstructionSet() { return MachineCode().name; }
 
 int Lanes() { return lanes_setting > 0 ? lanes_setting : MachineLanes(); }
 void SetLanes(int lanes) {
@@ -156,8 +151,10 @@ bool ShareLanes(const Scenario& a, const Scenario& b) {
 
 std::vector<LaneResult> RunBatch(const PlantParams& nominal, const std::vector<LaneRun>& runs,
                                  const LaneBatchOptions& options) {
-  if (runs.empty()) throw std::logic_error("RunBatch: no run");
-  const LaneCode& code = CodeFor(runs.size());
+  const LaneCode& code = MachineCode();
+  if (runs.empty() || static_cast<int>(runs.size()) > code.width()) {
+    throw std::logic_error("RunBatch: 1 to " + std::to_string(code.width()) + " runs");
+  }
   const Scenario& sc = *runs.front().scenario;
   std::vector<LaneRunInputs> inputs;
   for (const LaneRun& r : runs) {

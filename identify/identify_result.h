@@ -1,11 +1,11 @@
-// The identification result file (docs/model.md §8): `parameters: {NAME: {value, std}}`
-// plus the correlation, fit statistics, warnings, provenance and the whole
-// identified `plant:` (which `--plant FILE` of simulate and tune reads).
+// An identification's result as its file (io/identification_file.h), and
+// as a table.
 #pragma once
 
 #include <string>
 
 #include "identify/identifier.h"
+#include "io/identification_file.h"
 
 namespace twbmr {
 
@@ -13,6 +13,7 @@ struct IdentifyProvenance {
   std::string job_file, job_hash, log_file, log_hash;
 };
 
+IdentificationFile ToIdentificationFile(const IdentifyResult& r, const IdentifyProvenance& p);
 std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance& p);
 
 // A table of the estimates for the terminal and the report (Markdown).

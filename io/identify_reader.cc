@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "io/identification_file.h"
 #include "io/job_reader.h"
 
 namespace twbmr {
@@ -245,46 +246,25 @@ void Override(Job* job, const std::string& key, T identified, const std::string&
 }  // namespace
 
 void ApplyIdentifiedRobot(const std::string& path, Job* job) {
-  MapReader root(LoadYamlFile(path), "", path);
-  if (root.Has("sensors")) {
-    MapReader sensors = root.Map("sensors");
-    int delay = -1;
-    if (sensors.Read("delay", &delay)) {
-      if (delay < 0) sensors.Fail("delay", fmt::format("must be >= 0, got {}", delay));
-      Override(job, "sensors.delay", delay, path, [](Scenario& sc) -> int& { return sc.sensors.delay; });
-      job->sensors.delay = delay;
-      for (Scenario& sc : job->scenarios) sc.sensors.present = true;
-    }
-    if (sensors.Has("bias")) {
-      MapReader bias = sensors.Map("bias");
-      for (int b = 0; b < kNumBiases; ++b) {
-        double value = 0;
-        if (!bias.Read(kBiasChannelNames[b], &value)) continue;
-        const int i = kBiasStateIndex[b];
-        Override(job, std::string("sensors.bias.") + kBiasChannelNames[b], value, path,
-                 [i](Scenario& sc) -> double& { return sc.sensors.bias[i]; });
-        job->sensors.bias[i] = value;
-        for (Scenario& sc : job->scenarios) sc.sensors.present = true;
-      }
-      bias.Finish();
-    }
-    sensors.Finish();
+  const IdentifiedRobot robot = ReadIdentifiedRobot(path);
+  if (robot.delay) {
+    Override(job, "sensors.delay", *robot.delay, path, [](Scenario& sc) -> int& { return sc.sensors.delay; });
+    job->sensors.delay = *robot.delay;
+    for (Scenario& sc : job->scenarios) sc.sensors.present = true;
   }
-  if (root.Has("actuator")) {
-    MapReader actuator = root.Map("actuator");
-    double tau = 0;
-    if (actuator.Read("time_constant", &tau)) {
-      RequireNonNegative(actuator, "time_constant", tau);
-      Override(job, "actuator.time_constant", tau, path, [](Scenario& sc) -> double& { return sc.actuator.time_constant; });
-      job->actuator.time_constant = tau;
-    }
+  for (int b = 0; b < kNumBiases; ++b) {
+    if (!robot.bias[b]) continue;
+    const int i = kBiasStateIndex[b];
+    Override(job, std::string("sensors.bias.") + kBiasChannelNames[b], *robot.bias[b], path,
+             [i](Scenario& sc) -> double& { return sc.sensors.bias[i]; });
+    job->sensors.bias[i] = *robot.bias[b];
+    for (Scenario& sc : job->scenarios) sc.sensors.present = true;
   }
-}
-
-PlantParams LoadPlantFile(const std::string& path, const PlantParams& base) {
-  MapReader root(LoadYamlFile(path), "", path);
-  if (!root.Has("plant")) root.FailMissing("plant");
-  return ReadPlant(root.Map("plant"), base);
+  if (robot.time_constant) {
+    Override(job, "actuator.time_constant", *robot.time_constant, path,
+             [](Scenario& sc) -> double& { return sc.actuator.time_constant; });
+    job->actuator.time_constant = *robot.time_constant;
+  }
 }
 
 }  // namespace twbmr

@@ -1,5 +1,5 @@
-// Reads the `identify:` and `log:` sections of a job, and the `plant:` of an
-// identification result used as the nominal plant of another command.
+// Reads the `identify:` and `log:` sections of a job, and applies the robot
+// of an identification result (io/identification_file.h) to a job.
 #pragma once
 
 #include <string>
@@ -20,8 +20,5 @@ LogSpec ReadLogSpec(MapReader r);
 // every scenario's, and the job-level defaults, with a warning in
 // job->warnings for each key where the job said otherwise.
 void ApplyIdentifiedRobot(const std::string& path, Job* job);
-
-// The `plant:` mapping of FILE (an identification result or a job) over base.
-PlantParams LoadPlantFile(const std::string& path, const PlantParams& base);
 
 }  // namespace twbmr

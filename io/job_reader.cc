@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include "core/simulator.h"
+#include "io/identification_file.h"
 #include "io/identify_reader.h"
 #include "io/uncertainty_reader.h"
 
@@ -259,13 +260,13 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
   MapReader root(LoadYamlFile(path), "", path);
   if (root.Has("plant")) job.plant = ReadPlant(root.Map("plant"), job.plant);
   // Before the scenarios: their plants are overrides of this one.
-  if (!plant_file.empty()) job.plant = LoadPlantFile(plant_file, job.plant);
-  if (!identified_file.empty()) job.plant = LoadPlantFile(identified_file, job.plant);
+  if (!plant_file.empty()) job.plant = ReadPlantOf(plant_file, job.plant);
+  if (!identified_file.empty()) job.plant = ReadPlantOf(identified_file, job.plant);
   if (root.Has("uncertainty")) {
     job.uncertainty = ReadUncertainty(root.Map("uncertainty"), job.plant, path, identified_file, &job.warnings);
   } else if (!identified_file.empty()) {
     job.uncertainty = Uncertainty{};
-    job.uncertainty->identified.push_back(LoadIdentifiedDistribution(identified_file, 1.0));
+    job.uncertainty->identified.push_back(ReadIdentifiedDistribution(identified_file, 1.0));
   }
   if (root.Has("controller")) job.controller = ReadController(root.Map("controller"), job.controller);
   if (root.Has("gains")) job.gains = ReadGains(root.Map("gains"));

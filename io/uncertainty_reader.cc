@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "base/interrupt.h"
+#include "io/identification_file.h"
 #include "objectives/identify_spec.h"
 
 namespace twbmr {
@@ -54,114 +55,7 @@ ParameterDistribution ReadDistribution(MapReader r, int param) {
   return d;
 }
 
-// How far a correlation read from a file may be from symmetric and from a
-// unit diagonal: identify writes each entry to 17 digits, computed in two
-// orders, so the two triangles can differ in the last digit.
-constexpr double kCorrelationTolerance = 1e-12;
-
-// A correlation matrix: finite entries in [-1, 1], a unit diagonal and
-// symmetric, each within kCorrelationTolerance (positive definiteness is
-// the covariance's Cholesky factorisation's check).
-void CheckCorrelation(const MapReader& c, const Eigen::MatrixXd& R, const std::vector<std::string>& names,
-                      const std::vector<int>& at) {
-  const int n = static_cast<int>(R.rows());
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < n; ++k) {
-      const std::string entry = fmt::format("entry ({}, {}) ({} with {})", at[i], at[k], names[i], names[k]);
-      if (!std::isfinite(R(i, k)) || std::abs(R(i, k)) > 1 + kCorrelationTolerance) {
-        c.Fail("matrix", fmt::format("{} must be a finite number from -1 to 1, got {}", entry, R(i, k)));
-      }
-      if (i == k && std::abs(R(i, i) - 1) > kCorrelationTolerance) {
-        c.Fail("matrix", fmt::format("{}: a correlation's diagonal is 1 (within {}), got {}", entry,
-                                     kCorrelationTolerance, R(i, i)));
-      }
-      if (std::abs(R(i, k) - R(k, i)) > kCorrelationTolerance) {
-        c.Fail("matrix", fmt::format("{} is {} but entry ({}, {}) is {}: a correlation is symmetric (within {})", entry,
-                                     R(i, k), at[k], at[i], R(k, i), kCorrelationTolerance));
-      }
-    }
-  }
-}
-
-// The correlation's rows and columns in the order of `names`; `skipped`
-// names a row the file may hold that is not drawn (the latency).
-Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& names, const std::string& skipped) {
-  const YAML::Node listed = c.Node("names");
-  const YAML::Node matrix = c.Node("matrix");
-  const int n = static_cast<int>(names.size());
-  const int rows = n + (skipped.empty() ? 0 : 1);
-  if (!listed.IsSequence() || static_cast<int>(listed.size()) != rows) c.Fail("names", "must list the parameters' names");
-  std::vector<int> at(n, -1);  // position in the matrix of names[i]
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < n; ++k) {
-      if (listed[k].Scalar() == names[i]) at[i] = k;
-    }
-    if (at[i] < 0) c.Fail("names", "does not list parameter '" + names[i] + "'");
-  }
-  if (!matrix.IsSequence() || static_cast<int>(matrix.size()) != rows) {
-    c.Fail("matrix", fmt::format("must have {} rows", rows));
-  }
-  Eigen::MatrixXd R(n, n);
-  for (int i = 0; i < n; ++i) {
-    const YAML::Node row = matrix[at[i]];
-    if (!row.IsSequence() || static_cast<int>(row.size()) != rows) {
-      c.Fail("matrix", fmt::format("row {} must have {} entries", at[i], rows));
-    }
-    for (int k = 0; k < n; ++k) {
-      try {
-        R(i, k) = row[at[k]].as<double>();
-      } catch (const YAML::Exception&) {
-        c.Fail("matrix", "expected numbers, got " + Describe(row[at[k]]));
-      }
-    }
-  }
-  CheckCorrelation(c, R, names, at);
-  return R;
-}
-
 }  // namespace
-
-IdentifiedDistribution LoadIdentifiedDistribution(const std::string& path, double scale) {
-  MapReader root(LoadYamlFile(path), "", path);
-  if (!root.Has("parameters")) root.FailMissing("parameters");
-  MapReader params = root.Map("parameters");
-  IdentifiedDistribution id;
-  id.file = path;
-  id.scale = scale;
-  // The latency is a whole number of samples: applied as it is, not drawn.
-  std::vector<std::string> names;
-  std::string skipped;
-  for (const std::string& name : params.Keys()) {
-    if (name == kDelayName) {
-      skipped = name;
-      params.Map(name);
-    } else {
-      names.push_back(name);
-    }
-  }
-  const int n = static_cast<int>(names.size());
-  if (n == 0) root.Fail("parameters", "lists no parameter");
-  id.value.resize(n);
-  Eigen::VectorXd std_dev(n);
-  for (int i = 0; i < n; ++i) {
-    const int index = RobotParamIndex(names[i]);
-    if (index < 0) params.Fail(names[i], "unknown parameter (a plant parameter, sensors.bias.CHANNEL or actuator.time_constant)");
-    id.params.push_back(index);
-    MapReader e = params.Map(names[i]);
-    if (!e.Read("value", &id.value[i])) e.FailMissing("value");
-    if (!e.Read("std", &std_dev[i])) e.FailMissing("std");
-    RequirePositive(e, "std", std_dev[i]);
-  }
-  const Eigen::MatrixXd R = root.Has("correlation") ? ReadCorrelation(root.Map("correlation"), names, skipped)
-                                                    : Eigen::MatrixXd::Identity(n, n);
-  const Eigen::MatrixXd cov = std_dev.asDiagonal() * R * std_dev.asDiagonal();
-  const Eigen::LLT<Eigen::MatrixXd> llt(cov);
-  if (llt.info() != Eigen::Success) {
-    root.Fail(root.Has("correlation") ? "correlation" : "parameters", "the covariance is not positive definite");
-  }
-  id.cholesky = llt.matrixL();
-  return id;
-}
 
 void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const std::string& where) {
   for (int j = 0; j < n; ++j) {
@@ -191,7 +85,7 @@ Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::
     file = RelativeToJob(job_file, file);
   }
   if (!identified_override.empty()) file = identified_override;
-  if (!file.empty()) u.identified.push_back(LoadIdentifiedDistribution(file, scale));
+  if (!file.empty()) u.identified.push_back(ReadIdentifiedDistribution(file, scale));
   if (r.Has("parameters")) {
     MapReader p = r.Map("parameters");
     for (const std::string& name : p.Keys()) {

@@ -18,12 +18,6 @@ namespace twbmr {
 Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::string& job_file,
                             const std::string& identified_override, std::vector<std::string>* warnings);
 
-// The multivariate normal of an identification result (docs/model.md §8): its
-// parameters in file order (plant parameters, sensor biases, the actuator's
-// lag; the latency is applied, not drawn), their std and the correlation
-// where it has one.
-IdentifiedDistribution LoadIdentifiedDistribution(const std::string& path, double scale);
-
 // Draws samples 0 .. n-1 of u; an InputError naming `where` when one cannot be drawn.
 void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const std::string& where);
 

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 # install_deps.sh does not pull in by itself.
 EXTRA_PACKAGES="clang libclang-rt-dev libomp-dev" bash scripts/install_deps.sh
 seconds="${FUZZ_SECONDS:-60}"
-CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_FUZZ=ON -DTWBMR_BUILD_TESTS=OFF -DTWBMR_PYTHON=OFF -DTWBMR_MPI=OFF >/dev/null
+CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_FUZZ=ON -DTWBMR_BUILD_TESTS=OFF -DTWBMR_PYTHON=OFF -DTWBMR_MPI=OFF -DTWBMR_LANE_SETS="baseline;avx2" >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target job_parser_fuzz log_reader_fuzz
 mkdir -p build-fuzz/crashes
 for t in job:job_parser_fuzz log:log_reader_fuzz; do

@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 EXTRA_PACKAGES="clang libomp-dev" bash scripts/install_deps.sh
-CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_TSAN=ON -DTWBMR_PYTHON=OFF -DTWBMR_MPI=OFF >/dev/null
+CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_TSAN=ON -DTWBMR_PYTHON=OFF -DTWBMR_MPI=OFF -DTWBMR_LANE_SETS="baseline;avx2" >/dev/null
 # The libraries' threaded code: the tuner's broker and searchers, the batch
 # evaluator. The command line's threads are these; building the whole binary
 # under TSan as well doubled CI's time.

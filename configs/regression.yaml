@@ -4,10 +4,10 @@ records:
     job: paper.yaml
     cost: {scenarios: [balance, track], terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}}
     recorded:
-      cost: 10.773911273818552
+      cost: 10.773911273818557
       metrics:
         balance.settle_all: 4.687
-        balance.overshoot_alpha: 0.642488439720445
+        balance.overshoot_alpha: 0.6424884397204451
         track.settle_all: 3.741
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: tuned_paper
@@ -15,32 +15,32 @@ records:
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [balance, track, robust_dist, robust_payload], terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}}
     recorded:
-      cost: 15.45329887972628
+      cost: 16.122511344671704
       metrics:
-        balance.settle_all: 2.8810000000000002
-        balance.overshoot_alpha: 0.8079680126955914
-        balance.peak_torque: 183.2801285964359
-        track.settle_all: 2.835
-        robust_payload.settle_all: 2.82
+        balance.settle_all: 3.005
+        balance.overshoot_alpha: 0.6964999820143876
+        balance.peak_torque: 4020.481775181388
+        track.settle_all: 2.866
+        robust_payload.settle_all: 2.851
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: tuned_hsmc_compare
     job: paper.yaml
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [compare, compare_hsmc, compare_dist, compare_dist_hsmc], terms: {settle_alpha: 1, settle_e_beta: 1, overshoot_alpha: 1}}
     recorded:
-      cost: 26.238087904987594
+      cost: 20.30952000947803
       metrics:
-        compare.settle_alpha: 3.0620000000000003
-        compare_hsmc.settle_alpha: 3.871
-        compare.overshoot_alpha: 0.7618087504599288
-        compare_hsmc.overshoot_alpha: 0.9229035944838405
+        compare.settle_alpha: 3.132
+        compare_hsmc.settle_alpha: 2.355
+        compare.overshoot_alpha: 0.6216532709163848
+        compare_hsmc.overshoot_alpha: 0.6785367328937834
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: robot_set_robust
     job: robot.yaml
     gains: ../reports/robot/gains.yaml
     cost: {scenarios: [balance, track, disturbed], samples: 8, aggregate: mean, terms: {settle_all: 1, itae_alpha: 0.5, overshoot_alpha: 1}, requirements: {settle_all: {max: 2.8, weight: 20, probability: 0.95}, chatter_u1_late: {max: 3500, weight: 2, probability: 0.95}, saturation: {max: 0.05, weight: 2, probability: 0.95}}}
     recorded:
-      cost: 47.66042445211157
+      cost: 47.66042445213316
       metrics:
         balance.settle_all: 3.935
         track.settle_all: 5.0

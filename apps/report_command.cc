@@ -1,9 +1,10 @@
-// twbmr report JOB [--gains FILE] --out DIR [--history FILE]
+// twbmr report JOB [--gains FILE] --out DIR [--history FILE] [--claims FILE]
 #include <iostream>
 #include <memory>
 
 #include "apps/command.h"
 #include "apps/job_gains.h"
+#include "io/claims_file.h"
 #include "io/job_reader.h"
 #include "report/report.h"
 
@@ -11,14 +12,16 @@ namespace twbmr {
 namespace {
 
 struct ReportCommandOptions {
-  std::string job, gains, out, history;
+  std::string job, gains, out, history, claims;
 };
 
 int RunReport(const ReportCommandOptions& o) {
   Job job = LoadJob(o.job);
   RequireScenarios(job);
   const Gains gains = ResolveGains(&job, o.gains);
-  const std::string failed = WriteReport(job, gains, {o.out, o.gains, o.history});
+  ReportOptions options{o.out, o.gains, o.history, std::nullopt};
+  if (!o.claims.empty()) options.claims = ReadClaimsFile(o.claims);
+  const std::string failed = WriteReport(job, gains, options);
   std::cout << "wrote " << o.out << "/report.md" << (failed.empty() ? "" : " (figures missing: " + failed + ")") << "\n";
   return 0;
 }
@@ -32,6 +35,7 @@ std::function<int()> AddReportCommand(CLI::App& app) {
   sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
   sub->add_option("--out", o->out, "Report directory")->required();
   sub->add_option("--history", o->history, "Tuning history.csv, for the convergence figure");
+  sub->add_option("--claims", o->claims, "Claims file (configs/paper_claims.yaml: the paper's) to hold the runs against");
   return [o] { return RunReport(*o); };
 }
 

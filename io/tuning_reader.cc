@@ -12,19 +12,6 @@
 namespace twbmr {
 namespace {
 
-std::vector<std::string> ReadNameList(MapReader& r, const std::string& key) {
-  const YAML::Node list = r.Node(key);
-  if (!list.IsSequence() || list.size() == 0) r.Fail(key, "expected a non-empty list of names, got " + Describe(list));
-  std::vector<std::string> names;
-  for (const YAML::Node& item : list) {
-    if (!item.IsScalar()) {
-      throw InputError(Where(r.file(), item) + ": " + r.KeyPath(key) + ": expected a name, got " + Describe(item));
-    }
-    names.push_back(item.Scalar());
-  }
-  return names;
-}
-
 void RequireMetric(MapReader& r, const std::string& key) {
   if (!IsMetricName(key)) r.Fail(key, "unknown metric (known: settle_all, settle_alpha, itae_alpha, overshoot_alpha, peak_torque, ...)");
   if (key == "t_end") r.Fail(key, "t_end is not a cost (it does not only grow with time)");

@@ -231,4 +231,17 @@ std::uint64_t ParseSeedOption(const std::string& text) {
   return seed;
 }
 
+std::vector<std::string> ReadNameList(MapReader& r, const std::string& key) {
+  const YAML::Node list = r.Node(key);
+  if (!list.IsSequence() || list.size() == 0) r.Fail(key, "expected a non-empty list of names, got " + Describe(list));
+  std::vector<std::string> names;
+  for (const YAML::Node& item : list) {
+    if (!item.IsScalar()) {
+      throw InputError(Where(r.file(), item) + ": " + r.KeyPath(key) + ": expected a name, got " + Describe(item));
+    }
+    names.push_back(item.Scalar());
+  }
+  return names;
+}
+
 }  // namespace twbmr

@@ -88,6 +88,9 @@ bool ParseUint64(const std::string& text, std::uint64_t* out);
 // A --seed option's text as a seed; an InputError naming --seed otherwise.
 std::uint64_t ParseSeedOption(const std::string& text);
 
+// A non-empty list of names at key.
+std::vector<std::string> ReadNameList(MapReader& r, const std::string& key);
+
 // Scalar text of a node for messages.
 std::string Describe(const YAML::Node& node);
 

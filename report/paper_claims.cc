@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,60 +24,57 @@ const RunMetrics* Find(const Job& job, const std::vector<RunMetrics>& m, const s
   return nullptr;
 }
 
-// The paper's claims (its Section 4), quoted: the targets its verdicts hold a
-// run of the scenario of that name against.
-constexpr double kPaperSettle = 3.0;      // s, "within about 3 s"
-constexpr double kPaperOvershoot = 0.4;   // rad, "overshoot about 0.4 rad"
-
 const char* YesNo(bool met) { return met ? "yes" : "no"; }
 
 // Stays up and inside every band before the run ends.
 bool StaysUpAndSettles(const RunMetrics& r) { return !Failed(r.outcome) && r.settle_all < r.t_end; }
 
-}  // namespace
-
-// The paper's claims hold for the paper's cases: a job whose `balance`
-// starts from rest at alpha(0) = 1 rad (docs/model.md §6). Other jobs get no verdicts.
-bool HasThePapersCases(const Job& job) {
-  const Scenario* b = job.FindScenario("balance");
-  if (!b) return false;
-  State start = State::Zero();
-  start[kAlpha] = 1;
-  return b->initial == start;
+// The largest of the claim's metrics of a run.
+double LatestOf(const Claim& c, const RunMetrics& r) {
+  double v = -std::numeric_limits<double>::infinity();
+  for (const std::string& m : c.metrics) v = std::max(v, MetricByName(r, m));
+  return v;
 }
 
-std::string Verdicts(const Job& job, const Gains& g, const std::vector<RunMetrics>& m) {
+std::string WithUnit(double value, const Claim& c) {
+  return fmt::format("{:.{}f}", value, c.digits) + (c.unit.empty() ? "" : " " + c.unit);
+}
+
+}  // namespace
+
+std::string Verdicts(const ClaimsFile& claims, const Job& job, const Gains& g, const std::vector<RunMetrics>& m) {
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
-  fmt::format_to(o, "| claim (paper) | paper | twbmr | met |\n|---|---|---|---|\n");
-  if (const RunMetrics* b = Find(job, m, "balance")) {
-    const double settle = BalanceSettle(*b);
-    fmt::format_to(o, "| balance: x, v, alpha in their bands by | about {} s | {:.3f} s | {} |\n", kPaperSettle, settle,
-                   YesNo(settle <= kPaperSettle));
-    fmt::format_to(o, "| balance: alpha overshoot | about {} rad | {:.3f} rad | {} |\n", kPaperOvershoot,
-                   b->overshoot_alpha, YesNo(b->overshoot_alpha <= kPaperOvershoot));
-  }
-  if (const RunMetrics* t = Find(job, m, "track")) {
-    const double settle = std::max(t->signal[kSigEx].settle, t->signal[kSigEy].settle);
-    fmt::format_to(o, "| track: e_x, e_y in their bands by | about {} s | {:.3f} s | {} |\n", kPaperSettle, settle,
-                   YesNo(settle <= kPaperSettle));
-  }
-  for (const char* sc : {"robust_dist", "robust_payload"}) {
-    if (const RunMetrics* r = Find(job, m, sc)) {
-      fmt::format_to(o, "| {}: stays up and settles | stable | {}, settles by {:.3f} s | {} |\n", sc,
-                     OutcomeName(r->outcome), r->settle_all, YesNo(StaysUpAndSettles(*r)));
+  fmt::format_to(o, "| claim | paper | twbmr | met |\n|---|---|---|---|\n");
+  bool compares_hsmc = false;
+  for (const Claim& c : claims.claims) {
+    const RunMetrics* r = Find(job, m, c.scenario);
+    if (!r) continue;
+    switch (c.kind) {
+      case Claim::Kind::kAtMost: {
+        const double v = LatestOf(c, *r);
+        fmt::format_to(o, "| {} | {} | {} | {} |\n", c.claim, c.paper, WithUnit(v, c), YesNo(v <= c.at_most));
+        break;
+      }
+      case Claim::Kind::kSettles:
+        fmt::format_to(o, "| {} | {} | {}, settles by {:.3f} s | {} |\n", c.claim, c.paper, OutcomeName(r->outcome),
+                       r->settle_all, YesNo(StaysUpAndSettles(*r)));
+        break;
+      case Claim::Kind::kBelow: {
+        const RunMetrics* other = Find(job, m, c.below);
+        if (!other) break;
+        const double a = MetricByName(*r, c.metrics[0]), b = MetricByName(*other, c.metrics[0]);
+        fmt::format_to(o, "| {} | {} | {} vs {} | {} |\n", c.claim, c.paper, WithUnit(a, c), WithUnit(b, c),
+                       YesNo(a < b));
+        const Scenario* x = job.FindScenario(c.scenario);
+        const Scenario* y = job.FindScenario(c.below);
+        compares_hsmc = compares_hsmc || x->controller.type != y->controller.type;
+        break;
+      }
     }
   }
-  const RunMetrics* f = Find(job, m, "compare");
-  const RunMetrics* h = Find(job, m, "compare_hsmc");
-  if (f && h) {
-    const bool faster = f->signal[kSigAlpha].settle < h->signal[kSigAlpha].settle;
-    const bool less = f->overshoot_alpha < h->overshoot_alpha;
-    fmt::format_to(o, "| compare: FTSMC settles alpha faster than HSMC | faster | {:.3f} s vs {:.3f} s | {} |\n",
-                   f->signal[kSigAlpha].settle, h->signal[kSigAlpha].settle, YesNo(faster));
-    fmt::format_to(o, "| compare: FTSMC overshoots less than HSMC | less | {:.4f} vs {:.4f} rad | {} |\n",
-                   f->overshoot_alpha, h->overshoot_alpha, YesNo(less));
-    if (g.c2 == 0 && g.c4 == 0) fmt::format_to(o, "\nWith c2 = c4 = 0 the two controllers are identical: the comparison confirms nothing.\n");
+  if (compares_hsmc && g.c2 == 0 && g.c4 == 0) {
+    fmt::format_to(o, "\nWith c2 = c4 = 0 the two controllers are identical: the comparison confirms nothing.\n");
   }
   return fmt::to_string(out);
 }
@@ -118,23 +116,25 @@ double TightestBoundSettlingBy(const std::string& path, double settle, double* l
 
 }  // namespace
 
-// Why a set misses the balance claim, with the figures of the runs of this
-// report and of the sweeps beside it (when scripts/paper.sh left them).
-std::string BalanceLimit(const Job& job, const std::vector<RunMetrics>& m, const std::string& dir) {
-  const RunMetrics* b = Find(job, m, "balance");
-  if (!b || (BalanceSettle(*b) <= kPaperSettle && b->overshoot_alpha <= kPaperOvershoot)) return "";
-  const double tilt = job.FindScenario("balance")->initial[kAlpha];
+// Why a set misses the limit's claims, with the figures of the runs of this
+// report and of the sweeps beside it (when scripts/paper.sh left them). The
+// reasoning is docs/tuning.md's, "Why balancing from 1 rad is out of reach".
+std::string LimitAnalysis(const ClaimsFile& claims, const Job& job, const std::vector<RunMetrics>& m,
+                          const std::string& dir) {
+  if (!claims.limit) return "";
+  const ClaimLimit& limit = *claims.limit;
+  const RunMetrics* b = Find(job, m, limit.scenario);
+  if (!b || (BalanceSettle(*b) <= limit.settle && b->overshoot_alpha <= limit.overshoot)) return "";
+  const double tilt = job.FindScenario(limit.scenario)->initial[kAlpha];
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
-  fmt::format_to(o, "\n**Not reproduced: balancing from {} rad by about {} s with about {} rad of overshoot.** "
-                    "This set settles in {:.2f} s with {:.2f} rad. On its sliding manifold the balancing loop, "
-                    "linearised upright, is third order, s^3 + a2 s^2 + a1 s + a0 with a1 = rho m_p g L / (A - B rho), "
-                    "a0 = kx a1, a2 = (c3 A - B rho kx) / (A - B rho), rho = gamma/zeta, A = R a11 + a12, "
-                    "B = R a12 + a22, and kx, rho and c3 place its poles anywhere. But the fast placements need rho "
-                    "near A/B, where the denominator of u1 vanishes, and A/B falls with the tilt (a12 = m_p L "
-                    "cos(alpha)): {:.3f} upright, {:.3f} at {} rad.\n",
-                 tilt, kPaperSettle, kPaperOvershoot, BalanceSettle(*b), b->overshoot_alpha, SingularRho(job.plant, 0.0),
-                 SingularRho(job.plant, tilt), tilt);
+  fmt::format_to(o, "\n**Not reproduced: `{}` from {} rad, settling by about {} s with about {} rad of overshoot.** "
+                    "This set settles in {:.2f} s with {:.2f} rad. The fast placements of the linearised balancing "
+                    "loop need rho = gamma/zeta near A/B, where the denominator of u1 vanishes, and A/B falls with "
+                    "the tilt: {:.3f} upright, {:.3f} at {} rad (docs/tuning.md, \"Why balancing from 1 rad is out "
+                    "of reach\").\n",
+                 limit.scenario, tilt, limit.settle, limit.overshoot, BalanceSettle(*b), b->overshoot_alpha,
+                 SingularRho(job.plant, 0.0), SingularRho(job.plant, tilt), tilt);
   const std::string tilts = dir + "/poles/tilt.csv";
   if (std::filesystem::exists(tilts)) {
     fmt::format_to(o, "\nThe fastest linear placement from each initial tilt, bands and overshoot bound scaled with "
@@ -148,13 +148,13 @@ std::string BalanceLimit(const Job& job, const std::vector<RunMetrics>& m, const
   const std::string sweep = dir + "/pareto/sweep.csv";
   if (std::filesystem::exists(sweep)) {
     double loosest = 0;
-    const double tightest = TightestBoundSettlingBy(sweep, kPaperSettle, &loosest);
+    const double tightest = TightestBoundSettlingBy(sweep, limit.settle, &loosest);
     if (std::isnan(tightest)) {
       fmt::format_to(o, "\nThe overshoot sweep (`pareto/sweep.csv`) found no set that settles by {} s with an "
-                        "overshoot bound up to {} rad.\n", kPaperSettle, loosest);
+                        "overshoot bound up to {} rad.\n", limit.settle, loosest);
     } else {
       fmt::format_to(o, "\nThe overshoot sweep (`pareto/sweep.csv`) found sets that settle by {} s only from the "
-                        "overshoot bound {} rad on.\n", kPaperSettle, tightest);
+                        "overshoot bound {} rad on.\n", limit.settle, tightest);
     }
   }
   return fmt::to_string(out);

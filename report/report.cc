@@ -209,9 +209,9 @@ std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions&
   fmt::format_to(o, "# twbmr report: {}\n\nJob `{}`; gains `{}`.\n\n", job.file, job.file,
                  options.gains_file.empty() ? "(the job's)" : options.gains_file);
   fmt::format_to(o, "```yaml\ngains: {}\n```\n\n", FormatGainsFlow(gains));
-  if (HasThePapersCases(job)) {
-    fmt::format_to(o, "## The paper's claims\n\n{}{}\n", Verdicts(job, gains, metrics),
-                   BalanceLimit(job, metrics, options.out_dir));
+  if (options.claims) {
+    fmt::format_to(o, "## The claims of `{}`\n\n{}{}\n", options.claims->file, Verdicts(*options.claims, job, gains, metrics),
+                   LimitAnalysis(*options.claims, job, metrics, options.out_dir));
   }
   std::vector<std::string> titles;
   for (const Scenario& sc : job.scenarios) titles.push_back(sc.name);

@@ -22,4 +22,5 @@ build/twbmr robustness "${robot[@]}" --gains reports/robot/gains.yaml --out repo
 build/twbmr robustness "${robot[@]}" --gains reports/paper/gains.yaml --out reports/paper/on_robot/paper_set >/dev/null
 build/twbmr robustness "${robot[@]}" --gains configs/sets/robot_ideal_actuator.yaml \
   --out reports/paper/on_robot/ideal_actuator_set >/dev/null
-build/twbmr report configs/paper.yaml --gains reports/paper/gains.yaml --history reports/paper/history.csv --out reports/paper
+build/twbmr report configs/paper.yaml --gains reports/paper/gains.yaml --history reports/paper/history.csv \
+  --claims configs/paper_claims.yaml --out reports/paper

@@ -545,7 +545,8 @@ double ClaimValue(const std::string& md, const std::string& claim) {
 
 TEST(Cli, ReportDrawsEveryPaperFigureAndItsClaimsMatchItsOwnRuns) {
   const std::string out = FreshDir("report_case");
-  const Result r = RunTwbmr("report " + kSource + "/configs/paper.yaml --out " + out);
+  const Result r = RunTwbmr("report " + kSource + "/configs/paper.yaml --claims " + kSource +
+                            "/configs/paper_claims.yaml --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string md = ReadAll(out + "/report.md");
   for (const char* fig : {"fig3_balance.png", "fig4_track.png", "fig5_disturbance.png", "fig6_payload.png",

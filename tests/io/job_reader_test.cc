@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io/claims_file.h"
+
 namespace twbmr {
 namespace {
 
@@ -217,6 +219,33 @@ TEST(IdentifyReader, AFreeLagStartedAtZeroStartsAtATenthOfItsUpperBound) {
     EXPECT_EQ(job.identify->free[0].param, kActuatorTau);
     EXPECT_DOUBLE_EQ(job.identify->free[0].initial, 0.005) << free;
   }
+}
+
+// A claims file's mistakes name the line and key; the shipped one reads.
+TEST(ClaimsFile, TheShippedClaimsReadAndMistakesNameTheLineAndKey) {
+  const ClaimsFile paper = ReadClaimsFile(std::string(TWBMR_SOURCE_DIR) + "/configs/paper_claims.yaml");
+  ASSERT_EQ(paper.claims.size(), 7u);
+  EXPECT_EQ(paper.claims[0].metrics, (std::vector<std::string>{"settle_e_x", "settle_v", "settle_alpha"}));
+  EXPECT_EQ(paper.claims[6].kind, Claim::Kind::kBelow);
+  EXPECT_EQ(paper.claims[6].digits, 4);
+  ASSERT_TRUE(paper.limit.has_value());
+  const auto error = [](const std::string& text) {
+    const std::string path = WriteTemp(text);
+    try {
+      ReadClaimsFile(path);
+    } catch (const InputError& e) {
+      std::remove(path.c_str());
+      return Replace(e.what(), path, "FILE");
+    }
+    std::remove(path.c_str());
+    return std::string();
+  };
+  EXPECT_EQ(error("claims:\n  - {claim: a, paper: b, scenario: balance, latest_of: [settle_al], at_most: 3}\n"),
+            "FILE:2:56: claims[0].latest_of: unknown metric 'settle_al'");
+  EXPECT_NE(error("claims:\n  - {claim: a, paper: b, scenario: balance, settles: true, below: x}\n").find("exactly one of"),
+            std::string::npos);
+  EXPECT_NE(error("claims:\n  - {claim: a, paper: b, scenario: s, settles: true, colour: red}\n").find("colour"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,9 +1,14 @@
 #include "core/sliding_terms.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace twbmr {
 namespace {
+
+// sig(e, r) = sign(e) |e|^r (docs/model.md §3).
+double Sig(double e, double r) { return (e > 0 ? 1.0 : (e < 0 ? -1.0 : 0.0)) * std::pow(std::abs(e), r); }
 
 // On the first-layer surface S_x = 0, e_dot = -c1 e - c2 sig(e, q1/p1): e
 // reaches 0 in the finite time of eq. (50). Integrated with RK4 down to a tiny
@@ -40,13 +45,6 @@ TEST(SlidingTerms, LinearSurfaceAloneNeverReachesZero) {
   // Without the terminal term the decay is only exponential: the finite time
   // is the terminal term's doing.
   EXPECT_GE(TimeToReach(0.5, 0.0, 5, 7, 1.0, 1e-10, 30), 30.0);
-}
-
-TEST(SlidingTerms, DPowIsGuardedAtZero) {
-  EXPECT_DOUBLE_EQ(DPow(0.0, 5.0 / 7, 1e-3), 5.0 / 7 * std::pow(1e-3, -2.0 / 7));
-  EXPECT_DOUBLE_EQ(DPow(-0.5, 5.0 / 7, 1e-3), 5.0 / 7 * std::pow(0.5, -2.0 / 7));
-  EXPECT_DOUBLE_EQ(Sig(-0.25, 0.5), -0.5);
-  EXPECT_EQ(Sign(0.0), 0.0);
 }
 
 }  // namespace

@@ -75,7 +75,9 @@ TEST(RobotLog, IdentifiesTheLatencyTheBiasAndTheLag) {
   EXPECT_EQ(r.delay, ex.truth().sensors.delay);
   ASSERT_EQ(r.profile.size(), 6u);
   for (const LatencyCandidate& c : r.profile) {
-    if (c.delay != r.delay) EXPECT_GT(c.cost, r.profile[r.delay].cost + 2) << "delay " << c.delay;
+    if (c.delay != r.delay) {
+      EXPECT_GT(c.cost, r.profile[r.delay].cost + 2) << "delay " << c.delay;
+    }
   }
   const PlantParams& p = ex.truth().plant;
   EXPECT_NEAR(r.plant.m_p, p.m_p, 0.02 * p.m_p);

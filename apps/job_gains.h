@@ -5,7 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "io/job.h"
+#include "job/job.h"
 #include "io/job_selection.h"
 
 namespace twbmr {

@@ -11,7 +11,7 @@
 #include "core/gains.h"
 #include "core/lowpass.h"
 #include "core/plant_params.h"
-#include "io/job.h"
+#include "job/job.h"
 
 namespace twbmr {
 

@@ -6,7 +6,7 @@
 
 #include "core/plant_params.h"
 #include "objectives/identify_spec.h"
-#include "io/job.h"
+#include "job/job.h"
 #include "io/yaml_reader.h"
 
 namespace twbmr {

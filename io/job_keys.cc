@@ -16,7 +16,7 @@
 #include "objectives/cost.h"
 #include "objectives/identify_spec.h"
 #include "objectives/metrics.h"
-#include "io/tuning_spec.h"
+#include "job/tuning_spec.h"
 
 namespace twbmr {
 namespace {

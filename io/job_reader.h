@@ -5,7 +5,7 @@
 #include <string>
 
 #include "io/gain_file.h"
-#include "io/job.h"
+#include "job/job.h"
 #include "io/tuning_reader.h"
 #include "io/yaml_reader.h"
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "io/job.h"
+#include "job/job.h"
 #include "io/yaml_reader.h"
 
 namespace twbmr {

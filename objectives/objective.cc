@@ -124,7 +124,8 @@ std::vector<Evaluation> Objective::EvaluateEach(const std::vector<GainSet>& sets
       lane_bounds.push_back(bounds[alive[j]]);
     }
     std::vector<std::size_t> still;
-    for (const auto& [begin, end] : LaneBatches(lanes)) {
+    for (const auto& range : LaneBatches(lanes)) {
+      const std::size_t begin = range.first, end = range.second;
       const std::vector<LaneRun> batch(lanes.begin() + static_cast<std::ptrdiff_t>(begin),
                                        lanes.begin() + static_cast<std::ptrdiff_t>(end));
       PruningSink sink(sc.duration,

@@ -9,7 +9,7 @@
 
 #include "core/gains.h"
 #include "io/claims_file.h"
-#include "io/job.h"
+#include "job/job.h"
 #include "objectives/metrics.h"
 
 namespace twbmr {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "io/claims_file.h"
-#include "io/job.h"
+#include "job/job.h"
 
 namespace twbmr {
 

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "io/tuning_spec.h"
+#include "job/tuning_spec.h"
 #include "tuner/searcher.h"
 
 namespace twbmr {

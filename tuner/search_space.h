@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/gain_set.h"
-#include "io/tuning_spec.h"
+#include "job/tuning_spec.h"
 
 namespace twbmr {
 

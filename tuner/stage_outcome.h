@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/gain_set.h"
-#include "io/job.h"
+#include "job/job.h"
 
 namespace twbmr {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "io/job.h"
+#include "job/job.h"
 
 namespace twbmr {
 

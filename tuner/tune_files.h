@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/job.h"
+#include "job/job.h"
 #include "objectives/metrics.h"
 #include "tuner/tuner.h"
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "objectives/objective.h"
-#include "io/job.h"
+#include "job/job.h"
 #include "tuner/searcher.h"
 
 namespace twbmr {

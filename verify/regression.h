@@ -11,7 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "objectives/cost.h"
-#include "io/job.h"
+#include "job/job.h"
 
 namespace twbmr {
 

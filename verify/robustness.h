@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/uncertainty.h"
-#include "io/job.h"
+#include "job/job.h"
 #include "objectives/cost.h"
 
 namespace twbmr {

@@ -12,7 +12,7 @@
 #include "core/scenario.h"
 #include "core/uncertainty.h"
 #include "objectives/identify_spec.h"
-#include "io/tuning_spec.h"
+#include "job/tuning_spec.h"
 
 namespace twbmr {
 

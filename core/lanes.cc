@@ -7,7 +7,6 @@
 
 #include "base/interrupt.h"
 #include "core/lowpass.h"
-#include "core/random.h"
 #include "core/simulator.h"
 
 namespace twbmr {

@@ -1,9 +1,10 @@
 #include "objectives/metrics.h"
 
-#include <limits>
-
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "core/lanes.h"
 
 namespace twbmr {
 namespace {
@@ -85,12 +86,8 @@ RunMetrics MetricsAccumulator::Current(const RunSummary* summary) const {
 }
 
 RunMetrics EvaluateScenario(const PlantParams& nominal, const Gains& gains, const Scenario& sc, const Bands& bands) {
-  MetricsAccumulator acc(sc, bands);
-  const RunSummary summary = Simulate(nominal, gains, sc, [&](const Sample& row) {
-    acc.Observe(row);
-    return true;
-  });
-  return acc.Current(&summary);
+  // The metrics accumulated in the lanes' loop, without handing out rows.
+  return EvaluateInLanes(nominal, {LaneRun{&sc, &gains}}, bands).front();
 }
 
 RunMetrics MetricsOfRows(const std::vector<Sample>& rows, const Scenario& sc, const RunSummary& summary) {

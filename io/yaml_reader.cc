@@ -244,4 +244,24 @@ std::vector<std::string> ReadNameList(MapReader& r, const std::string& key) {
   return names;
 }
 
+std::vector<double> ReadNumberList(MapReader& r, const std::string& key, std::size_t count) {
+  const YAML::Node list = r.Node(key);
+  if (!list.IsSequence() || list.size() != count) {
+    r.Fail(key, fmt::format("expected a list of {} numbers, got {}", count, Describe(list)));
+  }
+  std::vector<double> numbers;
+  for (const YAML::Node& item : list) {
+    double v = std::nan("");
+    try {
+      if (item.IsScalar()) v = item.as<double>();
+    } catch (const YAML::Exception&) {
+    }
+    if (!std::isfinite(v)) {
+      throw InputError(Where(r.file(), item) + ": " + r.KeyPath(key) + ": expected a finite number, got " + Describe(item));
+    }
+    numbers.push_back(v);
+  }
+  return numbers;
+}
+
 }  // namespace twbmr

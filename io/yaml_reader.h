@@ -91,6 +91,9 @@ std::uint64_t ParseSeedOption(const std::string& text);
 // A non-empty list of names at key.
 std::vector<std::string> ReadNameList(MapReader& r, const std::string& key);
 
+// A list of exactly `count` finite numbers at key.
+std::vector<double> ReadNumberList(MapReader& r, const std::string& key, std::size_t count);
+
 // Scalar text of a node for messages.
 std::string Describe(const YAML::Node& node);
 

@@ -57,10 +57,10 @@ std::vector<Front> FindFronts(const std::string& dir) {
 std::string Label(const Front& f) { return f.limit > 0 ? fmt::format("{:g} N m per wheel", f.limit) : "no torque limit"; }
 
 std::string Script(const std::vector<Front>& fronts) {
-  std::string s = GnuplotPreamble() + "set output twbmr_figures.'fronts.png'\nset xlabel 'alpha overshoot bound (rad)'\n"
-                                      "set ylabel 'fastest settling within the bound (s)'\n"
-                                      "set title 'Overshoot fronts, re-tuned under each per-wheel torque limit'\n"
-                                      "set key top right\nplot ";
+  std::string s = "set xlabel 'alpha overshoot bound (rad)'\n"
+                  "set ylabel 'fastest settling within the bound (s)'\n"
+                  "set title 'Overshoot fronts, re-tuned under each per-wheel torque limit'\n"
+                  "set key top right\nplot ";
   for (std::size_t i = 0; i < fronts.size(); ++i) {
     s += fmt::format("{}{} using 1:7 with linespoints lw 2 pt 7 title {}", i ? ", " : "",
                      GnuplotQuote(fronts[i].folder + "/sweep.csv"), GnuplotQuote(Label(fronts[i])));
@@ -77,7 +77,12 @@ std::string Cell(const std::vector<FrontPoint>& points, double bound) {
 
 }  // namespace
 
-std::string FrontsSection(const std::string& dir) {
+std::string FrontsScript(const std::string& dir) {
+  const std::vector<Front> fronts = FindFronts(dir);
+  return fronts.size() < 2 ? "" : Script(fronts);
+}
+
+std::string FrontsSection(const std::string& dir, const std::string& failed) {
   const std::vector<Front> fronts = FindFronts(dir);
   if (fronts.size() < 2) return "";
   std::vector<double> bounds;
@@ -100,7 +105,6 @@ std::string FrontsSection(const std::string& dir) {
     for (const Front& f : fronts) fmt::format_to(o, " {} |", Cell(f.points, b));
     fmt::format_to(o, "\n");
   }
-  const std::string failed = RunGnuplot(dir, Script(fronts));
   fmt::format_to(o, "\n{}\n", failed.empty() ? "![Overshoot fronts under torque limits](fronts.png)\n"
                                              : "(fronts.png is missing: " + failed + ")\n");
   return fmt::to_string(out);

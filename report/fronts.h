@@ -8,8 +8,12 @@
 
 namespace twbmr {
 
-// The report's section on them (empty when no front is there); draws
-// dir/fronts.png.
-std::string FrontsSection(const std::string& dir);
+// The gnuplot commands that draw dir/fronts.png, after `set output`; empty
+// when fewer than two fronts are there.
+std::string FrontsScript(const std::string& dir);
+
+// The report's section on them (empty when fewer than two are there);
+// `failed` says why the report's figures were not drawn, "" when they were.
+std::string FrontsSection(const std::string& dir, const std::string& failed);
 
 }  // namespace twbmr

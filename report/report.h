@@ -1,6 +1,6 @@
 // The report of a gain set (`twbmr report`, and the end of `twbmr tune`):
-// DIR/report.md with figures drawn by gnuplot beside it, reproducing the
-// paper's Figs. 3-7, the wheel torques and the tuning convergence, a
+// DIR/report.md with figures drawn by gnuplot beside it (those of a figures
+// file, the tuning convergence, and each scenario no other figure draws), a
 // metrics table per scenario and, given a claims file, its verdicts.
 #pragma once
 
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/claims_file.h"
+#include "io/figures_file.h"
 #include "job/job.h"
 
 namespace twbmr {
@@ -16,7 +17,8 @@ struct ReportOptions {
   std::string out_dir;
   std::string gains_file;    // shown in the report
   std::string history_file;  // tuning history (optional): the convergence figure
-  std::optional<ClaimsFile> claims;  // a publication's claims to hold the runs against
+  std::optional<ClaimsFile> claims;    // a publication's claims to hold the runs against
+  std::optional<FiguresFile> figures;  // the figures to draw, and pictures to show
 };
 
 // Returns "" when every figure was drawn, else why they are missing (gnuplot

@@ -23,4 +23,4 @@ build/twbmr robustness "${robot[@]}" --gains reports/paper/gains.yaml --out repo
 build/twbmr robustness "${robot[@]}" --gains configs/sets/robot_ideal_actuator.yaml \
   --out reports/paper/on_robot/ideal_actuator_set >/dev/null
 build/twbmr report configs/paper.yaml --gains reports/paper/gains.yaml --history reports/paper/history.csv \
-  --claims configs/paper_claims.yaml --out reports/paper
+  --claims configs/paper_claims.yaml --figures configs/paper_figures.yaml --out reports/paper

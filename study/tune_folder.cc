@@ -100,7 +100,7 @@ int TuneIntoFolder(const TuneFolderSpec& o) {
   const Provenance p{o.job, job_hash, options.seed, o.threads};
   WriteFileAtomically(out + "/gains.yaml", FormatGainsYaml(r, p, tuned, metrics));
   WriteFileAtomically(out + "/history.csv", FormatHistoryCsv(r));
-  if (!o.no_report && !r.interrupted) WriteReport(tuned, r.best, {out, out + "/gains.yaml", out + "/history.csv", std::nullopt});
+  if (!o.no_report && !r.interrupted) WriteReport(tuned, r.best, {out, out + "/gains.yaml", out + "/history.csv", std::nullopt, std::nullopt});
   std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet && !metrics.empty()) std::cout << FormatMetricsTable(names, metrics);

@@ -4,53 +4,6 @@ set key autotitle columnhead
 set grid
 set xlabel 't (s)'
 if (!exists('twbmr_figures')) twbmr_figures = ''
-set output twbmr_figures.'fig3_balance.png'
-set xlabel 't (s)'
-unset title
-set multiplot layout 2,1 title 'Balancing from alpha(0) = 0.5 rad'
-set ylabel 'position error (m)'
-plot 'data/balance.csv' using 1:13 with lines lw 2 title 'e_x', 'data/balance.csv' using 1:14 with lines lw 2 title 'e_y'
-set ylabel 'v (m/s), alpha (rad)'
-plot 'data/balance.csv' using 1:6 with lines lw 2 title 'v (m/s)', 'data/balance.csv' using 1:5 with lines lw 2 title 'alpha (rad)'
-unset multiplot
-set output twbmr_figures.'fig4_track.png'
-set xlabel 't (s)'
-unset title
-set multiplot layout 2,2 title 'Tracking a 1 m/s line from (-1, -1)'
-set xlabel 'x (m)'
-set ylabel 'y (m)'
-set title 'path'
-plot 'data/track.csv' using 2:3 with lines lw 2 title 'robot', 'data/track.csv' using 16:17 with lines lw 2 dt 2 title 'reference'
-set xlabel 't (s)'
-set ylabel 'error (m, rad)'
-set title 'errors'
-plot 'data/track.csv' using 1:13 with lines lw 2 title 'e_x (m)', 'data/track.csv' using 1:14 with lines lw 2 title 'e_y (m)', 'data/track.csv' using 1:15 with lines lw 2 title 'e_beta (rad)'
-set ylabel 'v (m/s)'
-set title 'speed'
-plot 'data/track.csv' using 1:6 with lines lw 2 title 'v'
-set ylabel 'alpha (rad)'
-set title 'tilt'
-plot 'data/track.csv' using 1:5 with lines lw 2 title 'alpha'
-unset multiplot
-set output twbmr_figures.'torques.png'
-set xlabel 't (s)'
-unset title
-set multiplot layout 2,2 title 'Wheel torques'
-set ylabel 'torque (N m)'
-set title 'balance'
-plot 'data/balance.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/balance.csv' using 1:12 with lines lw 0.5 title 'T_R'
-set title 'balance, first 0.5 s'
-set xrange [0:0.5]
-plot 'data/balance.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/balance.csv' using 1:12 with lines lw 0.5 title 'T_R'
-set xrange [*:*]
-set ylabel 'torque (N m)'
-set title 'track'
-plot 'data/track.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/track.csv' using 1:12 with lines lw 0.5 title 'T_R'
-set title 'track, first 0.5 s'
-set xrange [0:0.5]
-plot 'data/track.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/track.csv' using 1:12 with lines lw 0.5 title 'T_R'
-set xrange [*:*]
-unset multiplot
 set output twbmr_figures.'convergence.png'
 set xlabel 't (s)'
 unset title
@@ -65,6 +18,28 @@ plot 'history.csv' using 1:5 every ::1 with lines lw 2 title 'best so far (reset
 unset logscale y
 unset arrow
 unset label
+set output twbmr_figures.'scenario_balance.png'
+set xlabel 't (s)'
+unset title
+set multiplot layout 3,1 title 'Scenario balance'
+set ylabel 'error (m, rad)'
+plot 'data/balance.csv' using 1:13 with lines lw 2 title 'e_x (m)', 'data/balance.csv' using 1:14 with lines lw 2 title 'e_y (m)', 'data/balance.csv' using 1:15 with lines lw 2 title 'e_beta (rad)'
+set ylabel 'v (m/s), alpha (rad)'
+plot 'data/balance.csv' using 1:6 with lines lw 2 title 'v (m/s)', 'data/balance.csv' using 1:5 with lines lw 2 title 'alpha (rad)'
+set ylabel 'torque (N m)'
+plot 'data/balance.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/balance.csv' using 1:12 with lines lw 0.5 title 'T_R'
+unset multiplot
+set output twbmr_figures.'scenario_track.png'
+set xlabel 't (s)'
+unset title
+set multiplot layout 3,1 title 'Scenario track'
+set ylabel 'error (m, rad)'
+plot 'data/track.csv' using 1:13 with lines lw 2 title 'e_x (m)', 'data/track.csv' using 1:14 with lines lw 2 title 'e_y (m)', 'data/track.csv' using 1:15 with lines lw 2 title 'e_beta (rad)'
+set ylabel 'v (m/s), alpha (rad)'
+plot 'data/track.csv' using 1:6 with lines lw 2 title 'v (m/s)', 'data/track.csv' using 1:5 with lines lw 2 title 'alpha (rad)'
+set ylabel 'torque (N m)'
+plot 'data/track.csv' using 1:11 with lines lw 0.5 title 'T_L', 'data/track.csv' using 1:12 with lines lw 0.5 title 'T_R'
+unset multiplot
 set output twbmr_figures.'scenario_disturbed.png'
 set xlabel 't (s)'
 unset title

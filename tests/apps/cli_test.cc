@@ -546,7 +546,7 @@ double ClaimValue(const std::string& md, const std::string& claim) {
 TEST(Cli, ReportDrawsEveryPaperFigureAndItsClaimsMatchItsOwnRuns) {
   const std::string out = FreshDir("report_case");
   const Result r = RunTwbmr("report " + kSource + "/configs/paper.yaml --claims " + kSource +
-                            "/configs/paper_claims.yaml --out " + out);
+                            "/configs/paper_claims.yaml --figures " + kSource + "/configs/paper_figures.yaml --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string md = ReadAll(out + "/report.md");
   for (const char* fig : {"fig3_balance.png", "fig4_track.png", "fig5_disturbance.png", "fig6_payload.png",
@@ -568,6 +568,21 @@ TEST(Cli, ReportDrawsEveryPaperFigureAndItsClaimsMatchItsOwnRuns) {
   }
   EXPECT_NEAR(ClaimValue(md, "balance: x, v, alpha in their bands by"), settle, 5e-4);
   EXPECT_NEAR(ClaimValue(md, "balance: alpha overshoot"), -min_alpha, 5e-4);
+}
+
+// Without a figures file each scenario gets a figure of its own, and none
+// of the paper's is drawn.
+TEST(Cli, ReportWithoutAFiguresFileDrawsEachScenario) {
+  const std::string out = FreshDir("report_plain");
+  const Result r = RunTwbmr("report " + kSource + "/tests/data/every_key.yaml --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string md = ReadAll(out + "/report.md");
+  for (const char* fig : {"scenario_balance.png", "scenario_track.png", "scenario_turn.png"}) {
+    EXPECT_NE(md.find(std::string("](") + fig + ")"), std::string::npos) << fig;
+    EXPECT_GE(PngSize(out + "/" + fig).first, 400u) << fig;
+  }
+  EXPECT_EQ(md.find("Fig. 3"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out + "/fig3_balance.png"));
 }
 
 TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {

@@ -112,7 +112,9 @@ TEST(CostBatch, CostsDoNotDependOnTheLaneCount) {
       EXPECT_EQ(one[i].Describe(), wide[i].Describe()) << file << " " << i;
       pruned += one[i].pruned ? 1 : 0;
     }
-    if (!objective.OverSamples()) EXPECT_GT(pruned, 0) << file;
+    if (!objective.OverSamples()) {
+      EXPECT_GT(pruned, 0) << file;
+    }
   }
 }
 

@@ -1,0 +1,7 @@
+figures:
+  - file: balance.png
+    heading: Balancing
+    panels:
+      - ylabel: tilt (rad)
+        curves:
+          - {scenario: balance, y: tilt, title: alpha}

@@ -73,6 +73,13 @@ if(TWBMR_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
+# The sanitizer builds at -O1 with line tables only: what the sanitizers
+# advise for reports that keep every frame and line, and about half the
+# compile time of RelWithDebInfo's -O2 -g (later options win).
+if(TWBMR_SANITIZE OR TWBMR_TSAN OR TWBMR_FUZZ)
+  add_compile_options(-O1 -g1)
+endif()
+
 # The yaml-cpp target is named yaml-cpp in 0.7 and yaml-cpp::yaml-cpp in 0.8.
 if(TARGET yaml-cpp::yaml-cpp)
   set(TWBMR_YAML_TARGET yaml-cpp::yaml-cpp)

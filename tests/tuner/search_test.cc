@@ -14,7 +14,13 @@
 namespace twbmr {
 namespace {
 
-Job SmallJob() { return LoadJob(std::string(TWBMR_SOURCE_DIR) + "/tests/data/tune_small.yaml"); }
+// The small job on the first 2 s of its balance: the search machinery
+// these tests hold is the same on a shorter run, which costs less.
+Job SmallJob() {
+  Job job = LoadJob(std::string(TWBMR_SOURCE_DIR) + "/tests/data/tune_small.yaml");
+  job.scenarios[0].duration = 2.0;
+  return job;
+}
 
 TuneResult TuneWith(const Job& job, int threads, long stop_after = 0, std::vector<HistoryRow> replay = {},
                     bool lockstep = false) {
@@ -88,8 +94,10 @@ TEST(Tuner, LockstepBatchesAndAsReadyServingGiveTheSameSearch) {
 INSTANTIATE_TEST_SUITE_P(Tuner, PagmoMethod, testing::Values("cmaes", "xnes", "sade", "de1220", "pso_gen"));
 
 TEST(Tuner, CmaesRestartsWithADoubledPopulationOnceItConverges) {
-  // A large budget on a 4-gain stage: CMA-ES meets its tolerances and restarts.
-  const Job job = WithMethod("cmaes", 1500);
+  // A large budget on a 4-gain stage: CMA-ES meets its tolerances and
+  // restarts; the first second of the balance is cost enough for that.
+  Job job = WithMethod("cmaes", 1500);
+  job.scenarios[0].duration = 1.0;
   const TuneResult r = TuneWith(job, 2);
   EXPECT_EQ(r.evaluations, 3 * 1500);
   EXPECT_NE(r.stages[0].terminations[0].find("restarts"), std::string::npos) << r.stages[0].terminations[0];

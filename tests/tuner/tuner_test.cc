@@ -14,7 +14,13 @@ namespace {
 
 const std::string kSource = TWBMR_SOURCE_DIR;
 
-Job SmallJob() { return LoadJob(kSource + "/tests/data/tune_small.yaml"); }
+// The small job on the first 2 s of its balance: the search machinery
+// these tests hold is the same on a shorter run, which costs less.
+Job SmallJob() {
+  Job job = LoadJob(kSource + "/tests/data/tune_small.yaml");
+  job.scenarios[0].duration = 2.0;
+  return job;
+}
 
 TuneResult TuneWith(const Job& job, int threads) {
   TuneOptions o;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "io/claims_file.h"
+#include "tests/temp_file.h"
 
 namespace twbmr {
 namespace {
@@ -20,14 +21,6 @@ scenarios:
     initial: {alpha: 1.0}
     reference: {type: hold}
 )";
-
-std::string WriteTemp(const std::string& text) {
-  char name[] = "/tmp/twbmr_job_XXXXXX.yaml";
-  const int fd = mkstemps(name, 5);
-  std::ofstream(name) << text;
-  ::close(fd);
-  return name;
-}
 
 std::string Replace(std::string s, const std::string& from, const std::string& to) {
   const auto at = s.find(from);

@@ -8,19 +8,12 @@
 
 #include "base/input_error.h"
 #include "io/job_reader.h"
+#include "tests/temp_file.h"
 
 namespace twbmr {
 namespace {
 
 const std::string kSource = TWBMR_SOURCE_DIR;
-
-std::string WriteTemp(const std::string& text) {
-  char name[] = "/tmp/twbmr_figures_XXXXXX.yaml";
-  const int fd = mkstemps(name, 5);
-  std::ofstream(name) << text;
-  ::close(fd);
-  return name;
-}
 
 // The error's text for a figures file, with its path as FILE; "" when it reads.
 std::string ReadError(const std::string& text) {

@@ -12,10 +12,6 @@
 namespace twbmr {
 namespace {
 
-bool IsRunColumn(const std::string& name) {
-  return std::find(std::begin(kRunCsvNames), std::end(kRunCsvNames), name) != std::end(kRunCsvNames);
-}
-
 // A path below the report's folder whose every part is letters, digits and
 // `_ . + -`, not starting with a dot, so that it reaches nowhere else and
 // reads the same in Markdown and gnuplot.
@@ -76,7 +72,7 @@ FigureCurve ReadCurve(MapReader r) {
   if (!r.Read("y", &c.y)) r.FailMissing("y");
   for (const char* axis : {"x", "y"}) {
     const std::string& column = *axis == 'x' ? c.x : c.y;
-    if (!IsRunColumn(column)) {
+    if (RunCsvColumn(column) < 0) {
       r.Fail(axis, fmt::format("'{}' is not a column of the run CSV ({})", column, fmt::join(kRunCsvNames, ", ")));
     }
   }

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/simulator.h"
@@ -13,6 +14,14 @@ inline constexpr int kRunCsvColumns = 18;
 inline constexpr const char* kRunCsvNames[kRunCsvColumns] = {
     "t",  "x",  "y",   "beta", "alpha", "v",   "alpha_dot", "beta_dot", "u1",
     "u2", "T_L", "T_R", "e_x",  "e_y",   "e_beta", "x_d",     "y_d",      "beta_d"};
+
+// The position of the column of that name in kRunCsvNames, -1 for none.
+inline int RunCsvColumn(std::string_view name) {
+  for (int i = 0; i < kRunCsvColumns; ++i) {
+    if (name == kRunCsvNames[i]) return i;
+  }
+  return -1;
+}
 
 // One row's values, in the order of kRunCsvNames.
 std::array<double, kRunCsvColumns> RunCsvRow(const Sample& r);

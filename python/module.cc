@@ -156,10 +156,9 @@ void BindRun(py::module_& m) {
   py::class_<Run>(m, "Run", "A simulated run: r['alpha'] etc. (the CSV's columns), r.metrics, r.outcome")
       .def("__getitem__",
            [](const Run& r, const std::string& column) {
-             for (int i = 0; i < kRunCsvColumns; ++i) {
-               if (column == kRunCsvNames[i]) return py::array_t<double>(r.columns[i].size(), r.columns[i].data());
-             }
-             throw py::key_error(column);
+             const int i = RunCsvColumn(column);
+             if (i < 0) throw py::key_error(column);
+             return py::array_t<double>(r.columns[i].size(), r.columns[i].data());
            })
       .def_property_readonly("columns", [](const Run&) {
         return std::vector<std::string>(std::begin(kRunCsvNames), std::end(kRunCsvNames));

@@ -1,7 +1,6 @@
 #include "report/figures.h"
 
 #include <algorithm>
-#include <iterator>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -14,10 +13,9 @@
 namespace twbmr {
 namespace {
 
-// The run CSV's column of that name (io/run_csv.h), 1-based for gnuplot.
-int Col(const std::string& name) {
-  return static_cast<int>(std::find(std::begin(kRunCsvNames), std::end(kRunCsvNames), name) - std::begin(kRunCsvNames)) + 1;
-}
+// The run CSV's column of that name, 1-based for gnuplot (the file's
+// reader refused any other name).
+int Col(const std::string& name) { return RunCsvColumn(name) + 1; }
 
 std::string Curve(const FigureCurve& c) {
   return fmt::format("{} using {}:{} with lines lw {}{} title {}", GnuplotQuote("data/" + FileStem(c.scenario) + ".csv"),

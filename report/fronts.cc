@@ -16,16 +16,6 @@
 namespace twbmr {
 namespace {
 
-struct FrontPoint {
-  double bound = 0, front = 0, peak = 0;
-};
-
-struct Front {
-  double limit = 0;  // N m per wheel; 0: none
-  std::string folder;
-  std::vector<FrontPoint> points;
-};
-
 std::vector<FrontPoint> ReadFront(const std::string& path) {
   const std::array<const char*, 3> columns = {"overshoot_alpha_max", "front_settle_all", "peak_torque"};
   std::vector<FrontPoint> points;
@@ -34,24 +24,6 @@ std::vector<FrontPoint> ReadFront(const std::string& path) {
                       CsvNumber(r.cells[2], path, r.line, columns[2])});
   }
   return points;
-}
-
-// The unconstrained front first, then the limits from the loosest down.
-std::vector<Front> FindFronts(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::vector<Front> fronts;
-  if (fs::exists(dir + "/pareto/sweep.csv")) fronts.push_back({0, "pareto", ReadFront(dir + "/pareto/sweep.csv")});
-  std::map<double, std::string, std::greater<>> limited;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    const std::string prefix = "pareto_torque_";
-    if (name.rfind(prefix, 0) != 0 || !fs::exists(e.path() / "sweep.csv")) continue;
-    char* end = nullptr;
-    const double limit = std::strtod(name.c_str() + prefix.size(), &end);
-    if (end && *end == '\0' && limit > 0) limited[limit] = name;
-  }
-  for (const auto& [limit, folder] : limited) fronts.push_back({limit, folder, ReadFront(dir + "/" + folder + "/sweep.csv")});
-  return fronts;
 }
 
 std::string Label(const Front& f) { return f.limit > 0 ? fmt::format("{:g} N m per wheel", f.limit) : "no torque limit"; }
@@ -77,13 +49,26 @@ std::string Cell(const std::vector<FrontPoint>& points, double bound) {
 
 }  // namespace
 
-std::string FrontsScript(const std::string& dir) {
-  const std::vector<Front> fronts = FindFronts(dir);
-  return fronts.size() < 2 ? "" : Script(fronts);
+std::vector<Front> FindFronts(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::vector<Front> fronts;
+  if (fs::exists(dir + "/pareto/sweep.csv")) fronts.push_back({0, "pareto", ReadFront(dir + "/pareto/sweep.csv")});
+  std::map<double, std::string, std::greater<>> limited;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    const std::string prefix = "pareto_torque_";
+    if (name.rfind(prefix, 0) != 0 || !fs::exists(e.path() / "sweep.csv")) continue;
+    char* end = nullptr;
+    const double limit = std::strtod(name.c_str() + prefix.size(), &end);
+    if (end && *end == '\0' && limit > 0) limited[limit] = name;
+  }
+  for (const auto& [limit, folder] : limited) fronts.push_back({limit, folder, ReadFront(dir + "/" + folder + "/sweep.csv")});
+  return fronts;
 }
 
-std::string FrontsSection(const std::string& dir, const std::string& failed) {
-  const std::vector<Front> fronts = FindFronts(dir);
+std::string FrontsScript(const std::vector<Front>& fronts) { return fronts.size() < 2 ? "" : Script(fronts); }
+
+std::string FrontsSection(const std::vector<Front>& fronts, const std::string& failed) {
   if (fronts.size() < 2) return "";
   std::vector<double> bounds;
   for (const Front& f : fronts) {

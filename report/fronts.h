@@ -5,15 +5,30 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace twbmr {
 
-// The gnuplot commands that draw dir/fronts.png, after `set output`; empty
-// when fewer than two fronts are there.
-std::string FrontsScript(const std::string& dir);
+struct FrontPoint {
+  double bound = 0, front = 0, peak = 0;
+};
 
-// The report's section on them (empty when fewer than two are there);
+struct Front {
+  double limit = 0;  // N m per wheel; 0: none
+  std::string folder;
+  std::vector<FrontPoint> points;
+};
+
+// The fronts that stand in dir: the unconstrained one first, then the
+// limits from the loosest down.
+std::vector<Front> FindFronts(const std::string& dir);
+
+// The gnuplot commands that draw fronts.png, after `set output`; empty when
+// there are fewer than two fronts.
+std::string FrontsScript(const std::vector<Front>& fronts);
+
+// The report's section on them (empty when there are fewer than two);
 // `failed` says why the report's figures were not drawn, "" when they were.
-std::string FrontsSection(const std::string& dir, const std::string& failed);
+std::string FrontsSection(const std::vector<Front>& fronts, const std::string& failed);
 
 }  // namespace twbmr

@@ -48,8 +48,8 @@ std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions&
   }
   std::string script = GnuplotPreamble();
   for (const Figure& f : figures) script += GnuplotOutput(f.file) + "set xlabel 't (s)'\nunset title\n" + f.script;
-  const std::string fronts = FrontsScript(options.out_dir);
-  if (!fronts.empty()) script += GnuplotOutput("fronts.png") + fronts;
+  const std::vector<Front> fronts = FindFronts(options.out_dir);
+  if (const std::string s = FrontsScript(fronts); !s.empty()) script += GnuplotOutput("fronts.png") + s;
   std::vector<std::string> missing;
   const std::string failed = RunGnuplot(options.out_dir, script);
   if (!failed.empty()) {
@@ -70,7 +70,7 @@ std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions&
   fmt::format_to(o, "## Metrics per scenario\n\nSettling: last time outside the band; integrals over the whole run; "
                     "torques in N m.\n\n{}\n", FormatMetricsTable(titles, metrics, TableStyle::kMarkdown));
   fmt::format_to(o, "{}", OnARobot(options.out_dir));
-  fmt::format_to(o, "{}", FrontsSection(options.out_dir, failed));
+  fmt::format_to(o, "{}", FrontsSection(fronts, failed));
   fmt::format_to(o, "## Figures\n\n");
   if (!missing.empty()) {
     fmt::format_to(o, "These figures are missing ({}): {}. With gnuplot installed (`apt-get install gnuplot-nox`), "
@@ -79,8 +79,10 @@ std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions&
   }
   for (const Figure& f : figures) fmt::format_to(o, "### {}\n\n![{}]({})\n\n", f.heading, f.heading, f.file);
   // Pictures other commands drew into this folder.
-  for (const Picture& p : options.figures ? options.figures->pictures : std::vector<Picture>{}) {
-    if (fs::exists(options.out_dir + "/" + p.file)) fmt::format_to(o, "### {}\n\n![{}]({})\n\n", p.heading, p.heading, p.file);
+  if (options.figures) {
+    for (const Picture& p : options.figures->pictures) {
+      if (fs::exists(options.out_dir + "/" + p.file)) fmt::format_to(o, "### {}\n\n![{}]({})\n\n", p.heading, p.heading, p.file);
+    }
   }
   WriteFileAtomically(options.out_dir + "/report.md", fmt::to_string(md));
   return failed;

@@ -79,7 +79,8 @@ void BuildEquationError(IdentifyProblem* b, const IdentifySpec& spec, const LogD
   // The filter takes the median period for every sample: the clock's jitter
   // then enters as a small extra noise on the derivatives (docs/identification.md).
   for (const auto& [first, last] : log.segments) {
-    for (int k = first + h; k + h < last; ++k) {
+    // Every torque in the filter's window past the motor's unknown start.
+    for (int k = FadedRow(log, first, last, spec.LongestLag()) + h; k + h < last; ++k) {
       EquationErrorResidual r;
       r.noise = noise;
       r.torques = &b->torques;
@@ -110,8 +111,9 @@ std::array<double, kShootSize> StartingState(const LogData& log, int k, const do
   return z;
 }
 
-// Each stretch of the log without a gap is cut into shooting segments of
-// spec.segment seconds, chained by continuity, its last state observed.
+// Each stretch of the log without a gap, from where the motor's unknown
+// start is forgotten, is cut into shooting segments of spec.segment seconds,
+// chained by continuity, its last state observed.
 void BuildMultipleShooting(IdentifyProblem* b, const IdentifySpec& spec, const LogData& log) {
   const int length = std::max(2, static_cast<int>(std::lround(spec.segment / log.Ts)));
   const double sigma[kShootSize] = {spec.noise.sigma[kLogV], spec.noise.sigma[kLogAlpha], spec.noise.sigma[kLogAlphaDot],
@@ -122,9 +124,10 @@ void BuildMultipleShooting(IdentifyProblem* b, const IdentifySpec& spec, const L
   std::vector<Stretch> stretches;
   int states = 0;
   for (const auto& [first, last] : log.segments) {
-    const int segments = (last - first - 1) / length;
+    const int from = FadedRow(log, first, last, spec.LongestLag());  // past the motor's unknown start
+    const int segments = (last - from - 1) / length;
     if (segments < 1) continue;
-    stretches.push_back({first, segments, states});
+    stretches.push_back({from, segments, states});
     states += segments + 1;
   }
   if (stretches.empty()) throw InputError(fmt::format("{}: no stretch without a gap is as long as one segment of {} s", log.file, spec.segment));

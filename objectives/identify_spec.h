@@ -85,6 +85,15 @@ struct IdentifySpec {
   // time constant the job states (the plant's come with the plant).
   double bias[kNumBiases] = {0, 0, 0, 0};
   double time_constant = 0;
+
+  // The longest lag the fit may meet: the free lag's upper bound, else the
+  // lag the job states (s).
+  double LongestLag() const {
+    for (const FreeParameter& f : free) {
+      if (f.param == kActuatorTau) return f.upper;
+    }
+    return time_constant;
+  }
 };
 
 // `twbmr log`: which scenario to run and the noise added to the logged

@@ -15,11 +15,29 @@ namespace twbmr {
 // derivatives vanish there and its exponentials underflow.
 inline constexpr double kIdealLag = 1e-7;
 
+// The motor's torque at a log's first row is unknown: the log may start with
+// the motor at rest, at the first command or mid-run. Whatever it was, its
+// part in w_k decays as exp(-(t_k - t_first) / tau), so the residuals start
+// once this many of the longest lag the fit may meet have passed: the
+// start's part is then below exp(-10) = 5e-5 of the first mismatch at that
+// longest lag, and far below at the lags a robot has.
+inline constexpr double kLagMemories = 10;
+
+// The first row of the log's segment [first, last) whose wheel torques no
+// longer remember the motor's state at `first`, for lags up to longest_lag
+// (s); `last` when the segment is shorter than that.
+inline int FadedRow(const LogData& log, int first, int last, double longest_lag) {
+  if (longest_lag <= kIdealLag) return first;
+  int k = first;
+  while (k < last && log.t[k] - log.t[first] < kLagMemories * longest_lag) ++k;
+  return k;
+}
+
 struct WheelTorques {
   double tau = 0;
   // w_k: what the wheels receive at each sample time, of u1 and u2. Each of
-  // the log's segments starts from w = u, as if its first command had been
-  // held before the log began.
+  // the log's segments starts from w = u; the residuals begin only where
+  // that start is forgotten (FadedRow), so the choice does not matter.
   std::vector<double> w1, w2, dw1, dw2;
   // Equation error: the torques the smoothing differentiator sees at sample
   // k, the interval averages of w(t) weighted as its held-input average

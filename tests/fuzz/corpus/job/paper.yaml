@@ -1,4 +1,4 @@
-# The paper's robot, controller and scenarios (Section 4; SPEC §6).
+# The paper's robot, controller and scenarios (Section 4; docs/model.md §6).
 # Every command reads this job: twbmr simulate / tune / report / check.
 plant: {D: 0.6, L: 0.5, R: 0.15, m_p: 27, m_w: 2, J: 0.0225, K: 0.015,
         I_A: 0.005, I_B: 0.005, I_C: 0.002, g: 9.81, c: 0.7}

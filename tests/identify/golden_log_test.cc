@@ -1,0 +1,90 @@
+// The public golden logs (tests/data/golden/robot_log_golden*): a robot's
+// log written by an independent implementation of the model, with its
+// truth. The robot started logging with its motor at rest, so the wheels'
+// torque rose through the lag from 0 while the first command was already
+// tens of N m: the fit must not depend on the motor's state at the log's
+// first row.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "identify/identifier.h"
+#include "io/job_reader.h"
+#include "io/log_csv.h"
+
+namespace twbmr {
+namespace {
+
+const std::string kGolden = std::string(TWBMR_SOURCE_DIR) + "/tests/data/golden/";
+
+// The truth file's values, read with yaml-cpp alone (not twbmr's readers).
+struct Truth {
+  YAML::Node file = YAML::LoadFile(kGolden + "robot_log_golden_truth.yaml");
+  double Plant(const std::string& name) const { return file["plant"][name].as<double>(); }
+  int delay() const { return file["sensors"]["delay"].as<int>(); }
+  double bias_alpha() const { return file["sensors"]["bias"]["alpha"].as<double>(); }
+  double lag() const { return file["actuator"]["time_constant"].as<double>(); }
+  // The truth of a free parameter of the golden job.
+  double Of(int param) const {
+    if (param == kBiasAlpha) return bias_alpha();
+    if (param == kActuatorTau) return lag();
+    if (param == kDelayParam) return delay();
+    return Plant(RobotParamName(param));
+  }
+};
+
+struct GoldenJob {
+  Job job = LoadJob(kGolden + "robot_log_golden.yaml");
+  LogData Read(const std::string& csv) const { return ReadLog(kGolden + csv, job.identify->layout); }
+  IdentifyResult Fit(const LogData& log) const { return Identify(job.plant, *job.identify, log); }
+};
+
+// The log from row `first` on: a log that starts mid-run, the motor's
+// torque there neither 0 nor the first command.
+LogData FromRow(LogData log, int first) {
+  for (std::vector<double>* v : {&log.t, &log.alpha, &log.v, &log.alpha_dot, &log.beta_dot, &log.T_L, &log.T_R}) {
+    v->erase(v->begin(), v->begin() + first);
+  }
+  FindSegments(&log, 5);
+  return log;
+}
+
+void ExpectTruthWithin(const IdentifyResult& r, double relative) {
+  const Truth truth;
+  EXPECT_EQ(r.delay, truth.delay());
+  for (const ParameterEstimate& e : r.estimates) {
+    const double t = truth.Of(e.param);
+    EXPECT_NEAR(e.value, t, relative * std::abs(t)) << EstimateName(e.param);
+  }
+}
+
+TEST(GoldenLog, TheNoiselessLogGivesTheExactLatencyAndEveryParameter) {
+  const GoldenJob g;
+  const IdentifyResult r = g.Fit(g.Read("robot_log_golden_noiseless.csv"));
+  ExpectTruthWithin(r, 1e-6);
+  // At the truth the fit leaves nothing: the noise is below 1e-8.
+  EXPECT_LT(r.final_cost, 1e-3);
+}
+
+TEST(GoldenLog, TheNoisyLogGivesTheExactLatencyAndEveryTruthWithinThreeSigma) {
+  const GoldenJob g;
+  const IdentifyResult r = g.Fit(g.Read("robot_log_golden.csv"));
+  const Truth truth;
+  EXPECT_EQ(r.delay, truth.delay());
+  for (const ParameterEstimate& e : r.estimates) {
+    if (e.param == kDelayParam) continue;
+    ASSERT_GT(e.std_dev, 0) << EstimateName(e.param);
+    EXPECT_LT(std::abs(e.value - truth.Of(e.param)), 3 * e.std_dev) << EstimateName(e.param) << " = " << e.value;
+  }
+}
+
+TEST(GoldenLog, ALogThatStartsMidRunGivesTheSameTruth) {
+  const GoldenJob g;
+  // 2.5 s in, the robot is moving and its motor's torque is its own.
+  ExpectTruthWithin(g.Fit(FromRow(g.Read("robot_log_golden_noiseless.csv"), 2500)), 1e-6);
+}
+
+}  // namespace
+}  // namespace twbmr

@@ -14,6 +14,7 @@
 #include "base/interrupt.h"
 #include "io/job_reader.h"
 #include "io/log_csv.h"
+#include "io/log_units.h"
 #include "io/file_hash.h"
 
 namespace twbmr {
@@ -43,13 +44,12 @@ int RunIdentify(const IdentifyOptions& o) {
   if (!o.log.empty()) spec.log = o.log;
   if (spec.log.empty()) throw InputError(o.job + ": identify.log: missing; give it in the job or with --log FILE");
   const LogData log = ReadLog(spec.log, spec.layout);
+  CheckLogUnits(log, spec.layout);
   if (!o.quiet) std::cout << LogSummary(log) << "\n";
   InstallInterruptHandlers();
   IdentifyResult result;
   try {
     result = Identify(job.plant, spec, log, !o.quiet);
-    const std::vector<std::string> units = LogUnitWarnings(log);
-    result.warnings.insert(result.warnings.begin(), units.begin(), units.end());
   } catch (const NotIdentifiable& e) {
     std::cerr << "twbmr: cannot identify: " << e.what() << "\n";
     return 1;

@@ -144,21 +144,6 @@ std::string LogSummary(const LogData& log) {
                      log.segments.size(), log.segments.size() == 1 ? "" : "s", fmt::join(segments, ", "));
 }
 
-std::vector<std::string> LogUnitWarnings(const LogData& log) {
-  std::vector<std::string> warnings;
-  const auto peak = [](const std::vector<double>& x) {
-    double m = 0;
-    for (double v : x) m = std::max(m, std::abs(v));
-    return m;
-  };
-  if (peak(log.alpha) >= M_PI / 2) {
-    warnings.push_back(fmt::format("{}: the pitch alpha reaches {:.4g}, beyond 90 degrees (pi/2 rad): a robot that stands "
-                                   "cannot have logged that in radians. A log in degrees needs `scale: {:.17g}` on the column",
-                                   log.file, peak(log.alpha), M_PI / 180));
-  }
-  return warnings;
-}
-
 std::string FormatLogCsv(const LogData& log, const LogLayout& layout) {
   const std::vector<double>* values[kNumLogSignals] = {&log.t, &log.x, &log.y, &log.beta, &log.alpha, &log.v,
                                                        &log.alpha_dot, &log.beta_dot, &log.T_L, &log.T_R};

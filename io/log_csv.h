@@ -23,10 +23,6 @@ LogData ReadLog(const std::string& path, const LogLayout& layout = LogLayout::De
 // read and the segments.
 std::string LogSummary(const LogData& log);
 
-// Warnings about values a balancing robot cannot have logged in SI units
-// (a pitch beyond 90 degrees: degrees read as radians, say).
-std::vector<std::string> LogUnitWarnings(const LogData& log);
-
 // CSV text of a log. In the default layout: the columns ReadLog reads, plus
 // u1 and u2. In another: each signal the layout names, under its column's
 // name and in its units (number = (value - offset) / scale).

@@ -7,13 +7,16 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "tests/csv_table.h"
 
+#include "base/input_error.h"
 #include "identify/identifier.h"
 #include "io/job_reader.h"
 #include "io/log_csv.h"
+#include "io/log_units.h"
 
 namespace twbmr {
 namespace {
@@ -92,16 +95,52 @@ TEST(RobotLog, IdentifiesTheLatencyTheBiasAndTheLag) {
   for (const ParameterEstimate& e : r.estimates) EXPECT_GT(e.std_dev, 0) << EstimateName(e.param);
 }
 
-// Degrees read as radians: a pitch beyond 90 degrees is named, with the scale.
-TEST(RobotLog, ALogInDegreesWithoutAScaleIsNamed) {
+// Degrees read as radians, in any one angle or rate column, stop before the
+// fit with the column's name and the scale it needs; the log as the robot
+// wrote it, read with its scales, passes.
+TEST(RobotLog, AColumnInDegreesWithoutAScaleIsNamedBeforeTheFit) {
   const RobotLog ex;
-  LogLayout layout = ex.job.identify->layout;
-  layout.columns[kLogSigAlpha].scale = 1;
-  const LogData log = ReadLog(ex.job.identify->log, layout);
-  const std::vector<std::string> w = LogUnitWarnings(log);
-  ASSERT_EQ(w.size(), 1u);
-  EXPECT_NE(w[0].find("scale: 0.017453292519943295"), std::string::npos) << w[0];
-  EXPECT_TRUE(LogUnitWarnings(ex.Read()).empty());
+  EXPECT_NO_THROW(CheckLogUnits(ex.Read(), ex.job.identify->layout));
+  const double degree = M_PI / 180;
+  for (int signal : {kLogSigAlpha, kLogSigAlphaDot, kLogSigBetaDot}) {
+    LogLayout layout = ex.job.identify->layout;
+    layout.columns[signal].scale = 1;
+    const LogData log = ReadLog(ex.job.identify->log, layout);
+    try {
+      CheckLogUnits(log, layout);
+      ADD_FAILURE() << kLogSignalNames[signal] << " in degrees passed";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("column " + layout.columns[signal].column + " ("), std::string::npos) << what;
+      EXPECT_NE(what.find(std::string("identify.columns.") + kLogSignalNames[signal] + ")"), std::string::npos) << what;
+      EXPECT_NE(what.find(fmt::format("scale: {:.17g}", degree)), std::string::npos) << what;
+    }
+  }
+  // The pitch's rate against its angle: the slope of consistent units is 1.
+  const LogData log = ex.Read();
+  EXPECT_NEAR(RateSlope(log, log.alpha, log.alpha_dot, false), 1, 0.05);
+}
+
+// A pitch that stays within half a degree, logged in degrees and read as
+// radians, stays below 90 "degrees": its rate tells.
+TEST(RobotLog, ASmallPitchInDegreesIsToldByItsRate) {
+  LogData log;
+  log.file = "small.csv";
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 0.001 * k;
+    log.t.push_back(t);
+    log.alpha.push_back(0.5 * std::sin(3 * t));                       // degrees
+    log.alpha_dot.push_back(0.5 * 3 * std::cos(3 * t) * M_PI / 180);  // rad/s
+  }
+  FindSegments(&log, 5);
+  LogLayout layout = LogLayout::Default();
+  EXPECT_NEAR(RateSlope(log, log.alpha, log.alpha_dot, false), 180 / M_PI, 1e-3);
+  try {
+    CheckLogUnits(log, layout);
+    ADD_FAILURE() << "passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("small.csv:1: column alpha: its values are 57.3 times"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

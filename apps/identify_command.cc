@@ -1,4 +1,5 @@
 // twbmr identify JOB [--log FILE.csv] [--out FILE.yaml] [--report DIR]
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -30,6 +31,11 @@ struct IdentifyOptions {
 
 void Print(const IdentifyResult& r, const std::string& out) {
   for (const ParameterEstimate& e : r.estimates) {
+    if (std::isfinite(e.limit_95)) {
+      std::cout << fmt::format("{:>4} = {:<12.6g} at its {} bound, {} {:.3g} at 95 %\n", EstimateName(e.param), e.value,
+                               e.at_lower ? "lower" : "upper", e.at_lower ? "<" : ">", e.limit_95);
+      continue;
+    }
     std::cout << fmt::format("{:>4} = {:<12.6g} +- {:.3g} ({})\n", EstimateName(e.param), e.value, e.std_dev, e.RelativeStd());
   }
   std::cout << fmt::format("{} iterations ({}), {:.2f} s; condition {:.3g}; written to {}\n", r.iterations, r.termination,

@@ -11,4 +11,8 @@ namespace twbmr {
 IdentifyResult FitAtDelay(const PlantParams& nominal, const IdentifySpec& spec, const LogData& aligned, bool progress,
                           bool statistics = true);
 
+// The spec with its free parameters started from a fit's estimates, just
+// off their bounds (a start on a bound can stall there).
+IdentifySpec StartedFrom(const IdentifySpec& spec, const IdentifyResult& fit);
+
 }  // namespace twbmr

@@ -17,9 +17,6 @@ namespace {
 constexpr double kStructuralRcond = 1e-12;
 // Relative standard deviations above this are reported as poorly determined.
 constexpr double kPoorlyDetermined = 0.1;
-// An RMS whitened residual above this many noise standard deviations is a
-// misfit, not noise.
-constexpr double kResidualsFar = 3;
 // Newey-West estimate of cov(sum_k g_k), g_k = J_k' r_k the score of residual
 // block k: the smoothing filter correlates neighbouring samples' residuals, so
 // the plain J'J underestimates the spread of the estimates.
@@ -110,7 +107,10 @@ double CheckIdentifiable(const IdentifySpec& all, const Eigen::MatrixXd& H_all, 
   spec.free.clear();
   std::vector<int> inside;
   for (std::size_t i = 0; i < all.free.size(); ++i) {
-    if (all.free[i].param == kActuatorTau && theta[kActuatorTau] <= kIdealLag) continue;
+    // A lag at its lower bound is a result with a one-sided limit: its
+    // derivatives vanish at 0, so it is no direction the fit could see.
+    const bool lag_at_bound = theta[kActuatorTau] <= kIdealLag || AtBound(all.free[i], theta[kActuatorTau]);
+    if (all.free[i].param == kActuatorTau && lag_at_bound) continue;
     inside.push_back(static_cast<int>(i));
     spec.free.push_back(all.free[i]);
   }
@@ -189,14 +189,39 @@ void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Infor
   }
 }
 
-void CheckResiduals(const IdentifyResult& r, std::vector<std::string>* warnings) {
-  for (std::size_t c = 0; c < r.channels.size(); ++c) {
-    const double ratio = r.rms_whitened[c];
-    if (ratio <= kResidualsFar) continue;
-    warnings->push_back(fmt::format("the fit leaves {} residuals {:.3g} times the stated noise: check that column's unit "
-                                    "and scale (degrees read as radians?), the noise levels, and that the log is of this robot",
-                                    r.channels[c], ratio));
+void LimitsAtBounds(IdentifyProblem* b, const IdentifySpec& spec, IdentifyResult* res) {
+  // Half the chi-square(1) quantile at 90 %: the one-sided 95 % rise of ceres'
+  // cost, in units of the noise the fit found.
+  const double rise = 0.5 * 2.705543454095404 * res->std_scale * res->std_scale;
+  const auto cost = [&] {
+    double c = 0;
+    b->problem->Evaluate(ceres::Problem::EvaluateOptions(), &c, nullptr, nullptr, nullptr);
+    return c;
+  };
+  const double at = cost();
+  for (int j = 0; j < b->layout.n; ++j) {
+    const FreeParameter& f = spec.free[j];
+    ParameterEstimate& e = res->estimates[j];
+    e.at_bound = AtBound(f, b->block[j]);
+    if (!e.at_bound) continue;
+    e.at_lower = b->block[j] - f.lower < f.upper - b->block[j];
+    const double value = b->block[j], range = f.upper - f.lower, away = e.at_lower ? 1 : -1;
+    const auto rise_at = [&](double step) {
+      b->block[j] = value + away * step;
+      return cost() - at;
+    };
+    // Double the step from a billionth of the range until the cost has risen
+    // enough (or the range ends), then halve the bracket.
+    double lo = 0, hi = 1e-9 * range;
+    while (hi < range && rise_at(hi) < rise) lo = hi, hi = std::min(range, 2 * hi);
+    for (int i = 0; i < 40 && hi - lo > 1e-6 * hi; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (rise_at(mid) < rise ? lo : hi) = mid;
+    }
+    e.limit_95 = value + away * hi;
+    b->block[j] = value;
   }
+  cost();  // the lag's cache back at the estimates
 }
 
 void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res) {
@@ -215,8 +240,14 @@ void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::ve
   for (ParameterEstimate& e : res->estimates) {
     const std::string name = RobotParamName(e.param);
     const FreeParameter& f = *std::find_if(spec.free.begin(), spec.free.end(), [&](const FreeParameter& x) { return x.param == e.param; });
-    e.at_bound = AtBound(f, e.value);
-    if (e.at_bound) res->warnings.push_back(fmt::format("{} ended at a bound ({}): its std means little; widen the bounds", name, e.value));
+    if (e.at_bound) {
+      const bool no_lag = e.param == kActuatorTau && e.at_lower && e.value <= kIdealLag;
+      res->warnings.push_back(fmt::format(
+          "{} is at its {} bound {}, {} {:.3g} at 95 % (one-sided, the others held){}", name, e.at_lower ? "lower" : "upper",
+          e.value, e.at_lower ? "below" : "above", e.limit_95,
+          no_lag ? ": the motor does not lag measurably" : ": the fit pushes against the bound; widen it if it is not physical"));
+      continue;
+    }
     const double rel = e.std_dev / std::max(std::abs(e.value), 1e-300);
     const bool bias = e.param >= kBiasAlpha && e.param < kActuatorTau;  // near 0 by nature: its std is what counts
     if (rel > kPoorlyDetermined && !bias) {

@@ -32,10 +32,12 @@ void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Infor
 
 // The RMS residual per channel, and warnings for estimates at a bound or
 // poorly determined.
+// For each free parameter at a bound: at_bound, which bound, and the
+// one-sided 95 % limit on the other side, where the cost with the others
+// held has risen by half the chi-square(1) 90 % quantile.
+void LimitsAtBounds(IdentifyProblem* b, const IdentifySpec& spec, IdentifyResult* res);
+
 void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res);
 
-// Residuals far above the stated noise: the model does not describe the
-// log, and the commonest reason is a column in other units than it is read in.
-void CheckResiduals(const IdentifyResult& r, std::vector<std::string>* warnings);
 
 }  // namespace twbmr

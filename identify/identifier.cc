@@ -211,6 +211,16 @@ ceres::Solver::Summary Solve(IdentifyProblem* b, const IdentifySpec& spec, bool 
 
 }  // namespace
 
+IdentifySpec StartedFrom(const IdentifySpec& spec, const IdentifyResult& fit) {
+  IdentifySpec warm = spec;
+  for (std::size_t i = 0; i < warm.free.size(); ++i) {
+    const FreeParameter& f = warm.free[i];
+    const double margin = 1e-3 * (f.upper - f.lower);
+    warm.free[i].initial = std::clamp(fit.estimates[i].value, f.lower + margin, f.upper - margin);
+  }
+  return warm;
+}
+
 std::string ParameterEstimate::RelativeStd() const {
   if (!(std_dev < std::abs(value))) return "> 100 %";
   return fmt::format("{:.2g} %", 100 * std_dev / std::abs(value));
@@ -259,8 +269,8 @@ IdentifyResult FitAtDelay(const PlantParams& nominal, const IdentifySpec& spec, 
                                   kShootSize * static_cast<int>(b.segment_states.size()));
   res.std_scale = std::sqrt(std::max(1.0, 2 * res.final_cost / dof));
   ComputeCovariance(&b, spec, info, &res);
+  LimitsAtBounds(&b, spec, &res);
   Summarise(b, spec, info.residuals, &res);
-  CheckResiduals(res, &res.warnings);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -4,6 +4,7 @@
 // covariance of the estimates and a check that the free set is identifiable.
 #pragma once
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +26,11 @@ struct ParameterEstimate {
   int param = 0;  // robot parameter index (core/robot_parameters.h), or kDelayParam
   double initial = 0, value = 0, std_dev = 0;  // std_dev: standard deviation
   bool at_bound = false;
+  // A continuous parameter at a bound: which, and in place of a std the
+  // one-sided 95 % limit on the other side (the value lies between the
+  // bound and it), with the other estimates held at theirs.
+  bool at_lower = false;
+  double limit_95 = NAN;
 
   // "0.25 %", or "> 100 %" once the std exceeds the value (a 0 estimate included).
   std::string RelativeStd() const;

@@ -1,5 +1,6 @@
 #include "identify/identify_result.h"
 
+#include <cmath>
 #include <iterator>
 
 #include <ceres/version.h>
@@ -31,6 +32,7 @@ IdentificationFile ToIdentificationFile(const IdentifyResult& r, const IdentifyP
   for (const ParameterEstimate& e : r.estimates) {
     IdentificationFile::Estimate out{EstimateName(e.param), e.value, e.std_dev, std::nullopt};
     if (e.param != kDelayParam) out.initial = e.initial;
+    if (std::isfinite(e.limit_95)) out.at_bound = e.at_lower ? "lower" : "upper", out.limit_95 = e.limit_95;
     f.estimates.push_back(out);
   }
   f.correlation = r.correlation;
@@ -72,6 +74,11 @@ std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance
 std::string FormatEstimatesTable(const IdentifyResult& r) {
   std::string s = "| parameter | initial | estimate | std | relative std |\n|---|---:|---:|---:|---:|\n";
   for (const ParameterEstimate& e : r.estimates) {
+    if (std::isfinite(e.limit_95)) {
+      s += fmt::format("| {} | {:.6g} | {:.6g} (at its {} bound) | {} {:.3g} at 95 % | |\n", EstimateName(e.param), e.initial,
+                       e.value, e.at_lower ? "lower" : "upper", e.at_lower ? "<" : ">", e.limit_95);
+      continue;
+    }
     s += fmt::format("| {} | {:.6g} | {:.6g} | {:.3g} | {} |\n", EstimateName(e.param), e.initial, e.value, e.std_dev,
                      e.RelativeStd());
   }

@@ -17,6 +17,7 @@
 #include "base/input_error.h"
 #include "identify/fit.h"
 #include "identify/identifier.h"
+#include "identify/misfit.h"
 #include "objectives/identify_residuals.h"
 #include "objectives/savitzky_golay.h"
 #include "objectives/wheel_torques.h"
@@ -31,18 +32,6 @@ constexpr double kTellsApart = 3.84;
 // fit converges slowly and is not needed exactly. The best one and its
 // neighbours are solved to convergence, and the best chosen again.
 constexpr int kCandidateIterations = 15;
-
-// The spec started from a fit's estimates.
-IdentifySpec StartedFrom(const IdentifySpec& spec, const IdentifyResult& fit) {
-  IdentifySpec warm = spec;
-  for (std::size_t i = 0; i < warm.free.size(); ++i) {
-    const FreeParameter& f = warm.free[i];
-    // Off the bounds: a start on one can stall there.
-    const double margin = 1e-3 * (f.upper - f.lower);
-    warm.free[i].initial = std::clamp(fit.estimates[i].value, f.lower + margin, f.upper - margin);
-  }
-  return warm;
-}
 
 // The start of every candidate's fit. Multiple shooting starts from an
 // equation-error fit at delay 0, a few seconds that bring the parameters
@@ -204,7 +193,12 @@ LogData AlignReadings(const LogData& log, int delay, int max_delay) {
 }
 
 IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, const LogData& log, bool progress) {
-  if (spec.latency_max == 0) return FitAtDelay(nominal, spec, AlignReadings(log, 0, 0), progress);
+  if (spec.latency_max == 0) {
+    const LogData aligned = AlignReadings(log, 0, 0);
+    IdentifyResult r = FitAtDelay(nominal, spec, aligned, progress);
+    WarnAboutMisfit(nominal, spec, aligned, &r);
+    return r;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<IdentifyResult> fits = FitEveryDelay(nominal, spec, log, progress);
   // The least cost's delay, with it and its neighbours solved to
@@ -228,8 +222,10 @@ IdentifyResult Identify(const PlantParams& nominal, const IdentifySpec& spec, co
     changed = again != best;
     best = again;
   }
-  fits[best] = FitAtDelay(nominal, StartedFrom(spec, fits[best]), AlignReadings(log, best, spec.latency_max), false);
+  const LogData aligned = AlignReadings(log, best, spec.latency_max);
+  fits[best] = FitAtDelay(nominal, StartedFrom(spec, fits[best]), aligned, false);
   IdentifyResult r = fits[best];
+  WarnAboutMisfit(nominal, spec, aligned, &r);
   for (std::size_t i = 0; i < spec.free.size(); ++i) r.estimates[i].initial = spec.free[i].initial;
   r.delay = best;
   r.delay_profiled = true;

@@ -20,7 +20,12 @@ void EmitEstimates(YAML::Emitter& out, const IdentificationFile& f) {
   for (const IdentificationFile::Estimate& e : f.estimates) {
     out << YAML::Key << e.name << YAML::Value << YAML::Flow << YAML::BeginMap;
     EmitKeyFloat(out, "value", e.value);
-    EmitKeyFloat(out, "std", e.std_dev);
+    if (e.at_bound.empty()) {
+      EmitKeyFloat(out, "std", e.std_dev);
+    } else {
+      out << YAML::Key << "at_bound" << YAML::Value << e.at_bound;
+      EmitKeyFloat(out, e.at_bound == "lower" ? "upper_95" : "lower_95", e.limit_95);
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
@@ -125,16 +130,17 @@ void CheckCorrelation(const MapReader& c, const Eigen::MatrixXd& R, const std::v
 }
 
 // The correlation's rows and columns in the order of `names`; `skipped`
-// names a row the file may hold that is not drawn (the latency).
-Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& names, const std::string& skipped) {
+// counts the rows the file holds that are not drawn (the latency, and
+// estimates at a bound).
+Eigen::MatrixXd ReadCorrelation(MapReader c, const std::vector<std::string>& names, int skipped) {
   const YAML::Node listed = c.Node("names");
   const YAML::Node matrix = c.Node("matrix");
   const int n = static_cast<int>(names.size());
-  const int rows = n + (skipped.empty() ? 0 : 1);
+  const int rows = n + skipped;
   if (!listed.IsSequence() || static_cast<int>(listed.size()) != rows) c.Fail("names", "must list the parameters' names");
   std::vector<int> at(n, -1);  // position in the matrix of names[i]
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < rows; ++k) {
       if (listed[k].Scalar() == names[i]) at[i] = k;
     }
     if (at[i] < 0) c.Fail("names", "does not list parameter '" + names[i] + "'");
@@ -225,13 +231,14 @@ IdentifiedDistribution ReadIdentifiedDistribution(const std::string& path, doubl
   IdentifiedDistribution id;
   id.file = path;
   id.scale = scale;
-  // The latency is a whole number of samples: applied as it is, not drawn.
+  // The latency is a whole number of samples, and an estimate at a bound has
+  // a one-sided limit rather than a std: both are applied as they are, not
+  // drawn (the job's `drift:` adds what a log cannot know).
   std::vector<std::string> names;
-  std::string skipped;
+  int skipped = 0;
   for (const std::string& name : params.Keys()) {
-    if (name == kDelayName) {
-      skipped = name;
-      params.Map(name);
+    if (name == kDelayName || params.Map(name).Has("at_bound")) {
+      ++skipped;
     } else {
       names.push_back(name);
     }

@@ -26,6 +26,10 @@ struct IdentificationFile {
     std::string name;  // a robot parameter's name, or sensors.delay
     double value = 0, std_dev = 0;
     std::optional<double> initial;  // none for the latency
+    // At a bound of the fit: "lower" or "upper", and the one-sided 95 %
+    // limit on the other side, written in place of the std.
+    std::string at_bound;
+    double limit_95 = 0;
   };
   std::vector<Estimate> estimates;
   Eigen::MatrixXd correlation;  // of the estimates, in their order

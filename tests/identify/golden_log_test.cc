@@ -4,15 +4,22 @@
 // torque rose through the lag from 0 while the first command was already
 // tens of N m: the fit must not depend on the motor's state at the log's
 // first row.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "identify/fit.h"
 #include "identify/identifier.h"
+#include "identify/identify_result.h"
+#include "identify/misfit.h"
+#include "identify/synthetic_log.h"
+#include "io/identification_file.h"
 #include "io/job_reader.h"
 #include "io/log_csv.h"
+#include "tests/temp_file.h"
 
 namespace twbmr {
 namespace {
@@ -84,6 +91,51 @@ TEST(GoldenLog, ALogThatStartsMidRunGivesTheSameTruth) {
   const GoldenJob g;
   // 2.5 s in, the robot is moving and its motor's torque is its own.
   ExpectTruthWithin(g.Fit(FromRow(g.Read("robot_log_golden_noiseless.csv"), 2500)), 1e-6);
+}
+
+// The job guessed I_C at 0.002 where the robot's is 0.4: the residuals stay
+// above the noise, and of the parameters the job holds fixed, freeing I_C
+// explains the most (freeing K explains the yaw's part: I_C + 2 K enters it).
+TEST(GoldenLog, AMisfitNamesTheParameterTheJobGuessedWrong) {
+  GoldenJob g;
+  g.job.plant.I_C = 0.002;
+  IdentifySpec spec = *g.job.identify;
+  spec.max_iterations = 25;
+  const LogData aligned = AlignReadings(g.Read("robot_log_golden_noiseless.csv"), Truth().delay(), spec.latency_max);
+  IdentifyResult fit = FitAtDelay(g.job.plant, spec, aligned, false);
+  ASSERT_GT(*std::max_element(fit.rms_whitened.begin(), fit.rms_whitened.end()), kMisfitRatio);
+  const std::vector<FreeingGain> gains = GainsOfFreeing(g.job.plant, spec, aligned, fit);
+  ASSERT_FALSE(gains.empty());
+  EXPECT_EQ(RobotParamName(gains.front().param), "I_C");
+  EXPECT_GT(gains.front().reduction, 0.5);
+  WarnAboutMisfit(g.job.plant, spec, aligned, &fit);
+  ASSERT_FALSE(fit.warnings.empty());
+  EXPECT_NE(fit.warnings.back().find("freeing I_C would lower the cost by"), std::string::npos) << fit.warnings.back();
+}
+
+// A motor that does not lag: the lag ends at its lower bound 0, which is a
+// result with a one-sided limit, and the file it writes is one tune reads.
+TEST(GoldenLog, AMotorWithoutLagIsAResultAtItsBound) {
+  Job job = LoadJob(std::string(TWBMR_SOURCE_DIR) + "/configs/identify_robot_log.yaml");
+  Scenario sc = *job.FindScenario("robot_log");
+  sc.actuator.time_constant = 0;
+  const LogData log = MakeSyntheticLog(job.plant, *job.gains, sc, *job.log);
+  IdentifySpec spec = *job.identify;
+  spec.latency_max = 0;
+  const IdentifyResult r = Identify(job.plant, spec, AlignReadings(log, sc.sensors.delay, 0));
+  const auto lag = std::find_if(r.estimates.begin(), r.estimates.end(), [](const ParameterEstimate& e) { return e.param == kActuatorTau; });
+  ASSERT_NE(lag, r.estimates.end());
+  EXPECT_EQ(lag->value, 0);
+  EXPECT_TRUE(lag->at_bound && lag->at_lower);
+  EXPECT_GT(lag->limit_95, 0);
+  EXPECT_LT(lag->limit_95, 3e-4);  // within 0.3 ms of a lag of 0
+  const std::string file = WriteTemp(FormatIdentifyYaml(r, {}));
+  const YAML::Node written = YAML::LoadFile(file);
+  EXPECT_EQ(written["parameters"]["actuator.time_constant"]["at_bound"].as<std::string>(), "lower");
+  EXPECT_FALSE(written["parameters"]["actuator.time_constant"]["std"]);
+  EXPECT_EQ(ReadIdentifiedRobot(file).time_constant.value(), 0);
+  const IdentifiedDistribution drawn = ReadIdentifiedDistribution(file, 1);
+  for (int p : drawn.params) EXPECT_NE(p, kActuatorTau);  // applied as it is, not drawn
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ std::function<int()> AddPolesCommand(CLI::App& app);
 std::function<int()> AddRobustnessCommand(CLI::App& app);
 std::function<int()> AddExportCommand(CLI::App& app);
 std::function<int()> AddTemplateCommand(CLI::App& app);
+std::function<int()> AddCompareCommand(CLI::App& app);
 
 // More threads than this is a mistake, not a machine: OpenMP fails to create
 // them (or the run thrashes) long before.

@@ -118,6 +118,7 @@ int main(int argc, char** argv) {
       twbmr::AddRobustnessCommand,
       twbmr::AddExportCommand,
       twbmr::AddTemplateCommand,
+      twbmr::AddCompareCommand,
   };
   std::vector<std::function<int()>> runners;
   for (const auto& add : table) runners.push_back(add(app));

@@ -76,8 +76,15 @@ std::vector<Evaluation> EvaluateRuns(const BatchEvaluator& evaluator, const Obje
 std::vector<Evaluation> EvaluateCosts(const BatchEvaluator& evaluator, const Objective& objective,
                                       const std::vector<CostRequest>& requests) {
   if (objective.OverSamples()) return EvaluateRuns(evaluator, objective, requests);
-  // Candidates as lanes: a task is Lanes() consecutive requests.
-  const std::size_t lanes = static_cast<std::size_t>(Lanes());
+  // Candidates as lanes: a task is up to Lanes() consecutive requests, and
+  // the tasks are a multiple of the workers while the requests last, so that
+  // 16 requests keep two workers of 8 lanes busy, 8 keep them at 4 lanes
+  // each, 20 at 5. A lane's result does not depend on its neighbours.
+  const std::size_t n = std::max<std::size_t>(1, requests.size());
+  const std::size_t workers = static_cast<std::size_t>(std::max(1, evaluator.workers()));
+  const std::size_t full = (n + static_cast<std::size_t>(Lanes()) - 1) / static_cast<std::size_t>(Lanes());
+  const std::size_t split = std::min(n, (full + workers - 1) / workers * workers);
+  const std::size_t lanes = (n + split - 1) / split;
   const std::size_t tasks = (requests.size() + lanes - 1) / lanes;
   const int width = static_cast<int>(lanes) * kWidth;
   const std::vector<double> flat = evaluator.Map(static_cast<int>(tasks), width, [&](int t, double* out) {

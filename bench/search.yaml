@@ -3,7 +3,8 @@
 # budget, once per seed. A strategy's `screen` is the fraction of the budget
 # spent on its quasi-random design; the rest is split evenly over its starts,
 # and each start's share over its optimizers. A strategy's `free:` replaces
-# or adds to the stage's bounds (its own box).
+# or adds to the stage's bounds (its own box). A strategy races its starts
+# by successive halving (docs/search.md) only with `halving: true`.
 seeds: [1, 2, 3]
 problems:
   # The paper job's balancing stage as `twbmr tune` runs it (settling hard, overshoot soft).

@@ -91,12 +91,14 @@ tuning:
         requirements:
           settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
-      # The strategy that won this stage in `twbmr bench --search
-      # bench/search.yaml` (reports/search/, problem paper_balancing).
+      # A quasi-random screening of 12000 points (cheap: run as lanes), then
+      # subplex from the best 16 with successive halving down to one
+      # (docs/search.md): with CRS2 from 8 starts one seed in three ended
+      # in a basin of twice the cost.
       optimizers:
-        - {algorithm: GN_CRS2_LM, max_evals: 2500}
         - {algorithm: LN_SBPLX, max_evals: 800}
-      starts: 8
+      screen: 12000
+      starts: 16
     - name: heading
       free:
         c5: {lower: 0.1, upper: 20, scale: log}
@@ -118,10 +120,12 @@ tuning:
         terms: {settle_all: 1, itae_e_x: 0.5, itae_e_y: 0.5, overshoot_alpha: 1}
         requirements:
           settle_all: {max: 3.0, weight: 20}
+      # Screened and raced like the balancing stage: the set it hands the
+      # polish decides which basin the polish ends in.
       optimizers:
-        - {algorithm: GN_DIRECT_L, max_evals: 150}
-        - {algorithm: LN_SBPLX, max_evals: 100}
-      starts: 2
+        - {algorithm: LN_SBPLX, max_evals: 150}
+      screen: 500
+      starts: 16
     - name: robust_polish
       free:
         kx: {lower: 0.01, upper: 10, scale: log}
@@ -144,7 +148,9 @@ tuning:
         requirements:
           settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
+      # 16 starts around the set so far, halved round by round: the deep
+      # last rounds are what makes the final cost the same for every seed.
       optimizers:
         - {algorithm: LN_SBPLX, max_evals: 300}
-      starts: 2
+      starts: 16
       start_spread: 0.1

@@ -97,6 +97,8 @@ tuning:
         # coordinates spends its budget on sets that fall under the lag.
         - {algorithm: LN_SBPLX, max_evals: 1500, initial_step: 0.05}
       starts: 2
+      # Two local runs from the ideal-actuator set: nothing to race.
+      halving: false
 # No sample falls (a fall meets no requirement; alpha stays under 1.5 rad in
 # every sample), settling by 3 s, a steady torque rate under 7 kN m/s and at
 # most 5 % of the samples at the torque limit, each with probability 0.95.

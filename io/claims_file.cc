@@ -1,5 +1,7 @@
 #include "io/claims_file.h"
 
+#include <filesystem>
+
 #include <fmt/format.h>
 
 #include "io/yaml_reader.h"
@@ -8,10 +10,28 @@
 namespace twbmr {
 namespace {
 
-Claim ReadClaim(MapReader r) {
+// A claim about a comparison of tuned controllers (twbmr compare).
+Claim ReadStudyClaim(MapReader r, Claim c, const std::string& claims_file) {
+  c.kind = Claim::Kind::kStudy;
+  r.Read("study", &c.study);
+  const std::filesystem::path folder = std::filesystem::path(claims_file).parent_path();
+  c.study = (folder / c.study).lexically_normal().string();
+  if (!r.Read("metric", &c.study_metric)) r.FailMissing("metric");
+  if (!r.Read("controller", &c.controller)) r.FailMissing("controller");
+  if (!r.Read("versus", &c.versus)) r.FailMissing("versus");
+  r.Read("unit", &c.unit);
+  if (r.Read("digits", &c.digits) && (c.digits < 0 || c.digits > 17)) {
+    r.Fail("digits", fmt::format("must be from 0 to 17, got {}", c.digits));
+  }
+  r.Finish();
+  return c;
+}
+
+Claim ReadClaim(MapReader r, const std::string& claims_file) {
   Claim c;
   if (!r.Read("claim", &c.claim)) r.FailMissing("claim");
   if (!r.Read("paper", &c.paper)) r.FailMissing("paper");
+  if (r.Has("study")) return ReadStudyClaim(r, c, claims_file);
   if (!r.Read("scenario", &c.scenario)) r.FailMissing("scenario");
   bool settles = false;
   const bool has_settles = r.Read("settles", &settles);
@@ -54,7 +74,7 @@ ClaimsFile ReadClaimsFile(const std::string& path) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string at = fmt::format("claims[{}]", i);
     if (!list[i].IsMap()) throw InputError(Where(path, list[i]) + ": " + at + ": expected a mapping");
-    f.claims.push_back(ReadClaim(MapReader(list[i], at, path)));
+    f.claims.push_back(ReadClaim(MapReader(list[i], at, path), path));
   }
   if (root.Has("limit")) {
     MapReader l = root.Map("limit");

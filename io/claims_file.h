@@ -12,6 +12,10 @@
 //     - {claim: ..., paper: stable, scenario: robust_dist, settles: true}   # stays up and settles
 //     - {claim: ..., paper: less, scenario: compare, below: compare_hsmc,   # the metric of scenario is
 //        metric: overshoot_alpha, unit: rad, digits: 4}                     # below that of `below`
+//     - {claim: ..., paper: faster, study: ../reports/paper/compare/compare.yaml,   # a comparison of
+//        metric: compare.settle_alpha, controller: ftsmc, versus: hsmc}           # tuned controllers
+//        # (twbmr compare; the path from this file's folder): the controller's median is below the
+//        # other's and the Mann-Whitney test tells them apart (p < 0.05)
 //   limit: {scenario: balance, settle: 3.0, overshoot: 0.4}  # why a set misses these
 #pragma once
 
@@ -22,12 +26,15 @@
 namespace twbmr {
 
 struct Claim {
-  enum class Kind { kAtMost, kSettles, kBelow };
+  enum class Kind { kAtMost, kSettles, kBelow, kStudy };
   Kind kind = Kind::kAtMost;
   std::string claim, paper, scenario;
   std::vector<std::string> metrics;  // kAtMost: the largest of them; kBelow: one
   double at_most = 0;
   std::string below;  // kBelow: the scenario it is compared with
+  // kStudy: the comparison's compare.yaml (resolved), its metric ("cost" or
+  // "SCENARIO.METRIC") and the controller said to be lower than `versus`.
+  std::string study, study_metric, controller, versus;
   std::string unit;
   int digits = 3;
 };

@@ -136,6 +136,7 @@ StageSpec ReadStage(MapReader r, const Job& job) {
     s.optimizers.push_back(ReadOptimizer(MapReader(list[i], r.KeyPath(fmt::format("optimizers[{}]", i)), r.file())));
   }
   if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", fmt::format("must be >= 1, got {}", s.starts));
+  r.Read("halving", &s.halving);
   if (r.Read("start_spread", &s.start_spread) && !(s.start_spread > 0 && s.start_spread <= 1)) {
     r.Fail("start_spread", fmt::format("must be in (0, 1], got {}", s.start_spread));
   }

@@ -51,6 +51,11 @@ struct StageSpec {
   // Points of a quasi-random screening design evaluated first; its best
   // `starts` points are the starts (0: no screening).
   int screen = 0;
+  // Successive halving of the starts (docs/search.md): every start runs the
+  // optimizers on half their budgets, then the better half of the starts
+  // continue with the last optimizer from their best point, then the better
+  // half of those, each round spending what the first did, down to one.
+  bool halving = true;
 };
 
 struct TuningSpec {

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/sliding_linearisation.h"
+#include "io/compare_file.h"
 #include "io/csv_columns.h"
 #include "objectives/metrics.h"
 
@@ -40,6 +41,23 @@ std::string WithUnit(double value, const Claim& c) {
   return fmt::format("{:.{}f}", value, c.digits) + (c.unit.empty() ? "" : " " + c.unit);
 }
 
+// A comparison study's verdict on "controller is lower than versus in metric".
+std::string StudyRow(const Claim& c) {
+  if (!std::filesystem::exists(c.study)) {
+    return fmt::format("| {} | {} | no study at `{}` (`twbmr compare`) | not shown |\n", c.claim, c.paper, c.study);
+  }
+  const CompareStudy study = ReadCompareStudy(c.study);
+  const CompareStudy::Row* row = study.Find(c.study_metric);
+  const CompareStudy::Cell* a = row ? row->Find(c.controller) : nullptr;
+  const CompareStudy::Cell* b = row ? row->Find(c.versus) : nullptr;
+  if (!a || !b) return fmt::format("| {} | {} | `{}` has no {} of {} and {} | not shown |\n", c.claim, c.paper, c.study, c.study_metric, c.controller, c.versus);
+  const bool apart = row->p < 0.05;
+  const char* verdict = !apart ? "not shown (p >= 0.05)" : a->median < b->median ? "yes" : "no: the other way round";
+  return fmt::format("| {} | {} | median {} [{}, {}] vs {} [{}, {}] over {} seeds each, Mann-Whitney p = {:.3g} | {} |\n",
+                     c.claim, c.paper, WithUnit(a->median, c), WithUnit(a->low, c), WithUnit(a->high, c),
+                     WithUnit(b->median, c), WithUnit(b->low, c), WithUnit(b->high, c), study.seeds, row->p, verdict);
+}
+
 }  // namespace
 
 std::string Verdicts(const ClaimsFile& claims, const Job& job, const Gains& g, const std::vector<RunMetrics>& m) {
@@ -48,6 +66,10 @@ std::string Verdicts(const ClaimsFile& claims, const Job& job, const Gains& g, c
   fmt::format_to(o, "| claim | paper | twbmr | met |\n|---|---|---|---|\n");
   bool compares_hsmc = false;
   for (const Claim& c : claims.claims) {
+    if (c.kind == Claim::Kind::kStudy) {
+      fmt::format_to(o, "{}", StudyRow(c));
+      continue;
+    }
     const RunMetrics* r = Find(job, m, c.scenario);
     if (!r) continue;
     switch (c.kind) {
@@ -59,6 +81,8 @@ std::string Verdicts(const ClaimsFile& claims, const Job& job, const Gains& g, c
       case Claim::Kind::kSettles:
         fmt::format_to(o, "| {} | {} | {}, settles by {:.3f} s | {} |\n", c.claim, c.paper, OutcomeName(r->outcome),
                        r->settle_all, YesNo(StaysUpAndSettles(*r)));
+        break;
+      case Claim::Kind::kStudy:
         break;
       case Claim::Kind::kBelow: {
         const RunMetrics* other = Find(job, m, c.below);

@@ -14,6 +14,7 @@
 #include "report/figures.h"
 #include "report/fronts.h"
 #include "report/gnuplot.h"
+#include "report/search_section.h"
 #include "report/metrics_table.h"
 #include "report/on_robot.h"
 #include "report/paper_claims.h"
@@ -70,6 +71,7 @@ std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions&
   fmt::format_to(o, "## Metrics per scenario\n\nSettling: last time outside the band; integrals over the whole run; "
                     "torques in N m.\n\n{}\n", FormatMetricsTable(titles, metrics, TableStyle::kMarkdown));
   fmt::format_to(o, "{}", OnARobot(options.out_dir));
+  fmt::format_to(o, "{}", SearchSection(options.out_dir));
   fmt::format_to(o, "{}", FrontsSection(fronts, failed));
   fmt::format_to(o, "## Figures\n\n");
   if (!missing.empty()) {

@@ -35,6 +35,11 @@ done
 build/twbmr sweep configs/paper.yaml --stage balancing --torque-limits 10,20,30,50,100,200 \
   --settle 2.95 --budget "$(budget 0.5)" --quiet --out "$reports/torque_limit"
 build/twbmr poles configs/paper.yaml --tilts 0.01,0.25,0.5,0.75,1 --step "$pole_step" --out "$reports/poles"
+# FTSMC against HSMC: each tuned through the paper job's stages from the same
+# 8 seeds (the paper report's comparison claims read reports/paper/compare/).
+if [ -z "$out" ]; then
+  build/twbmr compare configs/paper.yaml --controllers ftsmc,hsmc --seeds 8 --quiet --out "$reports/compare"
+fi
 # The shipped logs, and what identification finds in the robot's.
 build/twbmr log configs/identify.yaml --out "$logs/excited.csv"
 build/twbmr log configs/identify_robot_log.yaml --columns-of configs/identify_robot_log.yaml --out "$logs/robot.csv"

@@ -12,6 +12,7 @@ Strategy ReadStrategy(MapReader r) {
   if (!r.Read("name", &s.name)) r.FailMissing("name");
   if (r.Read("screen", &s.screen) && !(s.screen >= 0 && s.screen < 1)) r.Fail("screen", "must be a fraction in [0, 1)");
   if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", "must be >= 1");
+  r.Read("halving", &s.halving);
   // A strategy serves any job: cutoffs are held below the default Ts's Nyquist rate.
   if (r.Has("free")) s.free = ReadFree(r.Map("free"), ControllerOptions{}.Ts);
   if (r.Has("hold")) s.hold = ReadHold(r.Map("hold"));
@@ -64,6 +65,7 @@ StageSpec Posed(const StageSpec& stage, const Strategy& s, long budget) {
     posed.hold.push_back(h);
   }
   posed.starts = s.starts;
+  posed.halving = s.halving;
   const long screen = static_cast<long>(s.screen * budget);
   const long per_start = (budget - screen) / s.starts;
   posed.screen = s.screen > 0 ? static_cast<int>(budget - per_start * s.starts) : 0;

@@ -23,6 +23,7 @@ struct Strategy {
   std::vector<StrategyOptimizer> optimizers;
   std::vector<GainBound> free;  // bounds replacing or adding to the stage's (empty: the stage's box)
   std::vector<GainHold> hold;   // gains set and kept out of the search (removed from the box)
+  bool halving = false;  // successive halving of the starts (docs/search.md); off: each start its share
 };
 
 Strategy ReadStrategy(MapReader r);

@@ -19,6 +19,7 @@
 #include "report/report.h"
 #include "io/file_hash.h"
 #include "tuner/tune_files.h"
+#include "study/tune_seeds.h"
 #include "tuner/tuner.h"
 
 namespace twbmr {
@@ -42,6 +43,11 @@ void WarnNeverSettled(const CostSpec& cost, const std::vector<std::string>& name
 int TuneIntoFolder(const TuneFolderSpec& o) {
   const Job job = LoadJob(o.job, o.plant, o.identified);
   for (const std::string& w : job.warnings) std::cerr << "twbmr: warning: " << w << "\n";
+  if (o.seeds > 1) return TuneSeeds(job, HashFile(o.job), o);
+  return TuneJobIntoFolder(job, HashFile(o.job), o, nullptr);
+}
+
+int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFolderSpec& o, TuneOutcome* outcome) {
   if (!job.tuning) throw InputError(o.job + ": tuning: missing; the job has nothing to tune");
   if (!job.gains) throw InputError(o.job + ": gains: missing; tuning starts from the job's gains");
   // A resumed run continues in its own folder: writing elsewhere would leave
@@ -50,7 +56,6 @@ int TuneIntoFolder(const TuneFolderSpec& o) {
     throw InputError("--out: --resume DIR writes into DIR; give --resume alone");
   }
   const std::string out = !o.resume.empty() ? o.resume : o.out.empty() ? "tune_out" : o.out;
-  const std::string job_hash = HashFile(o.job);
   TuneOptions options;
   options.threads = o.threads;
   options.seed = o.seed.empty() ? job.tuning->seed : ParseSeedOption(o.seed);
@@ -100,12 +105,15 @@ int TuneIntoFolder(const TuneFolderSpec& o) {
   const Provenance p{o.job, job_hash, options.seed, o.threads};
   WriteFileAtomically(out + "/gains.yaml", FormatGainsYaml(r, p, tuned, metrics));
   WriteFileAtomically(out + "/history.csv", FormatHistoryCsv(r));
+  WriteFileAtomically(out + "/starts.csv", FormatStartsCsv(r));
+  if (!o.quiet) std::cout << FormatStartsSummary(r);
   if (!o.no_report && !r.interrupted) WriteReport(tuned, r.best, {out, out + "/gains.yaml", out + "/history.csv", std::nullopt, std::nullopt});
   std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet && !metrics.empty()) std::cout << FormatMetricsTable(names, metrics);
   WarnNeverSettled(job.tuning->stages.back().cost, names, metrics);
   if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
+  if (outcome) *outcome = {status, r, names, metrics, tuned};
   if (r.interrupted) {
     std::cout << fmt::format("no metrics or report for an interrupted run: `twbmr tune {} --resume {}` finishes it, "
                              "`twbmr report {} --gains {}/gains.yaml` reports this set\n", o.job, out, o.job, out);

@@ -5,6 +5,11 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "core/run_metrics.h"
+#include "job/job.h"
+#include "tuner/tuner.h"
 
 namespace twbmr {
 
@@ -19,10 +24,24 @@ struct TuneFolderSpec {
   bool no_report = false;
   std::string resume;   // DIR of an interrupted run
   long stop_after = 0;  // evaluations, then stop as if interrupted
+  int seeds = 1;        // independent tunings from seeds S, S+1, ...: the best is kept (study/tune_seeds.h)
+};
+
+// What one tuning into a folder found, for a study over seeds.
+struct TuneOutcome {
+  int status = 0;
+  TuneResult result;
+  std::vector<std::string> names;    // the job's scenarios
+  std::vector<RunMetrics> metrics;   // the tuned set's, one per scenario (none when interrupted)
+  Job tuned;                         // the job with the set's tuned options applied
 };
 
 // Runs the tuning, prints its summary and returns the exit status
 // (InterruptExitStatus() when interrupted, with the best set written).
 int TuneIntoFolder(const TuneFolderSpec& spec);
+
+// The same for a job already read (job_hash: what its checkpoint is tied
+// to); fills *outcome where given.
+int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFolderSpec& spec, TuneOutcome* outcome);
 
 }  // namespace twbmr

@@ -65,6 +65,7 @@ twbmr_test(spectrum_test twbmr::report report/spectrum_test.cc)
 twbmr_test(figures_test twbmr::report report/figures_test.cc)
 twbmr_test(study_test twbmr::study study/study_test.cc)
 twbmr_test(statistics_test twbmr::base base/statistics_test.cc)
+twbmr_test(two_samples_test twbmr::base base/two_samples_test.cc)
 twbmr_cli_test(cli_test apps/cli_test.cc)
 # The exported header is compiled by the machine's C++ compiler, as firmware would.
 target_compile_definitions(cli_test PRIVATE TWBMR_CXX="${CMAKE_CXX_COMPILER}")
@@ -74,6 +75,7 @@ twbmr_cli_test(bad_inputs_test apps/bad_inputs_test.cc)
 set_property(SOURCE apps/bad_inputs_test.cc APPEND PROPERTY OBJECT_DEPENDS
              ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/cases.txt ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/hostile.txt)
 twbmr_cli_test(identify_cli_test apps/identify_cli_test.cc)
+twbmr_cli_test(search_cli_test apps/search_cli_test.cc)
 
 # Every YAML file twbmr writes, read by PyYAML (Debian's python3-yaml).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -31,6 +31,7 @@ struct StartResult {
   std::vector<std::string> terminations;  // one per optimizer
   bool interrupted = false;
   int replayed = 0;  // evaluations taken from a checkpoint instead of simulated
+  int rounds = 0;    // rounds of successive halving it ran in
 };
 
 // Thrown when an optimizer's evaluation budget is spent (population methods
@@ -58,6 +59,13 @@ class Searcher {
   // Called with each new evaluation as it is recorded (not with replayed
   // ones); from this searcher's thread.
   void OnRecord(const std::function<void(const HistoryRow&)>* sink) { on_record_ = sink; }
+
+  // Continues an earlier round's start: its history (the checkpoint's rows
+  // are replayed after it), its best and its count of evaluations.
+  void Resume(StartResult earlier) {
+    result_ = std::move(earlier);
+    spent_ = static_cast<long>(result_.history.size());
+  }
 
   const SearchSpace& space() const { return space_; }
   StartResult& result() { return result_; }

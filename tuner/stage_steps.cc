@@ -1,6 +1,7 @@
 #include "tuner/stage_steps.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <memory>
@@ -22,11 +23,11 @@ std::vector<double> UnitPoint(unsigned long seed, int stage, int start, int n) {
   return u;
 }
 
-// One start: the stage's optimizers in sequence, each from the best so far.
-void RunStart(const StageSpec& stage, unsigned long seed, Searcher* searcher) {
+// One start: the optimizers in sequence, each from the best so far.
+void RunStart(const std::vector<OptimizerSpec>& optimizers, unsigned long seed, Searcher* searcher) {
   StartResult& r = searcher->result();
-  for (std::size_t i = 0; i < stage.optimizers.size(); ++i) {
-    const OptimizerSpec& o = stage.optimizers[i];
+  for (std::size_t i = 0; i < optimizers.size(); ++i) {
+    const OptimizerSpec& o = optimizers[i];
     searcher->SetBudget(searcher->Spent() + o.max_evals);
     try {
       r.terminations.push_back(IsPagmoAlgorithm(o.algorithm) ? RunPagmo(o, seed * 7919 + i, searcher)
@@ -37,6 +38,90 @@ void RunStart(const StageSpec& stage, unsigned long seed, Searcher* searcher) {
       return;
     }
   }
+}
+
+// One round of a stage's search: start ids[i] continues from from[i] with
+// the optimizers, every start on a thread of its own, their costs served by
+// the broker (as ready by direct_workers > 0 workers, else in lockstep).
+std::vector<StartResult> SearchRound(const std::vector<std::vector<OptimizerSpec>>& optimizers, int round,
+                                     const SearchSpace& space,
+                                     std::vector<StartResult> from, const std::vector<int>& ids, unsigned long seed,
+                                     int si, const Replay& replay, const CostBroker::EvaluateBatch& evaluate,
+                                     int direct_workers, const CostBroker::EvaluateBatch& direct,
+                                     const std::function<void(const HistoryRow&)>* on_record,
+                                     const std::function<bool()>& stopped) {
+  const int n = static_cast<int>(from.size());
+  CostBroker broker = direct_workers > 0 ? CostBroker(n, direct_workers, direct, [] { return Interrupted(); })
+                                         : CostBroker(n);
+  std::vector<std::unique_ptr<Searcher>> searchers;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  std::vector<std::thread> threads;
+  for (int i = 0; i < n; ++i) {
+    const int id = ids[static_cast<std::size_t>(i)];
+    searchers.push_back(std::make_unique<Searcher>(&broker, i, space, si, id, ReplayOf(replay, si, id)));
+    searchers.back()->Resume(std::move(from[static_cast<std::size_t>(i)]));
+    searchers.back()->OnRecord(on_record);
+  }
+  for (int i = 0; i < n; ++i) {
+    const unsigned long start_seed = seed * 131 + static_cast<unsigned long>(si) * 17 +
+                                     static_cast<unsigned long>(ids[static_cast<std::size_t>(i)]) +
+                                     static_cast<unsigned long>(round) * 104729ul;
+    threads.emplace_back([&, i, start_seed] {
+      try {
+        ++searchers[i]->result().rounds;
+        RunStart(optimizers[static_cast<std::size_t>(i)], start_seed, searchers[i].get());
+      } catch (...) {
+        errors[static_cast<std::size_t>(i)] = std::current_exception();
+      }
+      broker.Done(i);
+    });
+  }
+  std::exception_ptr served;
+  try {
+    broker.Serve(evaluate, stopped);
+  } catch (...) {
+    served = std::current_exception();
+  }
+  for (std::thread& t : threads) t.join();
+  if (served) std::rethrow_exception(served);
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  std::vector<StartResult> results;
+  for (auto& s : searchers) results.push_back(std::move(s->result()));
+  return results;
+}
+
+// Successive halving stops at this many starts: fewer would leave the
+// lanes of a batch, and the cores, mostly idle in its last rounds.
+constexpr std::size_t kFewestStarts = 1;
+
+// Round 0 of successive halving: the optimizers on half their budgets (at
+// least one evaluation each).
+std::vector<OptimizerSpec> Halved(std::vector<OptimizerSpec> optimizers) {
+  for (OptimizerSpec& o : optimizers) o.max_evals = std::max(1, o.max_evals / 2);
+  return optimizers;
+}
+
+// `total` evaluations of `last` split over n starts, the first total % n
+// with one more.
+std::vector<std::vector<OptimizerSpec>> Shared(const OptimizerSpec& last, long total, std::size_t n) {
+  std::vector<std::vector<OptimizerSpec>> out(n, {last});
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i][0].max_evals = std::max(1, static_cast<int>(total / static_cast<long>(n) + (static_cast<long>(i) < total % static_cast<long>(n) ? 1 : 0)));
+  }
+  return out;
+}
+
+// The indices of the better `keep` of `among`, by best cost (ties: the lower index).
+std::vector<int> Better(const std::vector<StartResult>& results, const std::vector<int>& among, std::size_t keep) {
+  std::vector<int> order = among;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return results[static_cast<std::size_t>(a)].best_cost < results[static_cast<std::size_t>(b)].best_cost;
+  });
+  order.resize(std::min(keep, order.size()));
+  std::sort(order.begin(), order.end());
+  return order;
 }
 
 }  // namespace
@@ -127,7 +212,8 @@ std::vector<std::vector<double>> StartPoints(const StageSpec& stage, const Searc
 
 // The starts of a stage, one thread each, their costs served by the broker:
 // direct_workers > 0: as ready by that many workers, with `direct`; else in
-// lockstep batches by `evaluate` on this thread.
+// lockstep batches by `evaluate` on this thread. With halving, rounds of
+// successive halving follow the first (docs/search.md).
 std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& space,
                                     const std::vector<std::vector<double>>& z0, unsigned long seed, int si,
                                     const Replay& replay,
@@ -135,42 +221,40 @@ std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& s
                                     const CostBroker::EvaluateBatch& direct,
                                     const std::function<void(const HistoryRow&)>* on_record,
                                     const std::function<bool()>& stopped) {
-  const int n = static_cast<int>(z0.size());
-  CostBroker broker = direct_workers > 0 ? CostBroker(n, direct_workers, direct, [] { return Interrupted(); })
-                                         : CostBroker(n);
-  std::vector<std::unique_ptr<Searcher>> searchers;
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
-  std::vector<std::thread> threads;
-  for (int i = 0; i < n; ++i) {
-    searchers.push_back(std::make_unique<Searcher>(&broker, i, space, si, i, ReplayOf(replay, si, i)));
-    searchers.back()->result().z_best = z0[static_cast<std::size_t>(i)];
-    searchers.back()->OnRecord(on_record);
+  const std::size_t n = z0.size();
+  std::vector<StartResult> results(n);
+  std::vector<int> alive(n);
+  for (std::size_t i = 0; i < n; ++i) results[i].z_best = z0[i], alive[i] = static_cast<int>(i);
+  const bool halving = stage.halving && n > kFewestStarts;
+  // Rounds after the first: until kFewestStarts are left.
+  int rounds = 0;
+  for (std::size_t left = n; halving && left > kFewestStarts; left = (left + 1) / 2) ++rounds;
+  const auto run = [&](const std::vector<std::vector<OptimizerSpec>>& optimizers, int round, const std::vector<int>& ids) {
+    std::vector<StartResult> from;
+    for (int i : ids) from.push_back(std::move(results[static_cast<std::size_t>(i)]));
+    std::vector<StartResult> done = SearchRound(optimizers, round, space, std::move(from), ids, seed, si, replay,
+                                                evaluate, direct_workers, direct, on_record, stopped);
+    for (std::size_t k = 0; k < ids.size(); ++k) results[static_cast<std::size_t>(ids[k])] = std::move(done[k]);
+  };
+  // The first round spends half the starts' budget; every later one the
+  // same in all, over half as many starts as the round before.
+  const std::vector<OptimizerSpec> first = halving ? Halved(stage.optimizers) : stage.optimizers;
+  run(std::vector<std::vector<OptimizerSpec>>(n, first), 0, alive);
+  // The rest of the stage's budget, N B less round 0's, shared evenly by the
+  // later rounds (the same in all, to the evaluation).
+  long chain = 0, chain0 = 0;
+  for (const OptimizerSpec& o : stage.optimizers) chain += o.max_evals;
+  for (const OptimizerSpec& o : first) chain0 += o.max_evals;
+  const long rest = static_cast<long>(n) * (chain - chain0);
+  for (int round = 1; round <= rounds; ++round) {
+    bool interrupted = false;
+    for (int i : alive) interrupted = interrupted || results[static_cast<std::size_t>(i)].interrupted;
+    if (interrupted || stopped()) break;
+    alive = Better(results, alive, (alive.size() + 1) / 2);
+    const long share = rest * round / rounds - rest * (round - 1) / rounds;
+    run(Shared(stage.optimizers.back(), share, alive.size()), round, alive);
   }
-  for (int i = 0; i < n; ++i) {
-    threads.emplace_back([&, i] {
-      try {
-        RunStart(stage, seed * 131 + static_cast<unsigned long>(si) * 17 + static_cast<unsigned long>(i), searchers[i].get());
-      } catch (...) {
-        errors[static_cast<std::size_t>(i)] = std::current_exception();
-      }
-      broker.Done(i);
-    });
-  }
-  std::exception_ptr served;
-  try {
-    broker.Serve(evaluate, stopped);
-  } catch (...) {
-    served = std::current_exception();
-  }
-  for (std::thread& t : threads) t.join();
-  if (served) std::rethrow_exception(served);
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
-  std::vector<StartResult> results;
-  for (auto& s : searchers) results.push_back(std::move(s->result()));
   return results;
 }
-
 
 }  // namespace twbmr

@@ -21,6 +21,13 @@ void EmitStages(YAML::Emitter& out, const std::vector<StageResult>& stages) {
     EmitKeyFloat(out, "cost", s.cost);
     out << YAML::Key << "evaluations" << YAML::Value << s.evaluations;
     out << YAML::Key << "best_start" << YAML::Value << s.best_start;
+    // The starts' spread: how far the search's answer depends on its start.
+    if (!s.starts.empty()) {
+      out << YAML::Key << "starts" << YAML::Value << static_cast<int>(s.starts.size());
+      EmitKeyFloat(out, "starts_best", s.SpreadBest());
+      EmitKeyFloat(out, "starts_median", s.SpreadMedian());
+      EmitKeyFloat(out, "starts_worst", s.SpreadWorst());
+    }
     out << YAML::Key << "termination" << YAML::Value << YAML::Flow << s.terminations << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -75,6 +82,28 @@ std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job&
   EmitMetrics(out, job, metrics);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
+}
+
+std::string FormatStartsCsv(const TuneResult& r) {
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "stage,start,rounds,evaluations,best_cost,is_best\n");
+  for (const StageResult& s : r.stages) {
+    for (const StartSummary& x : s.starts) {
+      fmt::format_to(o, "{},{},{},{},{},{}\n", s.name, x.start, x.rounds, x.evaluations, x.best_cost, x.start == s.best_start ? 1 : 0);
+    }
+  }
+  return fmt::to_string(out);
+}
+
+std::string FormatStartsSummary(const TuneResult& r) {
+  std::string s;
+  for (const StageResult& st : r.stages) {
+    if (st.starts.empty()) continue;
+    s += fmt::format("stage {}: {} starts, best {:.6g}, median {:.6g}, worst {:.6g}\n", st.name, st.starts.size(),
+                     st.SpreadBest(), st.SpreadMedian(), st.SpreadWorst());
+  }
+  return s;
 }
 
 std::string FormatHistoryCsv(const TuneResult& r) {

@@ -1,5 +1,5 @@
 // The files a tuning run leaves: DIR/gains.yaml (a gain set of docs/model.md §8 with
-// its cost, metrics and provenance) and DIR/history.csv.
+// its cost, metrics and provenance), DIR/history.csv and DIR/starts.csv.
 #pragma once
 
 #include <string>
@@ -22,5 +22,11 @@ std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job&
                             const std::vector<RunMetrics>& metrics);
 
 std::string FormatHistoryCsv(const TuneResult& r);
+
+// DIR/starts.csv: every start of every stage, its rounds of successive
+// halving, evaluations and best cost; and the same as one line a stage with
+// the best, median and worst of the starts.
+std::string FormatStartsCsv(const TuneResult& r);
+std::string FormatStartsSummary(const TuneResult& r);
 
 }  // namespace twbmr

@@ -17,6 +17,7 @@
 #include "base/input_error.h"
 #include "base/interrupt.h"
 #include "base/progress.h"
+#include "base/statistics.h"
 #include "batch/cost_batch.h"
 #include "batch/processes.h"
 #include "core/random.h"
@@ -46,6 +47,19 @@ GainSet WithHolds(GainSet set, const std::vector<GainHold>& hold) {
   set.gains = Gains::FromArray(g);
   return set;
 }
+
+namespace {
+std::vector<double> StartCosts(const StageResult& s) {
+  std::vector<double> c;
+  for (const StartSummary& x : s.starts) c.push_back(x.best_cost);
+  std::sort(c.begin(), c.end());
+  return c;
+}
+}  // namespace
+
+double StageResult::SpreadBest() const { return starts.empty() ? cost : StartCosts(*this).front(); }
+double StageResult::SpreadWorst() const { return starts.empty() ? cost : StartCosts(*this).back(); }
+double StageResult::SpreadMedian() const { return starts.empty() ? cost : Median(StartCosts(*this)); }
 
 long StageBudget(const StageSpec& stage) {
   long per_start = 0;
@@ -129,7 +143,9 @@ class TuneRun {
       Count(costs, &progress);
       return costs;
     };
-    const bool as_ready = !shared_ && !options_.on_batch && !options_.lockstep;
+    // With lanes, the searchers' points go in lockstep batches, each batch's
+    // points run side by side in the lanes; with one lane, as ready.
+    const bool as_ready = !shared_ && !options_.on_batch && !options_.lockstep && Lanes() == 1;
     const std::function<bool()> stopped = [this] { return Stopped(); };
 
     const std::vector<std::vector<double>> design =
@@ -159,6 +175,8 @@ class TuneRun {
     std::size_t best = 0;
     for (std::size_t i = 0; i < starts.size(); ++i) {
       if (starts[i].best_cost < starts[best].best_cost) best = i;
+      sr.starts.push_back({static_cast<int>(i), static_cast<int>(starts[i].history.size()), starts[i].best_cost,
+                           starts[i].rounds});
       sr.evaluations += static_cast<int>(starts[i].history.size());
       out_.replayed += starts[i].replayed;
       out_.history.insert(out_.history.end(), starts[i].history.begin(), starts[i].history.end());

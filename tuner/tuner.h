@@ -45,12 +45,26 @@ struct TuneOptions {
   bool checked = false;
 };
 
+// Where one start of a stage ended: how a user sees whether the starts
+// agree (the spread) or one of them found what the others missed.
+struct StartSummary {
+  int start = 0;
+  int evaluations = 0;
+  double best_cost = 0;
+  int rounds = 1;  // rounds of successive halving it took part in
+};
+
 struct StageResult {
   std::string name;
   double cost = 0;            // the stage cost of its best gains
   int evaluations = 0;
   int best_start = 0;
   std::vector<std::string> terminations;  // of the best start
+  std::vector<StartSummary> starts;       // every start, in start order
+  // The starts' best costs: best, median and worst.
+  double SpreadBest() const;
+  double SpreadMedian() const;
+  double SpreadWorst() const;
 };
 
 struct TuneResult {

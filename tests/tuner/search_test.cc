@@ -47,6 +47,9 @@ Job WithMethod(const std::string& algorithm, int max_evals, int screen = 0) {
   stage.optimizers = {o};
   stage.starts = 3;
   stage.screen = screen;
+  // Each start its whole share: the budgets these tests count are a method's
+  // own (successive halving is tested in tests/apps/search_cli_test.cc).
+  stage.halving = false;
   return job;
 }
 

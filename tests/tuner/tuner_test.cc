@@ -204,14 +204,18 @@ TEST(Tuner, AStopAtAStageBoundaryKeepsTheFinishedStagesFiniteCost) {
   TuneOptions o;
   o.threads = 1;
   o.seed = job.tuning->seed;
-  o.stop_after = StageBudget(job.tuning->stages[0]);
+  // The first stage's evaluations when nothing stops it (its local searches
+  // may end on their tolerance before the budget).
+  const int first = Tune(job, *job.tuning, o).stages[0].evaluations;
+  ASSERT_LE(first, StageBudget(job.tuning->stages[0]));
+  o.stop_after = first;
   const TuneResult r = Tune(job, *job.tuning, o);
   ClearStop();
   EXPECT_TRUE(r.interrupted);
   ASSERT_EQ(r.stages.size(), 1u);
   EXPECT_TRUE(std::isfinite(r.final_cost));
   EXPECT_EQ(r.final_cost, r.stages[0].cost);
-  EXPECT_EQ(r.evaluations, StageBudget(job.tuning->stages[0]));
+  EXPECT_EQ(r.evaluations, first);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 // twbmr compare JOB [--controllers ftsmc,hsmc] [--seeds N] [--seed S] [--scenarios A,B] [--threads N] [--out DIR]
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -34,8 +35,15 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
     WriteFileAtomically(o->out + "/compare.yaml", FormatCompareStudy(ToCompareStudy(r, o->job)));
     const std::string table = FormatCompareMarkdown(r);
     WriteFileAtomically(o->out + "/compare.md", "# Controllers compared\n\n" + table);
-    std::vector<std::string> metrics;
-    for (const CompareRow& row : r.rows) metrics.push_back(row.metric);
+    // A metric no seed reached (settling that never came) has no point to draw.
+    std::vector<ComparedMetric> metrics;
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      bool finite = false;
+      for (const CompareCell& c : r.rows[i].cells) {
+        for (double v : c.values) finite = finite || std::isfinite(v);
+      }
+      if (finite) metrics.push_back({r.rows[i].metric, static_cast<int>(i) + 3});
+    }
     const std::string failed = DrawCompareFigure(o->out, r.controllers, metrics);
     if (!failed.empty()) std::cerr << "twbmr: warning: compare.png not drawn: " << failed << "\n";
     std::cout << table << fmt::format("wrote {0}/compare.csv, {0}/compare.yaml, {0}/compare.md and {0}/compare.png\n", o->out);

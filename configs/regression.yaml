@@ -15,25 +15,25 @@ records:
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [balance, track, robust_dist, robust_payload], terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}}
     recorded:
-      cost: 16.122511344671704
+      cost: 16.59038226471285
       metrics:
-        balance.settle_all: 3.005
-        balance.overshoot_alpha: 0.6964999820143876
-        balance.peak_torque: 4020.481775181388
-        track.settle_all: 2.866
-        robust_payload.settle_all: 2.851
+        balance.settle_all: 2.95
+        balance.overshoot_alpha: 0.608951788597424
+        balance.peak_torque: 3125.6559204355904
+        track.settle_all: 2.95
+        robust_payload.settle_all: 2.9250000000000003
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: tuned_hsmc_compare
     job: paper.yaml
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [compare, compare_hsmc, compare_dist, compare_dist_hsmc], terms: {settle_alpha: 1, settle_e_beta: 1, overshoot_alpha: 1}}
     recorded:
-      cost: 20.30952000947803
+      cost: 21.360933973116307
       metrics:
-        compare.settle_alpha: 3.132
-        compare_hsmc.settle_alpha: 2.355
-        compare.overshoot_alpha: 0.6216532709163848
-        compare_hsmc.overshoot_alpha: 0.6785367328937834
+        compare.settle_alpha: 3.028
+        compare_hsmc.settle_alpha: 3.314
+        compare.overshoot_alpha: 0.5710182929190709
+        compare_hsmc.overshoot_alpha: 0.632471725301933
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: robot_set_robust
     job: robot.yaml

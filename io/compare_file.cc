@@ -1,5 +1,7 @@
 #include "io/compare_file.h"
 
+#include <cmath>
+
 #include <yaml-cpp/yaml.h>
 
 #include "io/yaml_reader.h"
@@ -34,6 +36,22 @@ std::string FormatCompareStudy(const CompareStudy& s) {
   return std::string(out.c_str()) + "\n";
 }
 
+namespace {
+
+// A number, where a settling that never came is .inf.
+double ValueOrNever(MapReader& r, const std::string& key) {
+  if (!r.Has(key)) r.FailMissing(key);
+  try {
+    const double v = r.Node(key).as<double>();
+    if (std::isnan(v)) r.Fail(key, "expected a number or .inf, got .nan");
+    return v;
+  } catch (const YAML::Exception&) {
+    r.Fail(key, "expected a number or .inf");
+  }
+}
+
+}  // namespace
+
 CompareStudy ReadCompareStudy(const std::string& path) {
   MapReader root(LoadYamlFile(path), "", path);
   CompareStudy s;
@@ -51,9 +69,9 @@ CompareStudy ReadCompareStudy(const std::string& path) {
     for (const std::string& c : s.controllers) {
       MapReader cell = m.Map(c);
       CompareStudy::Cell out{c};
-      if (!cell.Read("median", &out.median)) cell.FailMissing("median");
-      cell.Read("low_95", &out.low);
-      cell.Read("high_95", &out.high);
+      out.median = ValueOrNever(cell, "median");
+      out.low = ValueOrNever(cell, "low_95");
+      out.high = ValueOrNever(cell, "high_95");
       cell.Finish();
       row.cells.push_back(out);
     }

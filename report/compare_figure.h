@@ -8,9 +8,15 @@
 
 namespace twbmr {
 
+// A metric to draw and its column in compare.csv (1-based, as gnuplot counts).
+struct ComparedMetric {
+  std::string name;
+  int column = 0;
+};
+
 // Draws DIR/compare.png from DIR/compare.csv (columns controller, seed, then
-// the metrics in order). Returns "" when drawn, else why not.
+// the metrics). Returns "" when drawn, else why not.
 std::string DrawCompareFigure(const std::string& dir, const std::vector<std::string>& controllers,
-                              const std::vector<std::string>& metrics);
+                              const std::vector<ComparedMetric>& metrics);
 
 }  // namespace twbmr

@@ -13,6 +13,7 @@
 #include "io/job_reader.h"
 #include "objectives/metrics.h"
 #include "report/report.h"
+#include "tuner/checkpoint.h"
 
 namespace twbmr {
 namespace {
@@ -35,6 +36,18 @@ std::vector<std::string> CostMetrics(const CostSpec& cost) {
   return names;
 }
 
+// A seed's folder holding a checkpoint of this job and seed: the tuning
+// continues from it (an interrupted study resumes; a finished one replays its
+// evaluations, the same result without simulating them again).
+bool Resumable(const std::string& dir, const std::string& job_hash, unsigned long long seed) {
+  try {
+    ReadCheckpoint(dir + "/checkpoint.csv", job_hash, seed);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 std::vector<SeedRow> TuneEachSeed(const Job& job, const std::string& job_hash, const TuneFolderSpec& spec, int seeds) {
@@ -49,6 +62,7 @@ std::vector<SeedRow> TuneEachSeed(const Job& job, const std::string& job_hash, c
     one.seed = std::to_string(row.seed);
     one.out = fmt::format("{}/seeds/seed_{}", out, row.seed);
     one.no_report = true;
+    if (Resumable(one.out, job_hash, row.seed)) one.resume = one.out, one.out.clear();
     if (!spec.quiet) std::cout << fmt::format("seed {} ({} of {}):\n", row.seed, k + 1, seeds);
     TuneJobIntoFolder(job, job_hash, one, &row.outcome);
     const bool interrupted = row.outcome.result.interrupted;
@@ -112,7 +126,7 @@ std::string FormatSeedsTable(const std::vector<SeedRow>& rows) {
 }
 
 int TuneSeeds(const Job& job, const std::string& job_hash, const TuneFolderSpec& spec) {
-  if (!spec.resume.empty()) throw InputError("--seeds: give it without --resume (resume one seed's folder instead)");
+  if (!spec.resume.empty()) throw InputError("--seeds: give it without --resume: a study continues each seed's folder by itself");
   if (!job.tuning) throw InputError(job.file + ": tuning: missing; the job has nothing to tune");
   const std::vector<SeedRow> rows = TuneEachSeed(job, job_hash, spec, spec.seeds);
   const std::string out = spec.out.empty() ? "tune_out" : spec.out;

@@ -21,7 +21,8 @@ struct SeedRow {
 };
 
 // The tunings of seeds base, base+1, ... of `job` into DIR/seeds/seed_S
-// (spec.out or tune_out), each as TuneJobIntoFolder; stops early when one is
+// (spec.out or tune_out), each as TuneJobIntoFolder, continuing a folder
+// that holds a checkpoint of the same job and seed; stops early when one is
 // interrupted.
 std::vector<SeedRow> TuneEachSeed(const Job& job, const std::string& job_hash, const TuneFolderSpec& spec, int seeds);
 

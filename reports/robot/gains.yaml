@@ -8,10 +8,10 @@ interrupted: false
 evaluations: 3000
 seed: 1
 job: "configs/robot.yaml"
-job_hash: fnv1a64:457c058db55e9f29
+job_hash: fnv1a64:46d436dfc6dc079e
 versions: {twbmr: "0.1.0", nlopt: "2.7.1"}
 stages:
-  - {name: robust, cost: 10.522727711527613, evaluations: 3000, best_start: 0, termination: [MAXEVAL_REACHED]}
+  - {name: robust, cost: 10.522727711527613, evaluations: 3000, best_start: 0, starts: 2, starts_best: 10.522727711527613, starts_median: 28.230706577302556, starts_worst: 45.9386854430775, termination: [MAXEVAL_REACHED]}
 metrics:
   balance: {outcome: completed, iae_e_x: 0.8261095786772044, ise_e_x: 0.3860790286544085, itae_e_x: 0.8657017474853455, settle_e_x: 2.039, iae_e_y: 0.00035019221842358107, ise_e_y: 3.839363224687954e-08, itae_e_y: 0.0006961852318219312, settle_e_y: 0.0, iae_e_beta: 0.00039105375344686044, ise_e_beta: 6.908989674920081e-08, itae_e_beta: 0.0006359723314134191, settle_e_beta: 0.0, iae_alpha: 0.3039726331474344, ise_alpha: 0.05944232202127822, itae_alpha: 0.27653587911150157, settle_alpha: 2.771, iae_v: 1.3675912558262995, ise_v: 1.1040268508593747, itae_v: 1.2458865753254245, settle_v: 2.556, settle_all: 2.771, overshoot_alpha: 0.23925177659510768, max_abs_alpha: 0.5000211688353211, effort: 349.9105061327978, peak_torque: 50.0, chatter_u1: 4376.326127728344, chatter_u2: 7507.009494591949, t_end: 4.0, chatter_u1_late: 4195.311518698263, chatter_u2_late: 6424.601098919259, saturation: 0.003749062734316421}
   track: {outcome: completed, iae_e_x: 1.4777866624215208, ise_e_x: 1.6402983703897678, itae_e_x: 1.0728832676144673, settle_e_x: 2.158, iae_e_y: 0.7486254563358936, ise_e_y: 0.43374946047522017, itae_e_y: 0.46091240625015273, settle_e_y: 1.903, iae_e_beta: 0.518545877779516, ise_e_beta: 0.14209681741190514, itae_e_beta: 0.582103352535771, settle_e_beta: 2.594, iae_alpha: 0.5081632533180798, ise_alpha: 0.15359133526201016, itae_alpha: 0.4565794762212595, settle_alpha: 2.259, iae_v: 2.0491071809345134, ise_v: 2.675134343535836, itae_v: 1.878178247240576, settle_v: 2.626, settle_all: 2.626, overshoot_alpha: 0.22928260253907123, max_abs_alpha: 0.5152433299478458, effort: 1991.3453819866197, peak_torque: 50.0, chatter_u1: 5386.5423684682955, chatter_u2: 24224.153945650207, t_end: 5.0, chatter_u1_late: 4158.167794147664, chatter_u2_late: 17692.575298136628, saturation: 0.028194361127774445}

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <regex>
 
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "io/claims_file.h"
@@ -217,10 +219,16 @@ TEST(IdentifyReader, AFreeLagStartedAtZeroStartsAtATenthOfItsUpperBound) {
 // A claims file's mistakes name the line and key; the shipped one reads.
 TEST(ClaimsFile, TheShippedClaimsReadAndMistakesNameTheLineAndKey) {
   const ClaimsFile paper = ReadClaimsFile(std::string(TWBMR_SOURCE_DIR) + "/configs/paper_claims.yaml");
-  ASSERT_EQ(paper.claims.size(), 7u);
+  ASSERT_EQ(paper.claims.size(), 8u);
   EXPECT_EQ(paper.claims[0].metrics, (std::vector<std::string>{"settle_e_x", "settle_v", "settle_alpha"}));
-  EXPECT_EQ(paper.claims[6].kind, Claim::Kind::kBelow);
+  // FTSMC against HSMC from the comparison study, its path from the claims file's folder.
+  EXPECT_EQ(paper.claims[6].kind, Claim::Kind::kStudy);
   EXPECT_EQ(paper.claims[6].digits, 4);
+  EXPECT_EQ(paper.claims[6].study_metric, "compare.overshoot_alpha");
+  EXPECT_EQ(paper.claims[6].controller, "ftsmc");
+  EXPECT_EQ(paper.claims[6].versus, "hsmc");
+  EXPECT_EQ(std::filesystem::path(paper.claims[6].study),
+            (std::filesystem::path(TWBMR_SOURCE_DIR) / "reports/paper/compare/compare.yaml").lexically_normal());
   ASSERT_TRUE(paper.limit.has_value());
   const auto error = [](const std::string& text) {
     const std::string path = WriteTemp(text);
@@ -238,6 +246,8 @@ TEST(ClaimsFile, TheShippedClaimsReadAndMistakesNameTheLineAndKey) {
   EXPECT_NE(error("claims:\n  - {claim: a, paper: b, scenario: balance, settles: true, below: x}\n").find("exactly one of"),
             std::string::npos);
   EXPECT_NE(error("claims:\n  - {claim: a, paper: b, scenario: s, settles: true, colour: red}\n").find("colour"),
+            std::string::npos);
+  EXPECT_NE(error("claims:\n  - {claim: a, paper: b, study: c.yaml, metric: cost, controller: ftsmc}\n").find("claims[0].versus"),
             std::string::npos);
 }
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "verify/verdicts.h"
 #include "apps/job_gains.h"
 #include "base/input_error.h"
 #include "base/interrupt.h"
@@ -67,7 +68,16 @@ int RunRobustnessCommand(const RobustnessCommandOptions& o) {
             << SummariseRobustness(job, gains, u, criteria, results, options);
   if (!o.out.empty()) std::cout << "\nwrote " << o.out << "/samples.csv and " << o.out << "/report.md\n";
   if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
-  return 0;
+  // The verdict is the exit status: 1 when a requirement is not met, 3 when
+  // none is unmet but some need more samples to tell.
+  const std::vector<RequirementVerdict> verdicts = JudgeRequirements(criteria, results);
+  for (const RequirementVerdict& v : verdicts) {
+    if (v.verdict == Verdict::kMet) continue;
+    std::cerr << fmt::format("twbmr: {}: {} <= {} with probability {}: {} ({} of {} samples, 95 % interval {:.4g} to {:.4g})\n",
+                             v.scenario, v.requirement.metric, v.requirement.max, v.requirement.probability,
+                             VerdictText(v.verdict), v.met, v.samples, v.low, v.high);
+  }
+  return VerdictStatus(verdicts);
 }
 
 }  // namespace

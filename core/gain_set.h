@@ -4,6 +4,8 @@
 // the measurement filter.
 #pragma once
 
+#include <string>
+
 #include "core/gains.h"
 #include "core/scenario.h"
 
@@ -22,6 +24,14 @@ inline constexpr int kFreeBoundaryLayer = kNumGains;
 inline constexpr int kFreeEps = kNumGains + 1;
 inline constexpr int kFreeLowpass = kNumGains + 2;  // + channel index
 inline constexpr int kNumFree = kFreeLowpass + kStateSize;
+
+// The job's name of a free coordinate: a gain, boundary_layer, eps or lowpass.<channel>.
+inline std::string FreeName(int index) {
+  if (index < kNumGains) return kGainNames[index];
+  if (index == kFreeBoundaryLayer) return "boundary_layer";
+  if (index == kFreeEps) return "eps";
+  return std::string("lowpass.") + kStateNames[index - kFreeLowpass];
+}
 
 // The scenario run with the set's controller options.
 inline Scenario WithOptions(Scenario sc, const GainSet& set) {

@@ -1,5 +1,7 @@
 #include "report/robustness_report.h"
 
+#include "verify/verdicts.h"
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -26,9 +28,6 @@ namespace {
 
 constexpr std::array<double, 3> kSpread = {0.05, 0.5, 0.95};
 
-bool Meets(const RunMetrics& m, const Requirement& q) {
-  return !Failed(m.outcome) && MetricByName(m, q.metric) <= q.max;
-}
 
 // The metrics the summary quotes, beside those the requirements name.
 std::vector<std::string> QuotedMetrics(const CostSpec& criteria) {
@@ -219,6 +218,7 @@ std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncert
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
   const std::vector<std::string> quoted = QuotedMetrics(criteria);
+  const std::vector<RequirementVerdict> verdicts = JudgeRequirements(criteria, results);
   for (const ScenarioRobustness& r : results) {
     const int n = static_cast<int>(r.runs.size());
     const int falls = static_cast<int>(std::count_if(r.runs.begin(), r.runs.end(), [](const SampleRun& s) {
@@ -229,12 +229,10 @@ std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncert
                    static_cast<double>(falls) / n, fl, fh);
     if (!criteria.requirements.empty()) {
       fmt::format_to(o, "| requirement | met by | 95 % interval | asked | verdict |\n|---|---:|---:|---:|---|\n");
-      for (const Requirement& q : criteria.requirements) {
-        const int met = static_cast<int>(std::count_if(r.runs.begin(), r.runs.end(), [&](const SampleRun& s) { return Meets(s.metrics, q); }));
-        const auto [lo, hi] = WilsonInterval(met, n);
-        const double fraction = static_cast<double>(met) / n;
-        fmt::format_to(o, "| {} <= {} | {:.4g} | {:.4g} to {:.4g} | {} | {} |\n", q.metric, q.max, fraction, lo, hi,
-                       q.probability, fraction >= q.probability ? "met" : "NOT met");
+      for (const RequirementVerdict& v : verdicts) {
+        if (v.scenario != r.scenario) continue;
+        fmt::format_to(o, "| {} <= {} | {:.4g} | {:.4g} to {:.4g} | {} | {} |\n", v.requirement.metric, v.requirement.max,
+                       static_cast<double>(v.met) / v.samples, v.low, v.high, v.requirement.probability, VerdictText(v.verdict));
       }
       fmt::format_to(o, "\n");
     }

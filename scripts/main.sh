@@ -20,8 +20,12 @@ build/twbmr tune configs/robot.yaml --identified configs/robot_identified.yaml -
 robot=(configs/robot.yaml --identified configs/robot_identified.yaml --samples 1000 --quiet)
 build/twbmr robustness "${robot[@]}" --gains reports/robot/gains.yaml --out reports/robot/robustness
 build/twbmr robustness "${robot[@]}" --gains reports/robot/gains.yaml --out reports/paper/on_robot/robot_set >/dev/null
-build/twbmr robustness "${robot[@]}" --gains reports/paper/gains.yaml --out reports/paper/on_robot/paper_set >/dev/null
-build/twbmr robustness "${robot[@]}" --gains configs/sets/robot_ideal_actuator.yaml \
-  --out reports/paper/on_robot/ideal_actuator_set >/dev/null
+# The paper's set and the set tuned for an ideal motor miss the robot's
+# requirements, which the report shows: their verdict (exit 1, or 3 for
+# undecided) is the finding, not a failure of this script.
+verdict() { local status=0; "$@" || status=$?; [ "$status" -eq 0 ] || [ "$status" -eq 1 ] || [ "$status" -eq 3 ]; }
+verdict build/twbmr robustness "${robot[@]}" --gains reports/paper/gains.yaml --out reports/paper/on_robot/paper_set >/dev/null 2>&1
+verdict build/twbmr robustness "${robot[@]}" --gains configs/sets/robot_ideal_actuator.yaml \
+  --out reports/paper/on_robot/ideal_actuator_set >/dev/null 2>&1
 build/twbmr report configs/paper.yaml --gains reports/paper/gains.yaml --history reports/paper/history.csv \
   --claims configs/paper_claims.yaml --figures configs/paper_figures.yaml --out reports/paper

@@ -19,6 +19,7 @@
 #include "report/report.h"
 #include "io/file_hash.h"
 #include "tuner/tune_files.h"
+#include "study/tune_checks.h"
 #include "study/tune_seeds.h"
 #include "tuner/tuner.h"
 
@@ -112,6 +113,12 @@ int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFol
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet && !metrics.empty()) std::cout << FormatMetricsTable(names, metrics);
   WarnNeverSettled(job.tuning->stages.back().cost, names, metrics);
+  if (!r.interrupted) {
+    const std::vector<RequirementCheck> requirements = CheckRequirements(job.tuning->stages.back().cost, names, metrics);
+    const std::vector<BoundCheck> bounds = ParametersAtBounds(*job.tuning, r.best_set);
+    if (!o.quiet) std::cout << FormatTuneChecks(requirements, bounds);
+    for (const std::string& w : TuneCheckWarnings(requirements, bounds)) std::cerr << "twbmr: warning: " << w << "\n";
+  }
   if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
   if (outcome) *outcome = {status, r, names, metrics, tuned};
   if (r.interrupted) {

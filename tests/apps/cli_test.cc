@@ -588,10 +588,11 @@ TEST(Cli, ReportWithoutAFiguresFileDrawsEachScenario) {
 TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
   const std::string a = FreshDir("robust_t1"), b = FreshDir("robust_t2");
   const std::string job = "tests/data/robust_small.yaml";
+  // About a third of the samples settle by 5.9 s where 95 % are asked: not met, exit 1.
   const Result r1 = RunTwbmr("robustness " + job + " --quiet --threads 1 --out " + a);
-  ASSERT_EQ(r1.status, 0) << r1.output;
+  ASSERT_EQ(r1.status, 1) << r1.output;
   const Result r2 = RunTwbmr("robustness " + job + " --quiet --threads 2 --out " + b);
-  ASSERT_EQ(r2.status, 0) << r2.output;
+  ASSERT_EQ(r2.status, 1) << r2.output;
   const std::string samples = ReadAll(a + "/samples.csv");
   EXPECT_EQ(samples, ReadAll(b + "/samples.csv"));
   const auto summary = [](const std::string& out) { return out.substr(out.find("###"), out.find("\nwrote") - out.find("###")); };

@@ -1,9 +1,11 @@
 // A tuning's search as a user sees it: the starts' spread (starts.csv), a
 // tuning over seeds (tune --seeds) and the comparison of tuned controllers
-// (twbmr compare).
+// (twbmr compare); and the verdicts of a verification (twbmr robustness).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -142,6 +144,50 @@ TEST(Search, CompareTunesEachControllerAndTestsTheirDifference) {
     EXPECT_EQ(summary["metrics"][metric]["ftsmc"]["median"].as<double>(), sorted[1]) << metric;
   }
   EXPECT_TRUE(std::filesystem::exists(dir + "/compare.md"));
+}
+
+}  // namespace
+
+namespace {
+
+// The small verification job with its one requirement replaced.
+std::string RobustJobAsking(const std::string& name, const std::string& requirement) {
+  std::string text;
+  {
+    std::ifstream in(kSource + "/tests/data/robust_small.yaml");
+    std::stringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("file: identified_example.yaml", "file: " + kSource + "/tests/data/identified_example.yaml");
+  replace("settle_all: {max: 5.9, probability: 0.95}", requirement);
+  const std::string path = testing::TempDir() + name + ".yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A verdict is the exit status: 0 met (the Wilson interval at or above p), 1
+// not met (below p), 3 undecided (straddling p: more samples would tell).
+TEST(Verdicts, RobustnessExitsWithItsVerdict) {
+  // Every one of the 40 samples settles by 100 s: the interval is 0.91 to 1.
+  const Result met = RunTwbmr("robustness " + RobustJobAsking("asks_08", "settle_all: {max: 100, probability: 0.8}") + " --quiet");
+  EXPECT_EQ(met.status, 0) << met.output;
+  EXPECT_NE(met.output.find("| 0.8 | met |"), std::string::npos) << met.output;
+  const Result undecided = RunTwbmr("robustness " + RobustJobAsking("asks_095", "settle_all: {max: 100, probability: 0.95}") + " --quiet");
+  EXPECT_EQ(undecided.status, 3) << undecided.output;
+  EXPECT_NE(undecided.output.find("undecided: raise --samples"), std::string::npos) << undecided.output;
+  // No set settles in 1 ms.
+  const Result unmet = RunTwbmr("robustness " + RobustJobAsking("asks_never", "settle_all: {max: 0.001, probability: 0.5}") + " --quiet");
+  EXPECT_EQ(unmet.status, 1) << unmet.output;
+  EXPECT_NE(unmet.output.find("NOT met (0 of 40 samples"), std::string::npos) << unmet.output;
+  // Asked of every sample (probability 1): met only when all meet it.
+  const Result every = RunTwbmr("robustness " + RobustJobAsking("asks_all", "settle_all: {max: 100, probability: 1}") + " --quiet");
+  EXPECT_EQ(every.status, 0) << every.output;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // the measurement filter.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <string>
 
 #include "core/gains.h"
@@ -24,6 +26,18 @@ inline constexpr int kFreeBoundaryLayer = kNumGains;
 inline constexpr int kFreeEps = kNumGains + 1;
 inline constexpr int kFreeLowpass = kNumGains + 2;  // + channel index
 inline constexpr int kNumFree = kFreeLowpass + kStateSize;
+
+// The set's gains then its options, as one array indexed by a free
+// coordinate's index (GainBound::gain_index).
+inline std::array<double, kNumFree> FreeCoordinates(const GainSet& s) {
+  std::array<double, kNumFree> a{};
+  const std::array<double, kNumGains> g = s.gains.ToArray();
+  std::copy(g.begin(), g.end(), a.begin());
+  a[kFreeBoundaryLayer] = s.boundary_layer;
+  a[kFreeEps] = s.eps;
+  std::copy(s.lowpass.begin(), s.lowpass.end(), a.begin() + kFreeLowpass);
+  return a;
+}
 
 // The job's name of a free coordinate: a gain, boundary_layer, eps or lowpass.<channel>.
 inline std::string FreeName(int index) {

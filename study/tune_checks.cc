@@ -11,17 +11,6 @@
 namespace twbmr {
 namespace {
 
-// The set's free coordinates as one array, indexed as GainBound::gain_index.
-std::array<double, kNumFree> Coordinates(const GainSet& s) {
-  std::array<double, kNumFree> a{};
-  const std::array<double, kNumGains> g = s.gains.ToArray();
-  std::copy(g.begin(), g.end(), a.begin());
-  a[kFreeBoundaryLayer] = s.boundary_layer;
-  a[kFreeEps] = s.eps;
-  std::copy(s.lowpass.begin(), s.lowpass.end(), a.begin() + kFreeLowpass);
-  return a;
-}
-
 double Scaled(const GainBound& b, double x) { return b.log_scale ? std::log(x) : x; }
 
 }  // namespace
@@ -42,7 +31,7 @@ std::vector<RequirementCheck> CheckRequirements(const CostSpec& cost, const std:
 }
 
 std::vector<BoundCheck> ParametersAtBounds(const TuningSpec& tuning, const GainSet& set) {
-  const std::array<double, kNumFree> x = Coordinates(set);
+  const std::array<double, kNumFree> x = FreeCoordinates(set);
   std::vector<BoundCheck> out;
   std::vector<int> seen;
   for (auto stage = tuning.stages.rbegin(); stage != tuning.stages.rend(); ++stage) {

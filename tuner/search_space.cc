@@ -9,17 +9,6 @@ namespace {
 
 double Coord(const GainBound& b, double gain) { return b.log_scale ? std::log(gain) : gain; }
 
-// The gains then the options, as one array indexed by GainBound::gain_index.
-std::array<double, kNumFree> Flatten(const GainSet& s) {
-  std::array<double, kNumFree> a{};
-  const std::array<double, kNumGains> g = s.gains.ToArray();
-  std::copy(g.begin(), g.end(), a.begin());
-  a[kFreeBoundaryLayer] = s.boundary_layer;
-  a[kFreeEps] = s.eps;
-  std::copy(s.lowpass.begin(), s.lowpass.end(), a.begin() + kFreeLowpass);
-  return a;
-}
-
 }  // namespace
 
 std::vector<double> SearchSpace::Lower() const {
@@ -36,7 +25,7 @@ std::vector<double> SearchSpace::Upper() const {
 
 
 GainSet SearchSpace::ToGainSet(const double* z) const {
-  std::array<double, kNumFree> a = Flatten(frozen_);
+  std::array<double, kNumFree> a = FreeCoordinates(frozen_);
   for (std::size_t i = 0; i < free_.size(); ++i) {
     const GainBound& b = free_[i];
     a[b.gain_index] = std::clamp(b.log_scale ? std::exp(z[i]) : z[i], b.lower, b.upper);
@@ -49,7 +38,7 @@ GainSet SearchSpace::ToGainSet(const double* z) const {
 }
 
 std::vector<double> SearchSpace::FromGainSet(const GainSet& s) const {
-  const std::array<double, kNumFree> a = Flatten(s);
+  const std::array<double, kNumFree> a = FreeCoordinates(s);
   std::vector<double> z;
   for (const GainBound& b : free_) z.push_back(Coord(b, std::clamp(a[b.gain_index], b.lower, b.upper)));
   return z;

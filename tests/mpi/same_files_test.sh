@@ -35,8 +35,10 @@ cmp sweep_one.txt sweep_two.txt || fail "the sweep printed other lines on 2 rank
 
 echo "robustness: 60 samples over 2 ranks"
 robust=(robustness "$src/tests/data/robust_small.yaml" --samples 60 --quiet)
-"$twbmr" "${robust[@]}" --threads 2 --out robust_one >/dev/null
-"${mpi[@]}" "$twbmr" "${robust[@]}" --threads 1 --out robust_two >/dev/null
+# A third of its samples settle where 95 % are asked: the verdict is exit 1 on either.
+one=0; "$twbmr" "${robust[@]}" --threads 2 --out robust_one >/dev/null 2>&1 || one=$?
+two=0; "${mpi[@]}" "$twbmr" "${robust[@]}" --threads 1 --out robust_two >/dev/null 2>&1 || two=$?
+[ "$one" -eq 1 ] && [ "$two" -eq 1 ] || fail "robustness exits 1 (a requirement not met) in one process and on 2 ranks; got $one and $two"
 same robust_one robust_two samples.csv summary.csv report.md envelope_balance.csv envelope_track.csv
 
 echo "a rank killed: the run stops naming it; the checkpoint resumes in one process"

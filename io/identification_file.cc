@@ -23,6 +23,9 @@ void EmitEstimates(YAML::Emitter& out, const IdentificationFile& f) {
     if (e.at_bound.empty()) {
       EmitKeyFloat(out, "std", e.std_dev);
     } else {
+      // The file's format asks a std of every estimate: at a bound, the one a
+      // half-normal with this one-sided 95 % limit has (limit / 1.645).
+      EmitKeyFloat(out, "std", std::abs(e.limit_95 - e.value) / 1.6448536269514722);
       out << YAML::Key << "at_bound" << YAML::Value << e.at_bound;
       EmitKeyFloat(out, e.at_bound == "lower" ? "upper_95" : "lower_95", e.limit_95);
     }

@@ -132,7 +132,8 @@ TEST(GoldenLog, AMotorWithoutLagIsAResultAtItsBound) {
   const std::string file = WriteTemp(FormatIdentifyYaml(r, {}));
   const YAML::Node written = YAML::LoadFile(file);
   EXPECT_EQ(written["parameters"]["actuator.time_constant"]["at_bound"].as<std::string>(), "lower");
-  EXPECT_FALSE(written["parameters"]["actuator.time_constant"]["std"]);
+  // The format's std beside it: the half-normal's whose 95 % point is the limit.
+  EXPECT_NEAR(written["parameters"]["actuator.time_constant"]["std"].as<double>(), lag->limit_95 / 1.6448536269514722, 1e-18);
   EXPECT_EQ(ReadIdentifiedRobot(file).time_constant.value(), 0);
   const IdentifiedDistribution drawn = ReadIdentifiedDistribution(file, 1);
   for (int p : drawn.params) EXPECT_NE(p, kActuatorTau);  // applied as it is, not drawn

@@ -30,6 +30,10 @@ std::function<int()> AddCompareCommand(CLI::App& app) {
     SetLanes(*lanes);
     InstallInterruptHandlers();
     const CompareResult r = CompareControllers(*o);
+    if (r.interrupted) {
+      std::cerr << "twbmr: compare interrupted; no table written (run it again: each seed's folder resumes from its checkpoint)\n";
+      return InterruptExitStatus();
+    }
     MakeDirectories(o->out, "output");
     WriteFileAtomically(o->out + "/compare.csv", FormatCompareCsv(r));
     WriteFileAtomically(o->out + "/compare.yaml", FormatCompareStudy(ToCompareStudy(r, o->job)));

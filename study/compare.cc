@@ -103,7 +103,10 @@ CompareResult CompareControllers(const CompareSpec& spec) {
     }
     std::vector<std::vector<double>> values(result.rows.size());
     for (const SeedRow& r : rows) {
-      if (r.outcome.result.interrupted) throw InputError("compare: interrupted; nothing is written");
+      if (r.outcome.result.interrupted) {
+        result.interrupted = true;
+        return result;
+      }
       values[0].push_back(r.outcome.result.final_cost);
       std::size_t row = 1;
       for (const std::string& sc : scenarios) {

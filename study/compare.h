@@ -43,6 +43,7 @@ struct CompareResult {
   std::vector<std::string> controllers;
   std::vector<unsigned long long> seeds;
   std::vector<CompareRow> rows;
+  bool interrupted = false;  // a signal stopped a tuning: the table is incomplete and not to be written
 };
 
 // The job as controller `type` (ftsmc or hsmc) tunes it: every scenario that

@@ -3,13 +3,10 @@
 // profile's curvature gives the latency's spread, and its slope in each
 // estimate their covariance (docs/identification.md).
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <iostream>
 #include <cmath>
-#include <exception>
 #include <optional>
-#include <thread>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -18,6 +15,7 @@
 #include "identify/fit.h"
 #include "identify/identifier.h"
 #include "identify/misfit.h"
+#include "identify/parallel_fits.h"
 #include "objectives/identify_residuals.h"
 #include "objectives/savitzky_golay.h"
 #include "objectives/wheel_torques.h"
@@ -63,25 +61,9 @@ std::vector<IdentifyResult> FitEveryDelay(const PlantParams& nominal, const Iden
   IdentifySpec warm = WarmStart(nominal, spec, log, progress, &at_zero);
   warm.max_iterations = std::min(spec.max_iterations, kCandidateIterations);
   if (at_zero) fits[0] = *at_zero;
-  std::vector<std::exception_ptr> errors(n);
-  std::atomic<int> next{at_zero ? 1 : 0};
-  const auto work = [&] {
-    for (int d = next++; d < n; d = next++) {
-      try {
-        fits[d] = FitAtDelay(nominal, warm, AlignReadings(log, d, spec.latency_max), false, false);
-      } catch (...) {
-        errors[d] = std::current_exception();
-      }
-    }
-  };
-  const int threads = std::max(1, std::min<int>(n, static_cast<int>(std::thread::hardware_concurrency())));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  RunFitsInParallel(at_zero ? 1 : 0, n, [&](int d) {
+    fits[d] = FitAtDelay(nominal, warm, AlignReadings(log, d, spec.latency_max), false, false);
+  });
   return fits;
 }
 

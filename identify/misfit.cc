@@ -1,12 +1,11 @@
 #include "identify/misfit.h"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "identify/fit.h"
+#include "identify/parallel_fits.h"
 
 namespace twbmr {
 namespace {
@@ -48,25 +47,16 @@ std::vector<FreeingGain> GainsOfFreeing(const PlantParams& nominal, const Identi
     if (!IsFree(spec, p) && PlantParamAt(fit.plant, p) >= 0) candidates.push_back(p);
   }
   std::vector<FreeingGain> gains(candidates.size());
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < candidates.size(); i = next++) {
-      gains[i] = {candidates[i], fit.final_cost, 0};
-      try {
-        const IdentifyResult r = FitAtDelay(nominal, WithFreed(spec, fit, candidates[i]), aligned, false, false);
-        gains[i].cost = r.final_cost;
-        gains[i].reduction = fit.final_cost > 0 ? std::max(0.0, 1 - r.final_cost / fit.final_cost) : 0;
-      } catch (const std::exception&) {
-        // A parameter that cannot be freed here (too few rows, say) explains nothing.
-      }
+  RunFitsInParallel(0, static_cast<int>(candidates.size()), [&](int i) {
+    gains[i] = {candidates[i], fit.final_cost, 0};
+    try {
+      const IdentifyResult r = FitAtDelay(nominal, WithFreed(spec, fit, candidates[i]), aligned, false, false);
+      gains[i].cost = r.final_cost;
+      gains[i].reduction = fit.final_cost > 0 ? std::max(0.0, 1 - r.final_cost / fit.final_cost) : 0;
+    } catch (const std::exception&) {
+      // A parameter that cannot be freed here (too few rows, say) explains nothing.
     }
-  };
-  const int threads = std::max(1, std::min<int>(static_cast<int>(candidates.size()),
-                                                static_cast<int>(std::thread::hardware_concurrency())));
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
+  });
   std::stable_sort(gains.begin(), gains.end(), [](const FreeingGain& a, const FreeingGain& b) { return a.reduction > b.reduction; });
   return gains;
 }

@@ -1,7 +1,6 @@
 #include "tuner/stage_steps.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <memory>
@@ -92,8 +91,10 @@ std::vector<StartResult> SearchRound(const std::vector<std::vector<OptimizerSpec
   return results;
 }
 
-// Successive halving stops at this many starts: fewer would leave the
-// lanes of a batch, and the cores, mostly idle in its last rounds.
+// Successive halving goes on until this many starts are left. One: the
+// deepest last round, which made the paper job's final cost the least
+// dependent on its seed (docs/search.md), though it searches one point at a
+// time and leaves the other lanes and cores idle.
 constexpr std::size_t kFewestStarts = 1;
 
 // Round 0 of successive halving: the optimizers on half their budgets (at

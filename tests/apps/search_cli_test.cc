@@ -43,7 +43,8 @@ TEST(Search, SuccessiveHalvingRacesTheStartsWithinTheStagesBudget) {
   EXPECT_NE(r.output.find("stage balancing: 4 starts, best "), std::string::npos) << r.output;
   const CsvTable starts = ReadCsvTable(dir + "/starts.csv");
   ASSERT_EQ(starts.rows.size(), 4u);
-  // 4 starts: round 0 all, round 1 the better 2, round 2 the best: rounds 3, 3, 2, 2... in some order.
+  // 4 starts: round 0 all, round 1 the better 2, round 2 the best of those: two starts
+  // ran 1 round, one 2 and the survivor 3.
   std::vector<int> rounds;
   for (const auto& row : starts.rows) rounds.push_back(std::stoi(row[Column(starts, "rounds")]));
   std::sort(rounds.begin(), rounds.end());

@@ -26,6 +26,9 @@ std::function<int()> AddBenchCommand(CLI::App& app) {
   sub->add_option("--batch-size", o->batch_size, "Tasks in each of --batches")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_flag("--tune", o->tune, "Time the job's tuning with 1 and 2 threads: evaluations per second and speedup");
   AddLanesOption(sub, &o->lanes);
+  sub->add_option("--export", o->export_gains,
+                  "Time the step of the C controller `export --format c` writes for this gain file (double and float)");
+  sub->add_option("--cc", o->cc, "With --export: the C compiler")->capture_default_str();
   return [o] {
     SetLanes(o->lanes);
     return RunBench(*o);

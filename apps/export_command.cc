@@ -1,14 +1,18 @@
-// twbmr export GAINS --format ros2|json|cpp [--job JOB] [--plant FILE] [--node NAME] [--out FILE]
-#include <filesystem>
+// twbmr export GAINS --format ros2|json|cpp|c [--job JOB] [--plant FILE] [--node NAME] [--out FILE|DIR]
+//   [--precision double|float] [--check [--cc CC]]
+#include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "apps/command.h"
 #include "base/input_error.h"
 #include "io/atomic_file.h"
-#include "io/file_hash.h"
+#include "io/c_controller.h"
 #include "io/gain_export.h"
-#include "io/job_reader.h"
+#include "verify/export_check.h"
 
 namespace twbmr {
 namespace {
@@ -20,48 +24,81 @@ struct ExportOptions {
   std::string plant;
   std::string node = "twbmr_controller";
   std::string out;
+  std::string precision = "double";
+  bool check = false;
+  std::string cc;
 };
 
-// The job the options come from: --job, else the one the gain file names,
-// which must still be the file the set was tuned on.
-std::string JobOf(const ExportOptions& o, const GainFile& set) {
-  if (!o.job.empty()) return o.job;
-  if (set.job.empty()) {
-    throw InputError(o.gains + ": job: missing; pass --job JOB for the controller options and the plant");
-  }
-  if (!std::filesystem::exists(set.job)) {
-    throw InputError(o.gains + ": job: '" + set.job + "' not found from here; pass --job JOB");
-  }
-  if (!set.job_hash.empty() && HashFile(set.job) != set.job_hash) {
-    throw InputError(o.gains + ": job_hash: " + set.job + " has changed since the set was tuned (" + set.job_hash +
-                     ", now " + HashFile(set.job) + "); pass --job JOB to export with it anyway");
-  }
-  return set.job;
+// The compiler of --check: --cc, else $CC, else cc.
+std::string Compiler(const ExportOptions& o) {
+  if (!o.cc.empty()) return o.cc;
+  const char* cc = std::getenv("CC");
+  return cc && *cc ? cc : "cc";
 }
 
-DeployedController Deploy(const ExportOptions& o) {
-  DeployedController c;
-  c.set = ReadGainFile(o.gains);
-  c.job_file = JobOf(o, c.set);
-  Job job = LoadJob(c.job_file, o.plant);
-  ApplyGainFileOptions(c.set, &job);
-  c.controller = job.controller;
-  c.job_hash = HashFile(c.job_file);
-  // The model the set was tuned on (an identified plant, say) unless --plant.
-  c.plant = o.plant.empty() && c.set.plant ? *c.set.plant : job.plant;
-  return c;
+// --check: the generated code compiled and replayed against the simulator.
+// Exit 0 when every torque agrees to 1e-9 (double), 1 when it does not or
+// the code does not compile, 3 when no compiler could be started.
+int CheckExport(const ExportOptions& o, const DeployedController& c, const Job& job, CPrecision precision) {
+  const std::string compiler = Compiler(o);
+  const ExportCheck check = CheckCController(c, job, o.node, precision, StrictC99(compiler));
+  if (!check.compiled) {
+    std::cerr << "twbmr: check: " << check.problem << "\n";
+    return check.problem.find("not found") != std::string::npos ? 3 : 1;
+  }
+  if (!check.problem.empty()) {
+    std::cerr << "twbmr: check: " << check.problem << "\n";
+    return 1;
+  }
+  constexpr double kTolerance = 1e-9;  // relative, or N m below 1 N m
+  std::cout << "scenario,rows,max_torque_difference_Nm,max_relative\n";
+  for (const ScenarioReplay& s : check.scenarios) {
+    std::cout << s.scenario << "," << s.rows << "," << fmt::format("{:.3e},{:.3e}", s.max_difference, s.max_relative) << "\n";
+  }
+  std::cerr << fmt::format("checked {} ({} with {} -std=c99 -Wall -Wextra -Werror -pedantic) against the simulator on {} "
+                           "scenarios: largest torque difference {:.3e} N m ({:.3e} relative)\n",
+                           o.node, CRealType(precision), compiler, check.scenarios.size(), check.MaxDifference(),
+                           check.MaxRelative());
+  if (precision == CPrecision::kDouble && check.MaxRelative() > kTolerance) {
+    std::cerr << "twbmr: check: NOT met: the exported controller differs from the simulator's by more than 1e-9\n";
+    return 1;
+  }
+  return 0;
+}
+
+int RunCExport(const ExportOptions& o) {
+  CPrecision precision{};
+  if (!ParseCPrecision(o.precision, &precision)) {
+    throw InputError("--precision: expected double or float, got '" + o.precision + "'");
+  }
+  if (o.out.empty() || o.out == "-") throw InputError("--out: --format c writes two files: name their folder");
+  Job job;
+  const DeployedController c = DeployGainFile(o.gains, o.job, o.plant, &job);
+  const CController code = FormatCController(c, o.node, precision);
+  MakeDirectories(o.out, "output");
+  const std::string header = o.out + "/" + o.node + ".h", source = o.out + "/" + o.node + ".c";
+  RequireRegularOrAbsent(header);
+  RequireRegularOrAbsent(source);
+  WriteFileAtomically(header, code.header);
+  WriteFileAtomically(source, code.source);
+  std::cerr << "exported " << o.gains << " as C (" << o.precision << ") to " << header << " and " << source << "\n";
+  return o.check ? CheckExport(o, c, job, precision) : 0;
 }
 
 int RunExport(const ExportOptions& o) {
-  ExportFormat format{};
-  if (!ParseExportFormat(o.format, &format)) {
-    throw InputError("--format: expected ros2, json or cpp, got '" + o.format + "'");
-  }
   const std::string problem = ExportNameProblem(o.node);
   if (!problem.empty()) {
-    throw InputError("--node: '" + o.node + "' " + problem + "; it names the ROS 2 node and the header's namespace");
+    throw InputError("--node: '" + o.node + "' " + problem +
+                     "; it names the ROS 2 node, the header's namespace and the C code's prefix");
   }
-  const std::string text = FormatExport(Deploy(o), format, o.node);
+  if (o.format == "c") return RunCExport(o);
+  if (o.check) throw InputError("--check: only --format c is compiled and checked");
+  ExportFormat format{};
+  if (!ParseExportFormat(o.format, &format)) {
+    throw InputError("--format: expected ros2, json, cpp or c, got '" + o.format + "'");
+  }
+  Job job;
+  const std::string text = FormatExport(DeployGainFile(o.gains, o.job, o.plant, &job), format, o.node);
   if (o.out.empty() || o.out == "-") {
     std::cout << text;
   } else {
@@ -75,14 +112,19 @@ int RunExport(const ExportOptions& o) {
 
 std::function<int()> AddExportCommand(CLI::App& app) {
   auto o = std::make_shared<ExportOptions>();
-  CLI::App* sub = app.add_subcommand("export", "Write a gain set as ROS 2 parameters, JSON or a C++ header");
+  CLI::App* sub =
+      app.add_subcommand("export", "Write a gain set as ROS 2 parameters, JSON, a C++ header or the whole controller in C");
   sub->add_option("GAINS", o->gains, "Gain set file (YAML), e.g. reports/robot/gains.yaml")->required();
-  sub->add_option("--format", o->format, "ros2 | json | cpp")->required();
+  sub->add_option("--format", o->format, "ros2 | json | cpp | c (NAME.h and NAME.c in the folder --out)")->required();
   sub->add_option("--job", o->job, "Job whose controller options to export; default: the one the gain file names");
   sub->add_option("--plant", o->plant,
                   "Nominal plant from this file's plant: mapping; default: the plant the set was tuned on");
   sub->add_option("--node", o->node, "ROS 2 node name, also the header's namespace (default twbmr_controller)");
-  sub->add_option("--out", o->out, "Write here (default, and -: standard output)");
+  sub->add_option("--out", o->out, "Write here (default, and -: standard output); for --format c, the folder");
+  sub->add_option("--precision", o->precision, "--format c: double (default) or float");
+  sub->add_flag("--check", o->check,
+                "--format c: compile the code and compare its torques with the simulator's on every scenario of the job");
+  sub->add_option("--cc", o->cc, "--check's C compiler (default: $CC, else cc)");
   return [o] { return RunExport(*o); };
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "core/gains.h"
 #include "core/lowpass.h"
@@ -14,6 +15,15 @@
 namespace twbmr {
 
 enum class ControllerType { kFtsmc, kHsmc };
+
+// The names jobs and gain files give the controllers.
+inline const char* ControllerTypeName(ControllerType t) { return t == ControllerType::kFtsmc ? "ftsmc" : "hsmc"; }
+// ftsmc or hsmc; false for anything else.
+inline bool ParseControllerType(const std::string& name, ControllerType* out) {
+  if (name != "ftsmc" && name != "hsmc") return false;
+  *out = name == "ftsmc" ? ControllerType::kFtsmc : ControllerType::kHsmc;
+  return true;
+}
 
 struct ControllerOptions {
   ControllerType type = ControllerType::kFtsmc;

@@ -1,24 +1,15 @@
-// A tuned controller written where it runs (`twbmr export`): a ROS 2
-// parameter file, the same parameters as JSON, or a C++ header for firmware.
+// A tuned controller's parameters written where it runs (`twbmr export`): a
+// ROS 2 parameter file, the same parameters as JSON, or a C++ header of
+// constants for firmware (io/c_controller.h writes the whole controller).
 // Every number is written as shortest round-trip digits, so that each reads
 // back to the very double the gain file holds.
 #pragma once
 
 #include <string>
 
-#include "core/controller.h"
-#include "core/plant_params.h"
-#include "io/gain_file.h"
+#include "io/deployed_controller.h"
 
 namespace twbmr {
-
-// What a deployed controller needs: the gains, its options, its model.
-struct DeployedController {
-  GainFile set;                   // the gains and where they came from
-  ControllerOptions controller;   // the job's, with the set's options applied
-  PlantParams plant;              // the controller's nominal model
-  std::string job_file, job_hash; // the job the options came from, hashed now
-};
 
 enum class ExportFormat { kRos2, kJson, kCpp };
 

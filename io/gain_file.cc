@@ -38,6 +38,7 @@ std::string FormatGainFile(const GainFile& file, const std::string& comment) {
   EmitGains(out, file.gains);
   if (file.HasOptions()) {
     out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    if (file.type) out << YAML::Key << "type" << YAML::Value << ControllerTypeName(*file.type);
     if (file.boundary_layer) EmitKeyFloat(out, "boundary_layer", *file.boundary_layer);
     if (file.eps) EmitKeyFloat(out, "eps", *file.eps);
     if (file.lowpass) EmitLowpass(out, *file.lowpass);
@@ -67,6 +68,12 @@ GainFile ReadGainFile(const std::string& path) {
   if (root.Has("controller")) {
     MapReader c = root.Map("controller");
     double value = 0;
+    std::string type;
+    if (c.Read("type", &type)) {
+      ControllerType t{};
+      if (!ParseControllerType(type, &t)) c.Fail("type", "expected ftsmc or hsmc, got '" + type + "'");
+      file.type = t;
+    }
     if (c.Read("boundary_layer", &value)) {
       RequireNonNegative(c, "boundary_layer", value);
       file.boundary_layer = value;
@@ -102,6 +109,14 @@ void ApplyControllerOptions(const GainSet& set, Job* job, const std::string& sou
 }
 
 void ApplyGainFileOptions(const GainFile& file, Job* job) {
+  // A set of another controller than the job's (an HSMC set of a
+  // comparison) runs that controller wherever the job runs its own.
+  if (file.type && *file.type != job->controller.type) {
+    for (Scenario& sc : job->scenarios) {
+      if (sc.controller.type == job->controller.type) sc.controller.type = *file.type;
+    }
+    job->controller.type = *file.type;
+  }
   GainSet set{file.gains, job->controller.boundary_layer, job->controller.eps, job->controller.lowpass};
   if (file.boundary_layer) set.boundary_layer = *file.boundary_layer;
   if (file.eps) set.eps = *file.eps;

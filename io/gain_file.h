@@ -19,14 +19,15 @@ namespace twbmr {
 struct GainFile {
   std::string path;
   Gains gains;
-  std::optional<double> boundary_layer;  // controller: options, when the file sets them
+  std::optional<ControllerType> type;    // controller: options, when the file sets them
+  std::optional<double> boundary_layer;
   std::optional<double> eps;
   std::optional<LowpassCutoffs> lowpass;  // the measurement filter's cutoffs (Hz), when the file sets them
   std::optional<PlantParams> plant;  // the nominal model it was tuned on (`plant:`)
   // Provenance as written by `twbmr tune` (empty where the file has none).
   std::string job, job_hash, cost;
 
-  bool HasOptions() const { return boundary_layer || eps || lowpass; }
+  bool HasOptions() const { return type || boundary_layer || eps || lowpass; }
 };
 
 // Emits {kx: ..., ..., zeta: ...} as the current value.

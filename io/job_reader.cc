@@ -22,8 +22,8 @@ void RequireOddPositive(MapReader& r, const std::string& key, int value) {
 ControllerType ReadControllerType(MapReader& r, ControllerType base) {
   std::string type;
   if (!r.Read("type", &type)) return base;
-  if (type == "ftsmc") return ControllerType::kFtsmc;
-  if (type == "hsmc") return ControllerType::kHsmc;
+  ControllerType t{};
+  if (ParseControllerType(type, &t)) return t;
   r.Fail("type", "expected ftsmc or hsmc, got '" + type + "'");
 }
 

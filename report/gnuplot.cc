@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "base/private_folder.h"
 #include "base/program.h"
 #include "io/atomic_file.h"
 
@@ -27,28 +28,6 @@ namespace fs = std::filesystem;
 // The folder figures are drawn into: a variable the script reads, '' (the
 // working directory) when a user runs `gnuplot figures.gp` by hand.
 constexpr const char* kFolderVariable = "twbmr_figures";
-
-// DIR/.gnuplot.XXXXXX, made by mkdtemp (mode 0700, a name no one else holds),
-// removed with what is left in it when the drawing is over.
-class PrivateFolder {
- public:
-  explicit PrivateFolder(const std::string& dir) : path_(dir + "/.gnuplot.XXXXXX") {
-    if (::mkdtemp(path_.data()) == nullptr) {
-      throw InputError(dir + ": cannot write in the output folder: " + std::strerror(errno));
-    }
-  }
-  ~PrivateFolder() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  PrivateFolder(const PrivateFolder&) = delete;
-  PrivateFolder& operator=(const PrivateFolder&) = delete;
-  const std::string& path() const { return path_; }
-  std::string name() const { return fs::path(path_).filename().string(); }
-
- private:
-  std::string path_;
-};
 
 std::string LogTail(const std::string& log, int lines) {
   std::ifstream in(log);
@@ -112,7 +91,7 @@ std::string FileStem(const std::string& name) {
 std::string RunGnuplot(const std::string& dir, const std::string& script) {
   WriteFileAtomically(dir + "/figures.gp", script);
   RequireRegularOrAbsent(dir + "/gnuplot.log");
-  const PrivateFolder drawing(dir);
+  const PrivateFolder drawing(dir, ".gnuplot");
   const std::string log = drawing.path() + "/gnuplot.log";
   const int log_fd = OpenRegularFile(log, O_WRONLY | O_CREAT | O_TRUNC);
   if (log_fd < 0) throw InputError(log + ": cannot write: " + std::strerror(errno));

@@ -21,6 +21,8 @@
 #include "io/log_csv.h"
 #include "io/job_reader.h"
 #include "tuner/tuner.h"
+#include "io/deployed_controller.h"
+#include "verify/export_check.h"
 
 namespace twbmr {
 namespace {
@@ -91,9 +93,27 @@ int RunBatchBench(const BenchSpec& o) {
   return 0;
 }
 
+// The exported C controller's step, in double and float, compiled with -O2
+// in strict C99, timed over repeated replays of every scenario of its job.
+int RunExportBench(const BenchSpec& o) {
+  Job job;
+  const DeployedController c = DeployGainFile(o.export_gains, "", "", &job);
+  constexpr int kRepeats = 20;
+  for (const CPrecision precision : {CPrecision::kDouble, CPrecision::kFloat}) {
+    const ExportCheck check = CheckCController(c, job, "bench_node", precision, StrictC99(o.cc), kRepeats);
+    if (!check.problem.empty()) throw InputError("bench --export: " + check.problem);
+    long long rows = 0;
+    for (const ScenarioReplay& s : check.scenarios) rows += s.rows;
+    std::cout << fmt::format("{0}_steps: {1}\n{0}_ns_per_step: {2:.1f}\n{0}_max_torque_difference_Nm: {3:.3e}\n",
+                             CRealType(precision), rows * kRepeats, 1e9 * check.seconds_per_step, check.MaxDifference());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int RunBench(const BenchSpec& o) {
+  if (!o.export_gains.empty()) return RunExportBench(o);
   if (o.batches > 0) return RunBatchBench(o);
   if (ProcessCount() > 1) throw InputError("bench: under MPI only --batches runs (the others time one process)");
   if (!o.search.empty()) return RunSearchBench(o.search, o.out, o.threads, false, o.problems, o.strategies);

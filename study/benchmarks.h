@@ -27,6 +27,8 @@ struct BenchSpec {
   int batches = 0;     // time this many empty batches through the batch evaluator
   int batch_size = 8;  // tasks in each
   int lanes = 0;       // runs per vector; 0: the machine's width
+  std::string export_gains;  // time the C controller `export --format c` writes for this gain file
+  std::string cc = "cc";     // and compile it with this compiler
 };
 
 // Runs the benchmark the spec asks for and prints its figures, one

@@ -23,8 +23,8 @@ constexpr int kResamples = 4000;
 constexpr std::uint64_t kBootstrapSeed = 1;
 
 ControllerType ParseType(const std::string& type) {
-  if (type == "ftsmc") return ControllerType::kFtsmc;
-  if (type == "hsmc") return ControllerType::kHsmc;
+  ControllerType t{};
+  if (ParseControllerType(type, &t)) return t;
   throw InputError(fmt::format("--controllers: unknown controller '{}' (ftsmc or hsmc)", type));
 }
 

@@ -49,6 +49,7 @@ add_custom_command(OUTPUT ${TWBMR_EXPORTED_HEADER}
   COMMENT "twbmr export --format cpp (tests/data/export)")
 twbmr_test(export_header_test twbmr::io io/export_header_test.cc ${TWBMR_EXPORTED_HEADER})
 target_include_directories(export_header_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+twbmr_test(export_c_test twbmr::verify verify/export_c_test.cc)
 twbmr_test(batch_evaluator_test twbmr::io batch/batch_evaluator_test.cc)
 target_link_libraries(batch_evaluator_test PRIVATE twbmr::batch)
 twbmr_test(tuner_test twbmr::tuner tuner/tuner_test.cc)

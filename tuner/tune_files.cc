@@ -56,7 +56,9 @@ std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job&
   // The options the set was tuned with: a gain file carries them (commands
   // that read it apply them), since a set tuned with a boundary layer is not
   // the same controller without one.
+  // An HSMC set says so: commands that read it run HSMC where its job runs FTSMC.
   out << YAML::Key << "controller" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (job.controller.type == ControllerType::kHsmc) out << YAML::Key << "type" << YAML::Value << "hsmc";
   EmitKeyFloat(out, "boundary_layer", r.best_set.boundary_layer);
   EmitKeyFloat(out, "eps", r.best_set.eps);
   EmitLowpass(out, r.best_set.lowpass);

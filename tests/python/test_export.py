@@ -3,6 +3,8 @@ JSON read by Python's json, each value the gain file's or the job's to the
 bit. (The C++ header is compiled by tests/io/export_header_test.cc.)"""
 import json
 import math
+import os
+import subprocess
 
 import pytest
 import yaml
@@ -28,6 +30,10 @@ def expected_parameters(source):
     # The filter: the gain file's cutoffs, and each one's coefficient for the job's Ts.
     p["lowpass_a"] = {ch: 1 - math.exp(-2 * math.pi * f * p["Ts"]) for ch, f in p["lowpass"].items()}
     p["plant"] = {**PLANT_DEFAULTS, **gains["plant"]}
+    # The loop the set was tuned against: this job has neither sensors nor a motor lag.
+    assert "sensors" not in job and "actuator" not in job
+    p["tuned_against"] = {"delay": 0, "lag": 0.0,
+                          "bias": {ch: 0.0 for ch in ["x", "y", "beta", "alpha", "v", "alpha_dot", "beta_dot"]}}
     return p
 
 
@@ -93,8 +99,23 @@ def test_the_tuned_job_is_found_and_its_hash_checked(source, cli, tmp_path):
     assert not out.exists()
 
 
+def test_the_tuned_job_is_found_from_any_folder(source, tmp_path):
+    """The gain file names its job relative to where tune ran: export finds it
+    from the gain file's folder up, wherever it is run from."""
+    exe = os.environ["TWBMR_EXE"]
+    done = subprocess.run([exe, "export", str(source / "reports/robot/gains.yaml"), "--format", "c", "--node", "bal",
+                           "--out", "c"], cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    header = (tmp_path / "c" / "bal.h").read_text()
+    assert "the job the set was tuned on" in header
+    assert "#define bal_TUNED_DELAY 2" in header and "#define bal_TUNED_LAG 0.005" in header
+
+
 @pytest.mark.parametrize("args,problem", [
-    (["--format", "xml"], "--format: expected ros2, json or cpp, got 'xml'"),
+    (["--format", "xml"], "--format: expected ros2, json, cpp or c, got 'xml'"),
+    (["--format", "c"], "--out: --format c writes two files: name their folder"),
+    (["--format", "ros2", "--check"], "--check: only --format c is compiled and checked"),
+    (["--format", "c", "--precision", "half", "--out", "x"], "--precision: expected double or float, got 'half'"),
     (["--format", "ros2", "--node", "my-node"], "--node: 'my-node' is not"),
     (["--format", "ros2", "--job", "no/such.yaml"], "no/such.yaml"),
 ])

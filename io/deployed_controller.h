@@ -1,0 +1,47 @@
+// A gain set made ready to deploy (`twbmr export`): its gains, the options
+// and nominal model of its job, and the loop it was tuned against.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "core/controller.h"
+#include "core/plant_params.h"
+#include "io/gain_file.h"
+#include "job/job.h"
+
+namespace twbmr {
+
+// The loop a set was tuned against, for the firmware side to compare with
+// its robot: over the job's scenarios, the longest sensor delay and motor
+// lag, and per channel the sensors' bias where every scenario agrees, else
+// the largest magnitude (differs names the channels that differ).
+struct TunedAgainst {
+  int delay = 0;                          // samples
+  double lag = 0;                         // s, the motor's time constant
+  std::array<double, kStateSize> bias{};  // in the state's order and units
+  std::string differs;                    // "alpha: balance 0.005, track -0.005", or ""
+};
+TunedAgainst TunedAgainstOf(const Job& job);
+
+// What a deployed controller needs: the gains, its options, its model.
+struct DeployedController {
+  GainFile set;                   // the gains and where they came from
+  ControllerOptions controller;   // the job's, with the set's options applied
+  PlantParams plant;              // the controller's nominal model
+  std::string job_file, job_hash; // the job the options came from, hashed now
+  TunedAgainst tuned;             // the loop the job tuned the set against
+};
+
+// Where the gain file and the job came from, in one line (a comment of every export).
+std::string ExportProvenance(const DeployedController& c);
+
+// The set of the gain file with its job: job_file when given, else the one
+// the gain file names, looked for as written, then from the gain file's
+// folder and each folder above it, and accepted only where it still hashes
+// to the recorded job_hash. plant_file, when given, replaces the nominal
+// model. The job read, with the set's options applied, goes to job.
+DeployedController DeployGainFile(const std::string& gain_file, const std::string& job_file,
+                                  const std::string& plant_file, Job* job);
+
+}  // namespace twbmr

@@ -1,0 +1,216 @@
+#include "verify/export_check.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include <fmt/format.h>
+
+#include "base/input_error.h"
+#include "base/private_folder.h"
+#include "base/program.h"
+#include "core/simulator.h"
+#include "io/atomic_file.h"
+
+namespace twbmr {
+namespace {
+
+// The replay driver: per run an int row count, then rows of 13 doubles
+// (reading, reference); it writes T_L, T_R per row as doubles. With a third
+// argument R it then steps through all rows R more times and prints the
+// seconds per step. It allocates; the controller does not.
+const char* kDriver = R"(#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "$N.h"
+
+static double replay(const double *rows, const int *counts, int runs, FILE *out) {
+  double sum = 0;
+  int r, k, i;
+  for (r = 0; r < runs; ++r) {
+    $N_state s;
+    $N_init(&s);
+    for (k = 0; k < counts[r]; ++k, rows += 13) {
+      $R reading[7], reference[6], t[2];
+      double torque[2];
+      for (i = 0; i < 7; ++i) reading[i] = ($R)rows[i];
+      for (i = 0; i < 6; ++i) reference[i] = ($R)rows[7 + i];
+      $N_step(&s, reading, reference, t);
+      torque[0] = t[0];
+      torque[1] = t[1];
+      sum += torque[0];
+      if (out && fwrite(torque, sizeof torque, 1, out) != 1) exit(3);
+    }
+  }
+  return sum;
+}
+
+int main(int argc, char **argv) {
+  FILE *in, *out;
+  double *rows = 0;
+  int *counts = 0;
+  int runs = 0, count, total = 0;
+  if (argc < 3) return 2;
+  in = fopen(argv[1], "rb");
+  out = fopen(argv[2], "wb");
+  if (!in || !out) return 2;
+  while (fread(&count, sizeof count, 1, in) == 1) {
+    counts = (int *)realloc(counts, sizeof(int) * (size_t)(runs + 1));
+    rows = (double *)realloc(rows, sizeof(double) * 13 * (size_t)(total + count));
+    if (!counts || !rows) return 3;
+    if (fread(rows + 13 * (size_t)total, sizeof(double) * 13, (size_t)count, in) != (size_t)count) return 3;
+    counts[runs++] = count;
+    total += count;
+  }
+  replay(rows, counts, runs, out);
+  if (fclose(out) != 0) return 3;
+  if (argc > 3) {
+    const int repeats = atoi(argv[3]);
+    int i;
+    double sum = 0;
+    const clock_t start = clock();
+    for (i = 0; i < repeats; ++i) sum += replay(rows, counts, runs, 0);
+    printf("%.6e %g\n", (double)(clock() - start) / CLOCKS_PER_SEC / ((double)repeats * total), sum);
+  }
+  free(rows);
+  free(counts);
+  return 0;
+}
+)";
+
+std::string Filled(std::string code, const std::string& name, CPrecision precision) {
+  for (std::size_t at = code.find("$N"); at != std::string::npos; at = code.find("$N", at)) code.replace(at, 2, name);
+  for (std::size_t at = code.find("$R"); at != std::string::npos; at = code.find("$R", at)) {
+    code.replace(at, 2, CRealType(precision));
+  }
+  return code;
+}
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Runs argv in dir with its output to dir/log; "" when it exited 0, else why, with the log.
+std::string Run(const std::vector<std::string>& argv, const std::string& dir, const std::string& log) {
+  const std::string path = dir + "/" + log;
+  const int fd = OpenRegularFile(path, O_WRONLY | O_CREAT | O_TRUNC);
+  if (fd < 0) throw InputError(path + ": cannot write: " + std::strerror(errno));
+  const ProgramResult result = RunProgram(argv, dir, fd);
+  ::close(fd);
+  if (result.started && result.exit_status == 0) return "";
+  std::string output = ReadAll(path);
+  if (output.size() > 4000) output = output.substr(0, 4000) + "\n...";
+  return result.problem + (output.empty() ? "" : ":\n" + output);
+}
+
+// The scenario as the exported controller runs it: its plant, sensors and
+// motor, with the deployed controller's options (the plant's substeps kept).
+Scenario WithDeployedController(const Scenario& sc, const ControllerOptions& deployed) {
+  Scenario s = sc;
+  s.controller = deployed;
+  s.controller.substeps = sc.controller.substeps;
+  return s;
+}
+
+template <class T>
+void AppendRaw(std::string* bytes, const T& value) {
+  bytes->append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+}  // namespace
+
+CompileCommand StrictC99(const std::string& compiler) {
+  return {compiler, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2"};
+}
+
+CompileCommand AsCpp11(const std::string& compiler) {
+  return {compiler, "-std=c++11", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-x", "c++"};
+}
+
+double ExportCheck::MaxRelative() const {
+  double m = 0;
+  for (const ScenarioReplay& s : scenarios) m = std::max(m, s.max_relative);
+  return m;
+}
+
+double ExportCheck::MaxDifference() const {
+  double m = 0;
+  for (const ScenarioReplay& s : scenarios) m = std::max(m, s.max_difference);
+  return m;
+}
+
+ExportCheck CheckCController(const DeployedController& c, const Job& job, const std::string& name,
+                             CPrecision precision, const CompileCommand& command, int timing_repeats) {
+  const char* tmp = std::getenv("TMPDIR");
+  const PrivateFolder folder(tmp && *tmp ? tmp : "/tmp", "twbmr-export");
+  const std::string& dir = folder.path();
+  const CController code = FormatCController(c, name, precision);
+  WriteFileAtomically(dir + "/" + name + ".h", code.header);
+  WriteFileAtomically(dir + "/" + name + ".c", code.source);
+  WriteFileAtomically(dir + "/replay.c", Filled(kDriver, name, precision));
+
+  ExportCheck check;
+  std::vector<std::vector<Sample>> runs;
+  std::string readings;
+  for (const Scenario& sc : job.scenarios) {
+    if (sc.excitation.active()) continue;  // the simulator adds known torques to the controller's there
+    runs.push_back(RecordRun(c.plant, c.set.gains, WithDeployedController(sc, c.controller)));
+    check.scenarios.push_back({sc.name, static_cast<int>(runs.back().size()), 0, 0});
+    AppendRaw(&readings, static_cast<int>(runs.back().size()));
+    for (const Sample& row : runs.back()) {
+      const State& h = sc.sensors.present ? row.seen : row.s;
+      for (int i = 0; i < kStateSize; ++i) AppendRaw(&readings, h[i]);
+      for (const double r : {row.ref.x_d, row.ref.y_d, row.ref.beta_d, row.ref.V_d, row.ref.V_d_dot, row.ref.beta_dot_d}) {
+        AppendRaw(&readings, r);
+      }
+    }
+  }
+  WriteFileAtomically(dir + "/readings.bin", readings);
+
+  CompileCommand compile = command;
+  for (const char* arg : {"-o", "replay"}) compile.push_back(arg);
+  compile.push_back(name + ".c");
+  compile.push_back("replay.c");
+  for (const char* arg : {"-x", "none", "-lm"}) compile.push_back(arg);
+  check.problem = Run(compile, dir, "compile.log");
+  if (!check.problem.empty()) return check;
+  check.compiled = true;
+  std::vector<std::string> replay = {dir + "/replay", "readings.bin", "torques.bin"};
+  if (timing_repeats > 0) replay.push_back(std::to_string(timing_repeats));
+  check.problem = Run(replay, dir, "replay.log");
+  if (!check.problem.empty()) return check;
+  if (timing_repeats > 0) check.seconds_per_step = std::atof(ReadAll(dir + "/replay.log").c_str());
+
+  const std::string torques = ReadAll(dir + "/torques.bin");
+  std::size_t at = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    for (const Sample& row : runs[r]) {
+      double t[2];
+      if (at + sizeof t > torques.size()) {
+        check.problem = "the replay wrote fewer torques than it was given rows";
+        return check;
+      }
+      std::memcpy(t, torques.data() + at, sizeof t);
+      at += sizeof t;
+      ScenarioReplay& s = check.scenarios[r];
+      for (const auto& [exported, simulated] : {std::pair{t[0], row.control.T_L}, std::pair{t[1], row.control.T_R}}) {
+        // NaN is a singular step: alike when both are, the largest difference when one is.
+        const bool alike = exported == simulated || (std::isnan(exported) && std::isnan(simulated));
+        const double d = alike ? 0.0 : std::isnan(exported - simulated) ? HUGE_VAL : std::abs(exported - simulated);
+        s.max_difference = std::max(s.max_difference, d);
+        s.max_relative = std::max(s.max_relative, d / std::max(1.0, std::abs(simulated)));
+      }
+    }
+  }
+  return check;
+}
+
+}  // namespace twbmr

@@ -19,10 +19,6 @@
 namespace twbmr {
 namespace {
 
-// Verification draws plants the tuning never saw: the tuning's samples are
-// 0 .. n-1 of the job's seed, these are of the seed this far above it.
-constexpr std::uint64_t kVerificationSeedOffset = 1000000;
-
 struct RobustnessCommandOptions {
   std::string job, gains, out, identified;
   int samples = 0;
@@ -48,7 +44,7 @@ int RunRobustnessCommand(const RobustnessCommandOptions& o) {
                                  per_sample * options.samples / 1e9, per_sample / 1e3, criteria.scenarios.size(),
                                  kMaxRobustnessBytes / 1e9, static_cast<long>(kMaxRobustnessBytes / per_sample)));
   }
-  options.seed = o.seed.empty() ? job.uncertainty->seed + kVerificationSeedOffset : ParseSeedOption(o.seed);
+  options.seed = o.seed.empty() ? job.uncertainty->seed : ParseSeedOption(o.seed);
   options.threads = o.threads;
   options.out_dir = o.out;
   options.gains_file = o.gains.empty() ? "(the job's)" : o.gains;
@@ -56,7 +52,7 @@ int RunRobustnessCommand(const RobustnessCommandOptions& o) {
   Uncertainty u = *job.uncertainty;
   u.seed = options.seed;
   InstallInterruptHandlers();
-  CheckDraws(u, job.plant, options.samples, o.job + ": uncertainty");
+  CheckDraws(u, job.plant, options.samples, Stream::kVerification, o.job + ": uncertainty");
   const auto results = RunRobustness(job, gains, criteria, options);
   const bool stopped = AgreeStop();
   if (!IsRootProcess()) return stopped ? InterruptExitStatus() : 0;  // rank 0 alone writes
@@ -91,8 +87,8 @@ std::function<int()> AddRobustnessCommand(CLI::App& app) {
   sub->add_option("--samples", o->samples, "Plant samples per scenario; default: uncertainty.samples")
       ->check(CLI::Range(1, kMaxPlantSamples));
   sub->add_option("--seed", o->seed,
-                  "Plant seed (0 to 2^64-1); default: uncertainty.seed + 1000000, so that verification draws plants "
-                  "the tuning did not see");
+                  "Plant seed (0 to 2^64-1); default: uncertainty.seed. Verification draws plants and noise from "
+                  "its own stream of it, never the tuning's");
   AddThreadsOption(sub, &o->threads, "Threads; default: OpenMP's (the result does not depend on it)");
   sub->add_option("--out", o->out, "Write samples.csv, report.md and its figures here");
   sub->add_flag("--quiet", o->quiet, "No progress line");

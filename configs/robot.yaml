@@ -61,6 +61,15 @@ uncertainty:
     I_C: {relative: {std: 0.3}}
     K:   {relative: {std: 0.3}}
     m_w: {relative: {std: 0.05}}
+  # What a log cannot know and a batch of robots does not share, around each
+  # scenario's own value (the identified one with --identified): the IMU's
+  # pitch bias moves with temperature and mounting (+-0.015 rad covers a
+  # drift of 0.01 rad and a 0.005 rad bias of either sign), the loop's
+  # latency by a sample either way, the motor's lag by 30 %.
+  drift:
+    sensors.bias.alpha: {uniform: {lower: -0.015, upper: 0.015}}
+    sensors.delay: {offsets: [-1, 0, 1], probabilities: [0.25, 0.5, 0.25]}
+    actuator.time_constant: {relative: {std: 0.3}}
 tuning:
   seed: 1
   stages:

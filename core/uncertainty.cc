@@ -39,6 +39,31 @@ bool Simulable(const PlantParams& nominal, const std::vector<std::pair<int, doub
   return true;
 }
 
+double Draw(const ParameterDistribution& d, double base, SplitMix64* rng) {
+  switch (d.kind) {
+    case ParameterDistribution::Kind::kNormal: return d.mean + d.std_dev * rng->Normal();
+    case ParameterDistribution::Kind::kUniform: return d.lower + (d.upper - d.lower) * rng->Uniform();
+    case ParameterDistribution::Kind::kRelative: return base * (1 + d.std_dev * rng->Normal());
+  }
+  return base;
+}
+
+// The drift, after every other draw so that a job without one keeps its samples.
+void DrawDrift(const Drift& drift, SplitMix64* rng, PlantDraw* out) {
+  for (const ParameterDistribution& d : drift.bias) out->bias_offset[static_cast<std::size_t>(d.param - kBiasAlpha)] = Draw(d, 0, rng);
+  if (!drift.delay_offsets.empty()) {
+    double u = rng->Uniform();
+    std::size_t i = 0;
+    while (i + 1 < drift.delay_offsets.size() && u >= drift.delay_probabilities[i]) u -= drift.delay_probabilities[i++];
+    out->delay_offset = drift.delay_offsets[i];
+  }
+  if (drift.lag_std > 0) {
+    do {
+      out->lag_factor = 1 + drift.lag_std * rng->Normal();
+    } while (out->lag_factor <= 0);
+  }
+}
+
 std::vector<std::pair<int, double>> DrawOnce(const Uncertainty& u, const PlantParams& nominal, SplitMix64* rng) {
   std::vector<std::pair<int, double>> drawn;
   for (const IdentifiedDistribution& id : u.identified) {
@@ -47,35 +72,31 @@ std::vector<std::pair<int, double>> DrawOnce(const Uncertainty& u, const PlantPa
     const Eigen::VectorXd theta = id.value + id.scale * (id.cholesky * z);
     for (std::size_t i = 0; i < id.params.size(); ++i) drawn.emplace_back(id.params[i], theta[static_cast<Eigen::Index>(i)]);
   }
-  for (const ParameterDistribution& d : u.parameters) {
-    double v = 0;
-    switch (d.kind) {
-      case ParameterDistribution::Kind::kNormal: v = d.mean + d.std_dev * rng->Normal(); break;
-      case ParameterDistribution::Kind::kUniform: v = d.lower + (d.upper - d.lower) * rng->Uniform(); break;
-      case ParameterDistribution::Kind::kRelative: v = PlantParamAt(nominal, d.param) * (1 + d.std_dev * rng->Normal()); break;
-    }
-    drawn.emplace_back(d.param, v);
-  }
+  for (const ParameterDistribution& d : u.parameters) drawn.emplace_back(d.param, Draw(d, PlantParamAt(nominal, d.param), rng));
   return drawn;
 }
 
 }  // namespace
 
-std::vector<std::pair<int, double>> DrawParameters(const Uncertainty& u, const PlantParams& nominal, int j) {
-  SplitMix64 rng(u.seed + static_cast<std::uint64_t>(j));
+PlantDraw DrawParameters(const Uncertainty& u, const PlantParams& nominal, int j, Stream stream) {
+  SplitMix64 rng(PlantSeed(u.seed, stream, j));
   for (int attempt = 0; attempt <= kMaxRedraws; ++attempt) {
-    std::vector<std::pair<int, double>> drawn = DrawOnce(u, nominal, &rng);
-    const bool possible = std::all_of(drawn.begin(), drawn.end(), [](const auto& d) { return Possible(d.first, d.second); });
-    if (possible && Simulable(nominal, drawn)) return drawn;
+    PlantDraw draw;
+    draw.values = DrawOnce(u, nominal, &rng);
+    const bool possible =
+        std::all_of(draw.values.begin(), draw.values.end(), [](const auto& d) { return Possible(d.first, d.second); });
+    if (!possible || !Simulable(nominal, draw.values)) continue;
+    DrawDrift(u.drift, &rng, &draw);
+    return draw;
   }
   throw std::runtime_error("plant sample " + std::to_string(j) + " was impossible (a non-positive mass, " +
                            "length or inertia, a negative c, K or lag, or a plant whose equations of motion overflow) in " + std::to_string(kMaxRedraws + 1) +
                            " draws; narrow the distributions");
 }
 
-Scenario SampleScenario(const Scenario& sc, const std::vector<std::pair<int, double>>& drawn, int j) {
+Scenario SampleScenario(const Scenario& sc, const PlantDraw& draw, int j, Stream stream) {
   Scenario s = sc;
-  for (const auto& [param, value] : drawn) {
+  for (const auto& [param, value] : draw.values) {
     if (param < kNumPlantParams) {
       PlantParamAt(s.plant, param) = value;
     } else if (param == kActuatorTau) {
@@ -84,8 +105,18 @@ Scenario SampleScenario(const Scenario& sc, const std::vector<std::pair<int, dou
       s.sensors.bias[kBiasStateIndex[param - kBiasAlpha]] = value;
     }
   }
-  s.sensors.seed = sc.sensors.seed + static_cast<std::uint64_t>(j);
+  for (int i = 0; i < kNumBiases; ++i) s.sensors.bias[kBiasStateIndex[i]] += draw.bias_offset[static_cast<std::size_t>(i)];
+  s.sensors.delay = std::max(0, s.sensors.delay + draw.delay_offset);
+  s.actuator.time_constant *= draw.lag_factor;
+  s.sensors.seed = NoiseSeed(sc.sensors.seed, stream, j);
   return s;
+}
+
+std::vector<std::pair<int, double>> RealizedParameters(const Uncertainty& u, const PlantDraw& draw, const Scenario& sampled) {
+  std::vector<std::pair<int, double>> out = draw.values;
+  for (const ParameterDistribution& d : u.drift.bias) out.emplace_back(d.param, sampled.sensors.bias[kBiasStateIndex[d.param - kBiasAlpha]]);
+  if (u.drift.lag_std > 0) out.emplace_back(kActuatorTau, sampled.actuator.time_constant);
+  return out;
 }
 
 std::vector<int> DrawnParameterList(const Uncertainty& u) {
@@ -97,6 +128,8 @@ std::vector<int> DrawnParameterList(const Uncertainty& u) {
     for (int p : id.params) add(p);
   }
   for (const ParameterDistribution& d : u.parameters) add(d.param);
+  for (const ParameterDistribution& d : u.drift.bias) add(d.param);
+  if (u.drift.lag_std > 0) add(kActuatorTau);
   return list;
 }
 

@@ -1,14 +1,19 @@
 // The plants a gain set must serve beyond its nominal one (docs/model.md §11): a
 // multivariate normal from an identification result, then independent
-// distributions per parameter, drawn sample by sample from SplitMix64.
+// distributions per parameter, then the drift of what a log cannot know
+// (sensor biases, the delay, the motor's lag) around each scenario's own
+// value, drawn sample by sample from SplitMix64.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "base/seeds.h"
 #include "core/plant_params.h"
 #include "core/robot_parameters.h"
 #include "core/scenario.h"
@@ -32,11 +37,32 @@ struct ParameterDistribution {
   double lower = 0, upper = 0;   // uniform
 };
 
+// What a log cannot know and a batch of robots does not share, drawn per
+// sample as offsets from each scenario's own value (the job's, or the
+// identified one with --identified): uncertainty.drift.
+struct Drift {
+  std::vector<ParameterDistribution> bias;  // param: a bias (kBiasAlpha ...); normal or uniform, added
+  std::vector<int> delay_offsets;           // sensors.delay: whole samples added (the sum at least 0) ...
+  std::vector<double> delay_probabilities;  // ... each with its probability (summing to 1)
+  double lag_std = 0;                       // actuator.time_constant: times 1 + lag_std z, redrawn until positive
+
+  bool Any() const { return !bias.empty() || !delay_offsets.empty() || lag_std > 0; }
+};
+
 struct Uncertainty {
   int samples = 64;
   std::uint64_t seed = 1;
   std::vector<IdentifiedDistribution> identified;  // none or one
   std::vector<ParameterDistribution> parameters;   // in file order
+  Drift drift;
+};
+
+// One sample's draw: the robot parameters it sets, and its drift.
+struct PlantDraw {
+  std::vector<std::pair<int, double>> values;  // (robot parameter, value), in the order drawn
+  std::array<double, kNumBiases> bias_offset{};  // added to the scenario's bias, by kBiasAlpha + i
+  int delay_offset = 0;                          // samples added to the scenario's delay
+  double lag_factor = 1;                         // times the scenario's motor time constant
 };
 
 // How many times a sample may be drawn again for an impossible plant.
@@ -47,17 +73,22 @@ inline constexpr int kMaxRedraws = 100;
 // read, about a microsecond each.
 inline constexpr int kMaxPlantSamples = 1000000;
 
-// The drawn parameters of plant sample j, as (index, value) pairs in the
-// order they were drawn: the identified ones, then `parameters` in order.
-// nominal gives the relative distributions their base. Throws
-// std::runtime_error after kMaxRedraws impossible plants.
-std::vector<std::pair<int, double>> DrawParameters(const Uncertainty& u, const PlantParams& nominal, int j);
+// Plant sample j of a stream (base/seeds.h): the identified parameters,
+// then `parameters` in order, then the drift. nominal gives the relative
+// distributions their base. Throws std::runtime_error after kMaxRedraws
+// impossible plants.
+PlantDraw DrawParameters(const Uncertainty& u, const PlantParams& nominal, int j, Stream stream);
 
-// Scenario sc run by sample j: the drawn parameters in its true plant (its
-// sensors' biases, its actuator's lag), its sensor noise seeded seed + j.
-Scenario SampleScenario(const Scenario& sc, const std::vector<std::pair<int, double>>& drawn, int j);
+// Scenario sc run by sample j of a stream: the drawn parameters in its true
+// plant (its sensors' biases, its actuator's lag), the drift added to its
+// own bias, delay and lag, and its sensor noise from NoiseSeed.
+Scenario SampleScenario(const Scenario& sc, const PlantDraw& draw, int j, Stream stream);
 
-// The parameters any draw sets, each once, in first-drawn order.
+// What sample run sampled had: the draw's values, with the drifted biases
+// and lag as the run had them (for tables that list a sample's parameters).
+std::vector<std::pair<int, double>> RealizedParameters(const Uncertainty& u, const PlantDraw& draw, const Scenario& sampled);
+
+// The parameters any draw sets or drifts, each once, in first-drawn order.
 std::vector<int> DrawnParameterList(const Uncertainty& u);
 
 }  // namespace twbmr

@@ -262,12 +262,12 @@ TuningSpec ReadTuning(MapReader r, const Job& job) {
 
 std::vector<Scenario> ResolveScenarios(const Job& job, const CostSpec& cost) {
   std::vector<Scenario> out;
-  std::vector<std::vector<std::pair<int, double>>> drawn;
-  for (int j = 0; j < cost.samples; ++j) drawn.push_back(DrawParameters(*job.uncertainty, job.plant, j));
+  std::vector<PlantDraw> drawn;
+  for (int j = 0; j < cost.samples; ++j) drawn.push_back(DrawParameters(*job.uncertainty, job.plant, j, Stream::kTuning));
   for (const std::string& name : cost.scenarios) {
     const Scenario& sc = *job.FindScenario(name);
     if (cost.samples == 0) out.push_back(sc);
-    for (int j = 0; j < cost.samples; ++j) out.push_back(SampleScenario(sc, drawn[j], j));
+    for (int j = 0; j < cost.samples; ++j) out.push_back(SampleScenario(sc, drawn[j], j, Stream::kTuning));
   }
   return out;
 }

@@ -55,13 +55,70 @@ ParameterDistribution ReadDistribution(MapReader r, int param) {
   return d;
 }
 
+// One list of numbers, as long as the YAML list at key (at least one).
+std::vector<double> ReadList(MapReader& r, const std::string& key) {
+  if (!r.Has(key)) r.FailMissing(key);
+  const YAML::Node list = r.Node(key);
+  return ReadNumberList(r, key, list.IsSequence() && list.size() > 0 ? list.size() : 1);
+}
+
+// sensors.delay: {offsets: [-1, 0, 1], probabilities: [0.25, 0.5, 0.25]}.
+void ReadDelayDrift(MapReader r, Drift* drift) {
+  const std::vector<double> offsets = ReadList(r, "offsets");
+  const std::vector<double> p = ReadList(r, "probabilities");
+  if (p.size() != offsets.size()) {
+    r.Fail("probabilities", fmt::format("expected one per offset ({}), got {}", offsets.size(), p.size()));
+  }
+  double sum = 0;
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    if (offsets[i] != std::round(offsets[i]) || std::abs(offsets[i]) > 1000) {
+      r.Fail("offsets", fmt::format("expected whole samples (at most 1000 either way), got {}", offsets[i]));
+    }
+    if (!(p[i] > 0)) r.Fail("probabilities", fmt::format("each must be positive, got {}", p[i]));
+    drift->delay_offsets.push_back(static_cast<int>(offsets[i]));
+    sum += p[i];
+  }
+  if (std::abs(sum - 1) > 1e-9) r.Fail("probabilities", fmt::format("must sum to 1, got {}", sum));
+  drift->delay_probabilities = p;
+  r.Finish();
+}
+
+// uncertainty.drift: what a log cannot know, as offsets from each
+// scenario's own value (docs/model.md §11).
+Drift ReadDrift(MapReader r) {
+  Drift drift;
+  for (const std::string& name : r.Keys()) {
+    const int param = RobotParamIndex(name);
+    if (name == "sensors.delay") {
+      ReadDelayDrift(r.Map(name), &drift);
+    } else if (name == "actuator.time_constant") {
+      MapReader d = r.Map(name);
+      MapReader rel = d.Map("relative");
+      if (!rel.Read("std", &drift.lag_std)) rel.FailMissing("std");
+      RequirePositive(rel, "std", drift.lag_std);
+      rel.Finish();
+      d.Finish();
+    } else if (param >= kBiasAlpha && param < kActuatorTau) {
+      ParameterDistribution d = ReadDistribution(r.Map(name), param);
+      if (d.kind == ParameterDistribution::Kind::kRelative) {
+        r.Fail(name, "a bias drifts by a normal or uniform offset, not a relative one");
+      }
+      drift.bias.push_back(d);
+    } else {
+      r.Fail(name, "drifts are sensors.bias.<alpha|v|alpha_dot|beta_dot>, sensors.delay and actuator.time_constant");
+    }
+  }
+  r.Finish();
+  return drift;
+}
+
 }  // namespace
 
-void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const std::string& where) {
+void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, Stream stream, const std::string& where) {
   for (int j = 0; j < n; ++j) {
     if (j % 1024 == 0) ThrowIfInterrupted();  // a million draws take about a second
     try {
-      DrawParameters(u, nominal, j);
+      DrawParameters(u, nominal, j, stream);
     } catch (const std::runtime_error& e) {
       throw InputError(where + ": " + e.what());
     }
@@ -99,7 +156,8 @@ Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::
     }
     p.Finish();
   }
-  CheckDraws(u, nominal, u.samples, Where(r.file(), r.node()) + ": " + r.path());
+  if (r.Has("drift")) u.drift = ReadDrift(r.Map("drift"));
+  CheckDraws(u, nominal, u.samples, Stream::kTuning, Where(r.file(), r.node()) + ": " + r.path());
   r.Finish();
   return u;
 }

@@ -18,7 +18,7 @@ namespace twbmr {
 Uncertainty ReadUncertainty(MapReader r, const PlantParams& nominal, const std::string& job_file,
                             const std::string& identified_override, std::vector<std::string>* warnings);
 
-// Draws samples 0 .. n-1 of u; an InputError naming `where` when one cannot be drawn.
-void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, const std::string& where);
+// Draws samples 0 .. n-1 of u's stream; an InputError naming `where` when one cannot be drawn.
+void CheckDraws(const Uncertainty& u, const PlantParams& nominal, int n, Stream stream, const std::string& where);
 
 }  // namespace twbmr

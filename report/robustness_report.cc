@@ -44,7 +44,7 @@ std::string SamplesCsv(const std::vector<ScenarioRobustness>& results, const std
   auto o = std::back_inserter(out);
   fmt::format_to(o, "sample,scenario");
   for (int p : params) fmt::format_to(o, ",{}", RobotParamName(p));
-  fmt::format_to(o, ",noise_seed,outcome");
+  fmt::format_to(o, ",sensors.delay,noise_seed,outcome");
   for (const std::string& m : MetricNames()) fmt::format_to(o, ",{}", m);
   fmt::format_to(o, "\n");
   for (const ScenarioRobustness& r : results) {
@@ -54,7 +54,7 @@ std::string SamplesCsv(const std::vector<ScenarioRobustness>& results, const std
         const auto at = std::find_if(s.drawn.rbegin(), s.drawn.rend(), [&](const auto& d) { return d.first == p; });
         fmt::format_to(o, ",{}", at->second);
       }
-      fmt::format_to(o, ",{},{}", s.noise_seed, OutcomeName(s.metrics.outcome));
+      fmt::format_to(o, ",{},{},{}", s.delay, s.noise_seed, OutcomeName(s.metrics.outcome));
       for (const std::string& m : MetricNames()) fmt::format_to(o, ",{}", ReportedMetric(s.metrics, m));
       fmt::format_to(o, "\n");
     }
@@ -178,9 +178,9 @@ std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const 
         "unset multiplot\n",
         GnuplotQuote(r.scenario + ": 5-95 % of the samples and the nominal run"), env);
   }
-  // settle_all is the column after the parameters, noise_seed, outcome and the metrics before it.
+  // settle_all is the column after the parameters, sensors.delay, noise_seed, outcome and the metrics before it.
   const auto metric_names = MetricNames();
-  const int settle_col = 2 + static_cast<int>(params.size()) + 2 +
+  const int settle_col = 2 + static_cast<int>(params.size()) + 3 +
                          static_cast<int>(std::find(metric_names.begin(), metric_names.end(), "settle_all") - metric_names.begin()) + 1;
   s += "set output twbmr_figures.'settling_histogram.png'\nset xlabel 'settle_all (s)'\nset ylabel 'samples'\nset style fill solid 0.6\n"
        "set boxwidth 0.09\nplot ";
@@ -188,7 +188,7 @@ std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const 
     const std::string name = GnuplotQuote(results[i].scenario);
     s += fmt::format("{}'samples.csv' using (strcol(2) eq {} && strcol({}) eq 'completed' ? 0.1*floor(${}/0.1)+0.05 : 1/0):(1) "
                      "smooth frequency with boxes title {}",
-                     i ? ", " : "", name, 3 + params.size() + 1, settle_col, name);
+                     i ? ", " : "", name, 3 + params.size() + 2, settle_col, name);
   }
   s += "\nset xlabel 't (s)'\n";
   if (!params.empty()) {

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "base/interrupt.h"
+#include "base/seeds.h"
 #include "core/random.h"
 #include "tuner/nlopt_search.h"
 #include "tuner/pagmo_search.h"
@@ -16,7 +17,7 @@ namespace twbmr {
 namespace {
 
 std::vector<double> UnitPoint(unsigned long seed, int stage, int start, int n) {
-  SplitMix64 rng(seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + static_cast<std::uint64_t>(start));
+  SplitMix64 rng(StartPointSeed(seed, stage, start));
   std::vector<double> u(static_cast<std::size_t>(n));
   for (double& x : u) x = rng.Uniform();
   return u;
@@ -29,8 +30,8 @@ void RunStart(const std::vector<OptimizerSpec>& optimizers, unsigned long seed, 
     const OptimizerSpec& o = optimizers[i];
     searcher->SetBudget(searcher->Spent() + o.max_evals);
     try {
-      r.terminations.push_back(IsPagmoAlgorithm(o.algorithm) ? RunPagmo(o, seed * 7919 + i, searcher)
-                                                             : RunNlopt(o, seed * 7919 + i, searcher));
+      r.terminations.push_back(IsPagmoAlgorithm(o.algorithm) ? RunPagmo(o, OptimizerSeed(seed, i), searcher)
+                                                             : RunNlopt(o, OptimizerSeed(seed, i), searcher));
     } catch (const SearchStopped&) {
       r.interrupted = true;
       r.terminations.push_back("FORCED_STOP");
@@ -62,9 +63,7 @@ std::vector<StartResult> SearchRound(const std::vector<std::vector<OptimizerSpec
     searchers.back()->OnRecord(on_record);
   }
   for (int i = 0; i < n; ++i) {
-    const unsigned long start_seed = seed * 131 + static_cast<unsigned long>(si) * 17 +
-                                     static_cast<unsigned long>(ids[static_cast<std::size_t>(i)]) +
-                                     static_cast<unsigned long>(round) * 104729ul;
+    const unsigned long start_seed = RoundSeed(seed, si, ids[static_cast<std::size_t>(i)], round);
     threads.emplace_back([&, i, start_seed] {
       try {
         ++searchers[i]->result().rounds;

@@ -17,6 +17,7 @@
 #include "base/input_error.h"
 #include "base/interrupt.h"
 #include "base/progress.h"
+#include "base/seeds.h"
 #include "base/statistics.h"
 #include "batch/cost_batch.h"
 #include "batch/processes.h"
@@ -150,7 +151,7 @@ class TuneRun {
 
     const std::vector<std::vector<double>> design =
         ScreeningDesign(space, space.FromGainSet(current_), stage.screen,
-                        options_.seed * 1000003ull + static_cast<std::uint64_t>(si) * 1009ull + 0x5c7ee11ull);
+                        ScreeningSeed(options_.seed, si));
     const std::size_t screen_rows = out_.history.size();
     const std::vector<double> screened =
         Screen(design, space, si, ReplayOf(replay_, si, -1), evaluate, options_.on_record, stopped, &out_);

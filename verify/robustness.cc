@@ -91,8 +91,8 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
   Uncertainty u = *job.uncertainty;
   u.seed = options.seed;
   const int n = options.samples > 0 ? options.samples : u.samples;
-  std::vector<std::vector<std::pair<int, double>>> drawn(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) drawn[j] = DrawParameters(u, job.plant, j);  // cheap; checked by the caller
+  std::vector<PlantDraw> drawn(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) drawn[j] = DrawParameters(u, job.plant, j, Stream::kVerification);  // cheap; checked by the caller
 
   std::vector<ScenarioRobustness> results;
   for (const std::string& name : criteria.scenarios) {
@@ -131,7 +131,7 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
         const Batch& b = batches[static_cast<std::size_t>(begin + k)];
         const Scenario& base = *job.FindScenario(results[static_cast<std::size_t>(b.scenario)].scenario);
         std::vector<Scenario> runs;
-        for (int j = b.first; j < b.first + b.count; ++j) runs.push_back(SampleScenario(base, drawn[j], j));
+        for (int j = b.first; j < b.first + b.count; ++j) runs.push_back(SampleScenario(base, drawn[j], j, Stream::kVerification));
         std::vector<RunTrace> traces;
         const std::vector<RunMetrics> metrics = TraceRuns(job.plant, gains, runs, criteria.bands, &traces);
         for (int i = 0; i < b.count; ++i) {
@@ -156,8 +156,10 @@ std::vector<ScenarioRobustness> RunRobustness(const Job& job, const Gains& gains
         SampleRun& run = r.runs[static_cast<std::size_t>(j)];
         const double* row = rows.data() + static_cast<std::size_t>(k) * width + static_cast<std::size_t>(i) * run_width;
         run.sample = j;
-        run.drawn = drawn[j];
-        run.noise_seed = SampleScenario(*job.FindScenario(r.scenario), drawn[j], j).sensors.seed;
+        const Scenario sampled = SampleScenario(*job.FindScenario(r.scenario), drawn[j], j, Stream::kVerification);
+        run.drawn = RealizedParameters(u, drawn[j], sampled);
+        run.delay = sampled.sensors.delay;
+        run.noise_seed = sampled.sensors.seed;
         run.metrics = DecodeMetrics(row);
         DecodeTracePair(row + kMetricsWidth, &run.alpha, &run.e_x);
       }

@@ -42,7 +42,8 @@ RunMetrics TraceRun(const PlantParams& nominal, const Gains& gains, const Scenar
 
 struct SampleRun {
   int sample = 0;
-  std::vector<std::pair<int, double>> drawn;  // plant parameters of the sample
+  std::vector<std::pair<int, double>> drawn;  // robot parameters of the sample, drifted ones as the run had them
+  int delay = 0;                              // the sensors' delay of the run, samples
   std::uint64_t noise_seed = 0;
   RunMetrics metrics;
   std::vector<float> alpha, e_x;  // every kTraceStride-th row, for the envelopes

@@ -603,6 +603,7 @@ TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
   const std::vector<std::string>& header = table.header;
   const auto col = [&](const std::string& name) { return std::find(header.begin(), header.end(), name) - header.begin(); };
   int n = 0, met = 0, seeds_ok = 0;
+  std::uint64_t first_seed = 0;
   std::vector<double> settles;
   for (std::size_t k = 0; k < table.rows.size(); ++k) {
     if (table.Cell(k, "scenario") != "balance") continue;
@@ -610,7 +611,12 @@ TEST(Cli, RobustnessIsTheSameForAnyThreadCountAndCountsWhatItsSamplesShow) {
     const bool completed = table.Cell(k, "outcome") == "completed";
     met += completed && table.Number(k, "settle_all") <= 5.9;
     if (completed) settles.push_back(table.Number(k, "settle_all"));
-    seeds_ok += std::stoi(table.Cell(k, "noise_seed")) == 1 + std::stoi(table.Cell(k, "sample"));  // sensors.seed 1 + j
+    // Verification's noise: a stream of its own, one seed a sample, none the
+    // tuning's (sensors.seed 1 + j for its samples j).
+    const std::uint64_t seed = std::stoull(table.Cell(k, "noise_seed"));
+    const std::uint64_t sample = std::stoull(table.Cell(k, "sample"));
+    if (sample == 0) first_seed = seed;
+    seeds_ok += seed - first_seed == sample && (seed < 1 || seed - 1 >= 1000000);
   }
   EXPECT_EQ(n, 40);
   EXPECT_EQ(seeds_ok, 40);

@@ -68,7 +68,7 @@ TEST(Uncertainty, SampleJIsTheSpecsStreamSeededSeedPlusJ) {
     const double c = 0.9 + 2 * (rho * s_c * z1 + s_c * std::sqrt(1 - rho * rho) * z2);
     const double I_A = 0.004 + 0.002 * rng.Uniform();
     const double I_C = 0.003 * (1 + 0.2 * rng.Normal());
-    const auto drawn = DrawParameters(u, nominal, j);
+    const auto drawn = DrawParameters(u, nominal, j, Stream::kTuning).values;
     ASSERT_EQ(drawn.size(), 4u);
     EXPECT_NEAR(drawn[0].second, m_p, 1e-12 * m_p) << j;
     EXPECT_NEAR(drawn[1].second, c, 1e-12) << j;
@@ -82,7 +82,7 @@ TEST(Uncertainty, TenThousandDrawsReproduceTheIdentifiedMeanAndCovariance) {
   const int n = 10000;
   Eigen::MatrixXd x(n, 2);
   for (int j = 0; j < n; ++j) {
-    const auto drawn = DrawParameters(u, PlantParams{}, j);
+    const auto drawn = DrawParameters(u, PlantParams{}, j, Stream::kTuning).values;
     x(j, 0) = drawn[0].second;
     x(j, 1) = drawn[1].second;
   }
@@ -109,10 +109,10 @@ TEST(Uncertainty, AnImpossiblePlantIsDrawnAgainFromTheSameStream) {
     SpecStream rng{u.seed + static_cast<std::uint64_t>(j)};
     double v = 0.1 + 0.1 * rng.Normal();
     while (v < 0) v = 0.1 + 0.1 * rng.Normal();
-    EXPECT_EQ(DrawParameters(u, PlantParams{}, j)[0].second, v) << j;
+    EXPECT_EQ(DrawParameters(u, PlantParams{}, j, Stream::kTuning).values[0].second, v) << j;
   }
   u.parameters[0].mean = -10;  // never possible
-  EXPECT_THROW(DrawParameters(u, PlantParams{}, 0), std::runtime_error);
+  EXPECT_THROW(DrawParameters(u, PlantParams{}, 0, Stream::kTuning), std::runtime_error);
 }
 
 TEST(Uncertainty, ASampleScenarioKeepsWhatIsNotDrawnAndShiftsTheNoiseSeed) {
@@ -121,10 +121,30 @@ TEST(Uncertainty, ASampleScenarioKeepsWhatIsNotDrawnAndShiftsTheNoiseSeed) {
   sc.plant.c = 0.8;
   sc.sensors.present = true;
   sc.sensors.seed = 5;
-  const Scenario s = SampleScenario(sc, {{PlantParamIndex("c"), 1.2}}, 3);
+  PlantDraw draw;
+  draw.values = {{PlantParamIndex("c"), 1.2}};
+  const Scenario s = SampleScenario(sc, draw, 3, Stream::kTuning);
   EXPECT_EQ(s.plant.c, 1.2);
   EXPECT_EQ(s.plant.m_p, 33);
   EXPECT_EQ(s.sensors.seed, 8u);
+}
+
+// The drift moves the scenario's own values: a bias offset adds, a delay
+// offset adds but never below 0 samples, a lag factor multiplies.
+TEST(Uncertainty, TheDriftMovesTheScenariosOwnBiasDelayAndLag) {
+  Scenario sc;
+  sc.sensors.present = true;
+  sc.sensors.bias[kAlpha] = -0.005;
+  sc.sensors.delay = 1;
+  sc.actuator.time_constant = 0.004;
+  PlantDraw draw;
+  draw.bias_offset[0] = 0.012;  // kBiasAlpha
+  draw.delay_offset = -2;
+  draw.lag_factor = 1.5;
+  const Scenario s = SampleScenario(sc, draw, 0, Stream::kTuning);
+  EXPECT_DOUBLE_EQ(s.sensors.bias[kAlpha], 0.007);
+  EXPECT_EQ(s.sensors.delay, 0);
+  EXPECT_DOUBLE_EQ(s.actuator.time_constant, 0.006);
 }
 
 }  // namespace

@@ -6,6 +6,10 @@
 
 #include <filesystem>
 
+#include <map>
+
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "io/claims_file.h"
@@ -168,7 +172,8 @@ TEST(IdentifiedRobot, ReplacesTheJobsGuessesWithAWarningPerKey) {
 // means and spreads are the file's.
 TEST(IdentifiedRobot, DrawsTheBiasAndTheLagFromTheResultsCovariance) {
   const std::string result = kTree + "/configs/robot_log_identified.yaml";
-  const Job job = LoadJob(kTree + "/configs/robot.yaml", "", result);
+  Job job = LoadJob(kTree + "/configs/robot.yaml", "", result);
+  job.uncertainty->drift = Drift{};  // the job's allowance beside the log: tested below
   const YAML::Node file = YAML::LoadFile(result);
   const double scale = 3;
   const int n = 4000;
@@ -177,7 +182,8 @@ TEST(IdentifiedRobot, DrawsTheBiasAndTheLagFromTheResultsCovariance) {
     const double sd = file["parameters"][name]["std"].as<double>();
     double sum = 0, sum2 = 0;
     for (int j = 0; j < n; ++j) {
-      const Scenario s = SampleScenario(job.scenarios[0], DrawParameters(*job.uncertainty, job.plant, j), j);
+      const Scenario s =
+          SampleScenario(job.scenarios[0], DrawParameters(*job.uncertainty, job.plant, j, Stream::kTuning), j, Stream::kTuning);
       const double x = std::string(name) == "actuator.time_constant" ? s.actuator.time_constant : s.sensors.bias[kAlpha];
       sum += x;
       sum2 += x * x;
@@ -186,6 +192,71 @@ TEST(IdentifiedRobot, DrawsTheBiasAndTheLagFromTheResultsCovariance) {
     EXPECT_NEAR(mean, value, 4 * scale * sd / std::sqrt(n)) << name;
     EXPECT_NEAR(spread, scale * sd, 0.1 * scale * sd) << name;
   }
+}
+
+// The robot job's drift: around each scenario's own bias (+-0.005 rad), a
+// uniform offset of +-0.015 rad; the delay 2 samples one either way; the lag
+// times a positive normal factor of std 0.3. Over many draws each has the
+// moments of its distribution (uniform on [-a, a]: variance a^2 / 3).
+TEST(IdentifiedRobot, TheJobsDriftMovesTheBiasTheDelayAndTheLagOfEverySample) {
+  const Job job = LoadJob(kTree + "/configs/robot.yaml", "", kTree + "/configs/robot_identified.yaml");
+  const int n = 6000;
+  for (const Scenario& sc : job.scenarios) {
+    double sum = 0, sum2 = 0, lag_sum = 0, lag_sum2 = 0;
+    std::map<int, int> delays;
+    for (int j = 0; j < n; ++j) {
+      const Scenario s = SampleScenario(sc, DrawParameters(*job.uncertainty, job.plant, j, Stream::kTuning), j, Stream::kTuning);
+      const double offset = s.sensors.bias[kAlpha] - sc.sensors.bias[kAlpha];
+      ASSERT_LE(std::abs(offset), 0.015 + 1e-3) << sc.name << ": beyond the drift and the identified spread";
+      sum += offset;
+      sum2 += offset * offset;
+      ++delays[s.sensors.delay];
+      const double factor = s.actuator.time_constant / sc.actuator.time_constant;
+      ASSERT_GT(factor, 0) << sc.name;
+      lag_sum += factor;
+      lag_sum2 += factor * factor;
+    }
+    const double mean = sum / n, var = sum2 / n - mean * mean;
+    EXPECT_NEAR(mean, 0, 4 * 0.015 / std::sqrt(3.0 * n)) << sc.name;
+    EXPECT_NEAR(var, 0.015 * 0.015 / 3, 0.1 * 0.015 * 0.015 / 3) << sc.name;
+    const double lag_mean = lag_sum / n, lag_sd = std::sqrt(lag_sum2 / n - lag_mean * lag_mean);
+    EXPECT_NEAR(lag_mean, 1, 4 * 0.3 / std::sqrt(n)) << sc.name;
+    EXPECT_NEAR(lag_sd, 0.3, 0.03) << sc.name;
+    ASSERT_EQ(delays.size(), 3u) << sc.name;
+    const double p[] = {0.25, 0.5, 0.25};
+    int k = 0;
+    for (const auto& [delay, count] : delays) {
+      EXPECT_EQ(delay, sc.sensors.delay - 1 + k) << sc.name;
+      EXPECT_NEAR(count / static_cast<double>(n), p[k], 4 * std::sqrt(p[k] * (1 - p[k]) / n)) << sc.name << ", delay " << delay;
+      ++k;
+    }
+  }
+}
+
+// Verification never replays what the tuning saw: no plant or noise seed of
+// a robustness run (its default seed, a thousand samples of every scenario)
+// is one that any tuning stage of the robot job drew.
+TEST(IdentifiedRobot, VerificationSharesNoPlantOrNoiseSeedWithTuning) {
+  const Job job = LoadJob(kTree + "/configs/robot.yaml", "", kTree + "/configs/robot_identified.yaml");
+  std::set<std::uint64_t> tuning_plants, tuning_noise;
+  for (const StageSpec& stage : job.tuning->stages) {
+    for (const std::string& name : stage.cost.scenarios) {
+      for (int j = 0; j < std::max(1, stage.cost.samples); ++j) {
+        tuning_plants.insert(PlantSeed(job.uncertainty->seed, Stream::kTuning, j));
+        tuning_noise.insert(SampleScenario(*job.FindScenario(name), PlantDraw{}, j, Stream::kTuning).sensors.seed);
+      }
+    }
+  }
+  ASSERT_FALSE(tuning_noise.empty());
+  int checked = 0;
+  for (const Scenario& sc : job.scenarios) {
+    for (int j = 0; j < 1000; ++j, ++checked) {
+      EXPECT_EQ(tuning_plants.count(PlantSeed(job.uncertainty->seed, Stream::kVerification, j)), 0u) << j;
+      EXPECT_EQ(tuning_noise.count(SampleScenario(sc, PlantDraw{}, j, Stream::kVerification).sensors.seed), 0u)
+          << sc.name << " sample " << j;
+    }
+  }
+  EXPECT_EQ(checked, 3000);
 }
 
 TEST(IdentifiedRobot, AJobDistributionOverAnIdentifiedParameterIsAWarning) {

@@ -75,7 +75,7 @@ TEST(RobustCost, ASampledCostIsTheAggregateOfEachSampleCostedAlone) {
     Scenario base = Balance(i == 0 ? 0.5 : 0.8);
     base.name = spec.scenarios[i];
     for (int j = 0; j < n; ++j) {
-      runs.push_back(SampleScenario(base, DrawParameters(u, PlantParams{}, j), j));
+      runs.push_back(SampleScenario(base, DrawParameters(u, PlantParams{}, j, Stream::kTuning), j, Stream::kTuning));
       // Each sample alone, through the single-plant cost.
       one.scenarios = {base.name};
       const double alone = Objective(PlantParams{}, one, {runs.back()}).Evaluate(Start()).cost;

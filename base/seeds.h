@@ -1,0 +1,61 @@
+// Every seed twbmr derives, in one place: from the seed a job (or a
+// command) gives, what the numbers are for, and an index. Tuning and
+// verification draw their plants and their sensors' noise from disjoint
+// streams, so that a set is never verified on the noise it was tuned on.
+#pragma once
+
+#include <cstdint>
+
+namespace twbmr {
+
+enum class Stream { kTuning, kVerification };
+
+namespace seeds {
+
+// SplitMix64's finaliser: a bijection of 64-bit words that scatters
+// neighbouring inputs.
+inline std::uint64_t Mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+// The first seed of a stream: tuning's is the given seed itself (sample j
+// is seed + j, as jobs have always been read); verification's is that seed
+// scattered, whose million samples meet tuning's only with probability
+// about 1e-13.
+inline std::uint64_t StreamBase(std::uint64_t seed, Stream stream) {
+  return stream == Stream::kTuning ? seed : Mix(seed ^ 0x7665726966790000ull);  // "verify"
+}
+
+}  // namespace seeds
+
+// The generator of plant sample j's draw, from uncertainty.seed (or
+// robustness --seed).
+inline std::uint64_t PlantSeed(std::uint64_t uncertainty_seed, Stream stream, int j) {
+  return seeds::StreamBase(uncertainty_seed, stream) + static_cast<std::uint64_t>(j);
+}
+
+// The sensors' noise of plant sample j's run, from the scenario's sensors.seed.
+inline std::uint64_t NoiseSeed(std::uint64_t sensors_seed, Stream stream, int j) {
+  return seeds::StreamBase(sensors_seed, stream) + static_cast<std::uint64_t>(j);
+}
+
+// The tuner's: the random start point of (stage, start), the screening
+// design of a stage, the seed of a start in a halving round, and of the
+// i-th optimizer of a start.
+inline std::uint64_t StartPointSeed(std::uint64_t tuning_seed, int stage, int start) {
+  return tuning_seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + static_cast<std::uint64_t>(start);
+}
+inline std::uint64_t ScreeningSeed(std::uint64_t tuning_seed, int stage) {
+  return tuning_seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + 0x5c7ee11ull;
+}
+inline unsigned long RoundSeed(unsigned long tuning_seed, int stage, int start, int round) {
+  return tuning_seed * 131 + static_cast<unsigned long>(stage) * 17 + static_cast<unsigned long>(start) +
+         static_cast<unsigned long>(round) * 104729ul;
+}
+inline unsigned long OptimizerSeed(unsigned long start_seed, std::size_t optimizer) {
+  return start_seed * 7919 + optimizer;
+}
+
+}  // namespace twbmr

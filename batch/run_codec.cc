@@ -16,7 +16,7 @@ void EncodeMetrics(const RunMetrics& m, double* out) {
     *out++ = s.settle;
   }
   for (double v : {m.settle_all, m.overshoot_alpha, m.max_abs_alpha, m.effort, m.peak_torque, m.chatter_u1, m.chatter_u2,
-                   m.chatter_u1_late, m.chatter_u2_late, m.saturation}) {
+                   m.chatter_u1_late, m.chatter_u2_late, m.chatter_TL_late, m.chatter_TR_late, m.saturation}) {
     *out++ = v;
   }
 }
@@ -34,7 +34,7 @@ RunMetrics DecodeMetrics(const double* in) {
     s.settle = *in++;
   }
   for (double* v : {&m.settle_all, &m.overshoot_alpha, &m.max_abs_alpha, &m.effort, &m.peak_torque, &m.chatter_u1, &m.chatter_u2,
-                    &m.chatter_u1_late, &m.chatter_u2_late, &m.saturation}) {
+                    &m.chatter_u1_late, &m.chatter_u2_late, &m.chatter_TL_late, &m.chatter_TR_late, &m.saturation}) {
     *v = *in++;
   }
   return m;

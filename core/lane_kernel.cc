@@ -49,6 +49,8 @@ class Progress final : public LaneProgress {
     out.chatter_u2 = LaneOf(s.chatter_u2, lane);
     out.late_u1 = LaneOf(s.late_u1, lane);
     out.late_u2 = LaneOf(s.late_u2, lane);
+    out.late_TL = LaneOf(s.late_TL, lane);
+    out.late_TR = LaneOf(s.late_TR, lane);
     out.rows = LaneOf(s.rows, lane);
     out.saturated = LaneOf(s.saturated, lane);
     out.t_end = LaneOf(s.t_end, lane);

@@ -20,6 +20,8 @@ RunMetrics FinishMetrics(const MetricSums& s, double duration, Outcome outcome) 
   m.chatter_u2 = s.chatter_u2 / T;
   m.chatter_u1_late = s.late_u1 / (0.5 * T);
   m.chatter_u2_late = s.late_u2 / (0.5 * T);
+  m.chatter_TL_late = s.late_TL / (0.5 * T);
+  m.chatter_TR_late = s.late_TR / (0.5 * T);
   m.saturation = s.rows > 0 ? s.saturated / s.rows : 0.0;
   if (Failed(outcome)) {
     // A run that fell never settled.

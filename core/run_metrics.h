@@ -46,6 +46,8 @@ struct RunMetrics {
   // reaching transient a whole-run figure mixes in.
   double chatter_u1_late = 0;
   double chatter_u2_late = 0;
+  double chatter_TL_late = 0;  // each wheel's own, which u1 and u2 together set
+  double chatter_TR_late = 0;
   double saturation = 0;    // fraction of the samples at which either wheel's command is at torque_limit
 };
 
@@ -62,7 +64,7 @@ template <typename T>
 struct MetricSumsT {
   T iae[kNumSignals], ise[kNumSignals], itae[kNumSignals], settle[kNumSignals];
   T overshoot_alpha, max_abs_alpha, effort, peak_torque;
-  T chatter_u1, chatter_u2, late_u1, late_u2;  // sums of |u[k] - u[k-1]|
+  T chatter_u1, chatter_u2, late_u1, late_u2, late_TL, late_TR;  // sums of |u[k] - u[k-1]|
   T rows, saturated, t_end;
 };
 using MetricSums = MetricSumsT<double>;
@@ -83,9 +85,9 @@ class MetricsObserverT {
     const T zero(0.0);
     for (int i = 0; i < kNumSignals; ++i) s_.iae[i] = s_.ise[i] = s_.itae[i] = s_.settle[i] = prev_z_[i] = zero;
     s_.overshoot_alpha = s_.max_abs_alpha = s_.effort = s_.peak_torque = zero;
-    s_.chatter_u1 = s_.chatter_u2 = s_.late_u1 = s_.late_u2 = zero;
+    s_.chatter_u1 = s_.chatter_u2 = s_.late_u1 = s_.late_u2 = s_.late_TL = s_.late_TR = zero;
     s_.rows = s_.saturated = s_.t_end = zero;
-    alpha0_ = prev_u1_ = prev_u2_ = prev_effort_ = zero;
+    alpha0_ = prev_u1_ = prev_u2_ = prev_TL_ = prev_TR_ = prev_effort_ = zero;
   }
 
   // The row at time t: the error signals z (in Signal order), the tilt, the
@@ -109,6 +111,8 @@ class MetricsObserverT {
       if (prev_t_ >= 0.5 * duration_) {
         Add(active, &s_.late_u1, d1);
         Add(active, &s_.late_u2, d2);
+        Add(active, &s_.late_TL, AbsOf(T_L - prev_TL_));
+        Add(active, &s_.late_TR, AbsOf(T_R - prev_TR_));
       }
     }
     const T one(1.0), now(t);
@@ -128,6 +132,8 @@ class MetricsObserverT {
     prev_t_ = t;
     prev_u1_ = u1;
     prev_u2_ = u2;
+    prev_TL_ = T_L;
+    prev_TR_ = T_R;
     have_prev_ = true;
   }
 
@@ -145,7 +151,7 @@ class MetricsObserverT {
   bool have_prev_ = false;
   T prev_z_[kNumSignals];
   double prev_t_ = 0;
-  T alpha0_, prev_u1_, prev_u2_, prev_effort_;
+  T alpha0_, prev_u1_, prev_u2_, prev_TL_, prev_TR_, prev_effort_;
 };
 
 }  // namespace twbmr

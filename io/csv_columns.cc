@@ -99,6 +99,8 @@ template std::vector<CsvRow<8>> ReadCsvColumns<8>(const std::string&, const std:
                                                   std::vector<std::string>*);
 template std::vector<CsvRow<10>> ReadCsvColumns<10>(const std::string&, const std::array<const char*, 10>&, int,
                                                     std::vector<std::string>*);
+template std::vector<CsvRow<11>> ReadCsvColumns<11>(const std::string&, const std::array<const char*, 11>&, int,
+                                                    std::vector<std::string>*);
 template std::vector<CsvRow<2>> ReadCsvColumns<2>(const std::string&, const std::array<const char*, 2>&, int,
                                                   std::vector<std::string>*);
 template std::vector<CsvRow<3>> ReadCsvColumns<3>(const std::string&, const std::array<const char*, 3>&, int,

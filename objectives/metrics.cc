@@ -39,6 +39,8 @@ const std::vector<MetricField>& MetricTable() {
     t.push_back({"t_end", [](const RunMetrics& m) { return m.t_end; }});
     t.push_back({"chatter_u1_late", [](const RunMetrics& m) { return m.chatter_u1_late; }});
     t.push_back({"chatter_u2_late", [](const RunMetrics& m) { return m.chatter_u2_late; }});
+    t.push_back({"chatter_TL_late", [](const RunMetrics& m) { return m.chatter_TL_late; }});
+    t.push_back({"chatter_TR_late", [](const RunMetrics& m) { return m.chatter_TR_late; }});
     t.push_back({"saturation", [](const RunMetrics& m) { return m.saturation; }});
     return t;
   }();

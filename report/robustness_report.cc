@@ -32,7 +32,8 @@ constexpr std::array<double, 3> kSpread = {0.05, 0.5, 0.95};
 // The metrics the summary quotes, beside those the requirements name.
 std::vector<std::string> QuotedMetrics(const CostSpec& criteria) {
   std::vector<std::string> names = {"settle_all", "overshoot_alpha", "max_abs_alpha", "peak_torque",
-                                    "chatter_u1",  "chatter_u1_late", "saturation"};
+                                    "chatter_u1",  "chatter_u1_late", "chatter_u2_late", "chatter_TL_late",
+                                    "chatter_TR_late", "saturation"};
   for (const Requirement& q : criteria.requirements) {
     if (std::find(names.begin(), names.end(), q.metric) == names.end()) names.push_back(q.metric);
   }
@@ -87,9 +88,9 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
   auto o = std::back_inserter(out);
   fmt::format_to(o, "scenario,samples,falls,settle_all_p5,settle_all_p50,settle_all_p95,peak_torque_p50,peak_torque_p95,"
                     "chatter_u1_p50,chatter_u1_late_p50,chatter_u1_late_p95,chatter_u1_late_max,saturation_p50,"
-                    "saturation_p95\n");
+                    "saturation_p95,chatter_u2_late_p50,chatter_u2_late_max\n");
   for (const ScenarioRobustness& r : results) {
-    std::vector<double> settle, peak, chatter, late, saturation;
+    std::vector<double> settle, peak, chatter, late, saturation, late_u2;
     int falls = 0;
     for (const SampleRun& s : r.runs) {
       if (Failed(s.metrics.outcome)) {
@@ -100,6 +101,7 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
       peak.push_back(s.metrics.peak_torque);
       chatter.push_back(s.metrics.chatter_u1);
       late.push_back(s.metrics.chatter_u1_late);
+      late_u2.push_back(s.metrics.chatter_u2_late);
       saturation.push_back(s.metrics.saturation);
     }
     const auto t = Quantiles(std::move(settle), kSpread);
@@ -107,8 +109,9 @@ std::string SummaryCsv(const std::vector<ScenarioRobustness>& results) {
     const auto c = Quantiles(std::move(chatter), std::array<double, 1>{0.5});
     const auto l = Quantiles(std::move(late), std::array<double, 3>{0.5, 0.95, 1.0});
     const auto q = Quantiles(std::move(saturation), std::array<double, 2>{0.5, 0.95});
-    fmt::format_to(o, "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.scenario, r.runs.size(), falls, t[0], t[1], t[2],
-                   p[0], p[1], c[0], l[0], l[1], l[2], q[0], q[1]);
+    const auto l2 = Quantiles(std::move(late_u2), std::array<double, 2>{0.5, 1.0});
+    fmt::format_to(o, "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.scenario, r.runs.size(), falls, t[0], t[1], t[2],
+                   p[0], p[1], c[0], l[0], l[1], l[2], q[0], q[1], l2[0], l2[1]);
   }
   return fmt::to_string(out);
 }
@@ -124,11 +127,12 @@ SteadyTorques SteadyTorquesOf(const Job& job, const Gains& gains, const Scenario
   SteadyTorques out;
   std::vector<double> u1;
   fmt::memory_buffer rows;
-  fmt::format_to(std::back_inserter(rows), "t,u1,T_L,T_R\n");
+  fmt::format_to(std::back_inserter(rows), "t,u1,T_L,T_R,u2\n");
   for (const Sample& row : RecordRun(job.plant, gains, sc)) {
     if (row.t < 0.5 * sc.duration) continue;
     u1.push_back(row.control.u1);
-    fmt::format_to(std::back_inserter(rows), "{},{},{},{}\n", row.t, row.control.u1, row.control.T_L, row.control.T_R);
+    fmt::format_to(std::back_inserter(rows), "{},{},{},{},{}\n", row.t, row.control.u1, row.control.T_L, row.control.T_R,
+                   row.control.u2);
   }
   out.csv = fmt::to_string(rows);
   fmt::memory_buffer spectrum;
@@ -154,7 +158,7 @@ std::string TorqueScript(const std::vector<ScenarioRobustness>& results, const J
     s += GnuplotOutput("torques_" + stem + ".png");
     s += fmt::format("set multiplot layout 2,1 title {}\nset xrange [{}:{}]\nset xlabel 't (s)'\nset ylabel 'torque (N m)'\n"
                      "plot {} using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', "
-                     "'' using 1:4 with lines lw 1 title 'T_R'\nset xrange [*:*]\nset logscale y\n"
+                     "'' using 1:4 with lines lw 1 title 'T_R', '' using 1:5 with lines lw 1 title 'u2'\nset xrange [*:*]\nset logscale y\n"
                      "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude of u1 (N m)'\n"
                      "plot {} using 1:($1 > 0 ? $2 : 1/0) with lines lw 1 title 'u1, second half of the run'\n"
                      "unset logscale y\nset xlabel 't (s)'\nunset multiplot\n",

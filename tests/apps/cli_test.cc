@@ -53,15 +53,20 @@ TEST(Cli, TorqueRateAndSaturationAreTheirDefinitionsOverTheRunsCsv) {
                             "/reports/robot/gains.yaml --scenario track --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   const CsvTable run = ReadCsvTable(out);
-  std::vector<std::array<double, 4>> rows;  // t, u1, T_L, T_R
+  std::vector<std::array<double, 5>> rows;  // t, u1, T_L, T_R, u2
   for (std::size_t k = 0; k < run.rows.size(); ++k) {
-    rows.push_back({run.Number(k, "t"), run.Number(k, "u1"), run.Number(k, "T_L"), run.Number(k, "T_R")});
+    rows.push_back({run.Number(k, "t"), run.Number(k, "u1"), run.Number(k, "T_L"), run.Number(k, "T_R"), run.Number(k, "u2")});
   }
   const double T = rows.back()[0];
-  double late = 0;
+  double late = 0, late_TL = 0, late_TR = 0, late_u2 = 0;
   int at_limit = 0;
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (k > 0 && rows[k - 1][0] >= T / 2) late += std::abs(rows[k][1] - rows[k - 1][1]);
+    if (k > 0 && rows[k - 1][0] >= T / 2) {
+      late += std::abs(rows[k][1] - rows[k - 1][1]);
+      late_TL += std::abs(rows[k][2] - rows[k - 1][2]);
+      late_TR += std::abs(rows[k][3] - rows[k - 1][3]);
+      late_u2 += std::abs(rows[k][4] - rows[k - 1][4]);
+    }
     if (std::abs(rows[k][2]) >= 50 || std::abs(rows[k][3]) >= 50) ++at_limit;
   }
   const auto printed = [&](const std::string& name) {
@@ -69,6 +74,11 @@ TEST(Cli, TorqueRateAndSaturationAreTheirDefinitionsOverTheRunsCsv) {
     return at == std::string::npos ? -1.0 : std::stod(r.output.substr(at + name.size() + 2));
   };
   EXPECT_NEAR(printed("chatter_u1_late"), late / (T / 2), 1e-5 * late / (T / 2));
+  EXPECT_NEAR(printed("chatter_u2_late"), late_u2 / (T / 2), 1e-5 * late_u2 / (T / 2));
+  EXPECT_NEAR(printed("chatter_TL_late"), late_TL / (T / 2), 1e-5 * late_TL / (T / 2));
+  EXPECT_NEAR(printed("chatter_TR_late"), late_TR / (T / 2), 1e-5 * late_TR / (T / 2));
+  // Each wheel's rate is at most half the sum of u1's and u2's (T = (u1 -+ u2) / 2).
+  EXPECT_LE(late_TL, 0.5 * (late + late_u2) * (1 + 1e-9));
   EXPECT_NEAR(printed("saturation"), static_cast<double>(at_limit) / rows.size(), 1e-6);
   EXPECT_GT(at_limit, 0);  // the line's start rides the limit
 }

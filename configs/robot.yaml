@@ -1,7 +1,7 @@
 # The robot of the identification example (configs/identify.yaml): its plant
 # identified from configs/logs/excited.csv (configs/robot_identified.yaml,
 # written by `twbmr identify configs/identify.yaml --out configs/robot_identified.yaml`),
-# its sensors, 2 samples of delay, an alpha bias of 0.005 rad either way,
+# its sensors, 2 samples of delay, a pitch bias it cannot know (drawn),
 # 50 N m per wheel and its motor's lag, 5 ms from the datasheet. The set must
 # hold with torques a motor driver takes: a bounded torque rate in steady
 # state (chatter_u1_late, over each run's second half) and little time at the
@@ -11,9 +11,12 @@
 #   build/twbmr robustness configs/robot.yaml --identified configs/robot_identified.yaml --gains reports/robot/gains.yaml --samples 1000
 plant: {D: 0.6, L: 0.5, R: 0.15, m_p: 27, m_w: 2, J: 0.0225, K: 0.015,
         I_A: 0.005, I_B: 0.005, I_C: 0.002, g: 9.81, c: 0.7}
-# The measurement filter starts at 50 Hz on the rates and the speed; tuning moves it.
+# The measurement filter starts at 50 Hz on the rates and the speed and at
+# 20 Hz on the pose (x, y, beta): the kinematic law's references are
+# differenced over one sample, which turns 5 mm of position noise into
+# torque steps unless the pose is filtered. Tuning moves every cutoff.
 controller: {type: ftsmc, Ts: 0.001, boundary_layer: 0.1, torque_limit: 50,
-             lowpass: {alpha_dot: 50, beta_dot: 50, v: 50}}
+             lowpass: {x: 20, y: 20, beta: 20, alpha_dot: 50, beta_dot: 50, v: 50}}
 # The motor with its current loop: the torque follows the command with this lag.
 actuator: {time_constant: 0.005}
 # The set tuned for this robot with an ideal actuator (configs/sets/robot_ideal_actuator.yaml):
@@ -30,7 +33,6 @@ scenarios:
     reference: {type: hold}
     sensors:
       noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
-      bias: {alpha: 0.005}
       delay: 2
   - name: track
     duration: 5
@@ -38,7 +40,6 @@ scenarios:
     reference: {type: line, v: 1.0, heading: 0}
     sensors:
       noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
-      bias: {alpha: -0.005}
       delay: 2
   - name: disturbed
     duration: 4
@@ -47,7 +48,6 @@ scenarios:
     disturbance: {channel: u1, amplitude: 1.0, frequency: 40, phase: 0}
     sensors:
       noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
-      bias: {alpha: -0.005}
       delay: 2
 # The identified estimates, widened threefold (models are never that good),
 # and what the log cannot tell, relative to the nominal plant so that it
@@ -63,11 +63,11 @@ uncertainty:
     m_w: {relative: {std: 0.05}}
   # What a log cannot know and a batch of robots does not share, around each
   # scenario's own value (the identified one with --identified): the IMU's
-  # pitch bias moves with temperature and mounting (+-0.015 rad covers a
-  # drift of 0.01 rad and a 0.005 rad bias of either sign), the loop's
-  # latency by a sample either way, the motor's lag by 30 %.
+  # pitch bias, unknown in sign, moves with temperature and mounting by up to
+  # 0.01 rad (drawn to 0.012, a margin for 8 samples to reach it), the
+  # loop's latency by a sample either way, the motor's lag by 30 %.
   drift:
-    sensors.bias.alpha: {uniform: {lower: -0.015, upper: 0.015}}
+    sensors.bias.alpha: {uniform: {lower: -0.012, upper: 0.012}}
     sensors.delay: {offsets: [-1, 0, 1], probabilities: [0.25, 0.5, 0.25]}
     actuator.time_constant: {relative: {std: 0.3}}
 tuning:
@@ -92,6 +92,9 @@ tuning:
         lowpass.alpha_dot: {lower: 2, upper: 200, scale: log}
         lowpass.beta_dot:  {lower: 2, upper: 200, scale: log}
         lowpass.v:         {lower: 2, upper: 200, scale: log}
+        lowpass.x:         {lower: 1, upper: 200, scale: log}
+        lowpass.y:         {lower: 1, upper: 200, scale: log}
+        lowpass.beta:      {lower: 1, upper: 200, scale: log}
       cost:
         scenarios: [balance, track, disturbed]
         samples: 8
@@ -100,13 +103,14 @@ tuning:
         requirements:
           settle_all: {max: 2.8, weight: 20, probability: 0.95}
           chatter_u1_late: {max: 3500, weight: 2, probability: 0.95}
+          chatter_u2_late: {max: 5000, weight: 2, probability: 0.95}
           saturation: {max: 0.05, weight: 2, probability: 0.95}
       optimizers:
-        # A local search from the ideal-actuator set: a global one over 17
+        # Local searches from the ideal-actuator set: a global one over 20
         # coordinates spends its budget on sets that fall under the lag.
-        - {algorithm: LN_SBPLX, max_evals: 1500, initial_step: 0.05}
-      starts: 2
-      # Two local runs from the ideal-actuator set: nothing to race.
+        - {algorithm: LN_SBPLX, max_evals: 2500, initial_step: 0.05}
+      starts: 3
+      # Three local runs from the ideal-actuator set: nothing to race.
       halving: false
 # No sample falls (a fall meets no requirement; alpha stays under 1.5 rad in
 # every sample), settling by 3 s, a steady torque rate under 7 kN m/s and at
@@ -117,4 +121,5 @@ robustness:
     max_abs_alpha: {max: 1.5, probability: 1.0}
     settle_all: {max: 3.0, probability: 0.95}
     chatter_u1_late: {max: 7000, probability: 0.95}
+    chatter_u2_late: {max: 7000, probability: 0.95}
     saturation: {max: 0.05, probability: 0.95}

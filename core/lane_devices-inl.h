@@ -7,21 +7,39 @@
 class LaneSensors {
  public:
   LaneSensors(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n)
-      : delay_(shared.delay), rng_(SeedsOf(lanes, n)), history_(static_cast<std::size_t>(shared.delay + 1)) {
+      : rng_(SeedsOf(lanes, n)), history_(static_cast<std::size_t>(shared.delay + 1)) {
     for (int c = 0; c < kStateSize; ++c) {
       noise_[c] = Gather(n, [&](int i) { return lanes[i].noise[c]; });
       bias_[c] = Gather(n, [&](int i) { return lanes[i].bias[c]; });
     }
+    // The lanes by delay (padding lanes take lane 0's): one group in the
+    // usual batch, a few where the delay is drawn per sample.
+    for (int i = 0; i < Width(); ++i) {
+      const int d = lanes[i < n ? i : 0].delay;
+      auto group = std::find_if(delays_.begin(), delays_.end(), [&](const auto& g) { return g.first == d; });
+      if (group == delays_.end()) group = delays_.insert(delays_.end(), {d, 0u});
+      group->second |= 1u << i;
+    }
+    for (const auto& [d, bits] : delays_) masks_.push_back(MaskOf(bits));
   }
 
   // What the controller gets at sample k: the measurement of k - delay
-  // (of 0 while k < delay). Seven normals are drawn per sample.
+  // (of 0 while k < delay), each lane with its own delay. Seven normals are
+  // drawn per sample.
   const LaneState& Measure(int k, const LaneState& truth) {
     const int slots = static_cast<int>(history_.size());
     LaneState& m = history_[static_cast<std::size_t>(k % slots)];
     for (int c = 0; c < kStateSize; ++c) m[c] = truth[c] + bias_[c] + noise_[c] * rng_.Normal();
-    const int seen = k < delay_ ? 0 : k - delay_;
-    return history_[static_cast<std::size_t>(seen % slots)];
+    const auto seen = [&](int delay) -> const LaneState& {
+      return history_[static_cast<std::size_t>((k < delay ? 0 : k - delay) % slots)];
+    };
+    if (delays_.size() == 1) return seen(delays_.front().first);
+    mixed_ = seen(delays_.front().first);
+    for (std::size_t g = 1; g < delays_.size(); ++g) {
+      const LaneState& late = seen(delays_[g].first);
+      for (int c = 0; c < kStateSize; ++c) mixed_[c] = IfElse(masks_[g], late[c], mixed_[c]);
+    }
+    return mixed_;
   }
 
  private:
@@ -31,10 +49,12 @@ class LaneSensors {
     return hn::Load(DU(), seeds);
   }
 
-  int delay_;
   L noise_[kStateSize], bias_[kStateSize];
   LaneRandom rng_;
   std::vector<LaneState> history_;
+  std::vector<std::pair<int, unsigned>> delays_;  // (delay, the lanes that have it as bits)
+  std::vector<M> masks_;                          // the same lanes as masks
+  LaneState mixed_;
 };
 
 // The measurement filter (docs/model.md §12), lane by lane.

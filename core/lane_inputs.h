@@ -30,6 +30,7 @@ struct LaneRunInputs {
   double lowpass_a[kStateSize];   // the filter's coefficients; 1: the channel passes
   double noise[kStateSize], bias[kStateSize];
   std::uint64_t seed;             // the sensors' noise stream
+  int delay;                      // the sensors' delay, samples
   double time_constant;           // the actuator's lag; 0: ideal
 };
 
@@ -41,7 +42,7 @@ struct LaneSharedInputs {
   int substeps = 1;
   double duration = 0;
   bool sensors = false;             // false: the controller is handed the true state
-  int delay = 0;                    // samples
+  int delay = 0;                    // the longest of the lanes' sensor delays, samples
   bool filter = false;              // any lane filters
   bool excited = false;             // known torques are added (identification runs)
   bool jittered = false;            // the sample clock jitters

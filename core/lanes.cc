@@ -91,6 +91,7 @@ LaneRunInputs InputsOf(const LaneRun& run) {
     in.bias[c] = sc.sensors.bias[static_cast<std::size_t>(c)];
   }
   in.seed = sc.sensors.seed;
+  in.delay = sc.sensors.delay;
   in.time_constant = sc.actuator.time_constant;
   return in;
 }
@@ -104,7 +105,7 @@ LaneSharedInputs SharedOf(const PlantParams& nominal, const Scenario& sc, const 
   s.substeps = sc.controller.substeps;
   s.duration = sc.duration;
   s.sensors = sc.sensors.present;
-  s.delay = sc.sensors.delay;
+  for (const LaneRun& r : runs) s.delay = std::max(s.delay, r.scenario->sensors.delay);
   for (const LaneRun& r : runs) s.filter = s.filter || AnyLowpass(r.scenario->controller.lowpass);
   s.excited = sc.excitation.active();
   s.jittered = sc.clock.jitter > 0;
@@ -144,8 +145,7 @@ bool ShareLanes(const Scenario& a, const Scenario& b) {
          a.disturbance.amplitude == b.disturbance.amplitude && a.disturbance.frequency == b.disturbance.frequency &&
          a.disturbance.phase == b.disturbance.phase && SameMultisine(a.excitation.u1, b.excitation.u1) &&
          SameMultisine(a.excitation.u2, b.excitation.u2) && a.clock.jitter == b.clock.jitter &&
-         a.clock.seed == b.clock.seed && a.sensors.present == b.sensors.present &&
-         a.sensors.delay == b.sensors.delay;
+         a.clock.seed == b.clock.seed && a.sensors.present == b.sensors.present;
 }
 
 std::vector<LaneResult> RunBatch(const PlantParams& nominal, const std::vector<LaneRun>& runs,

@@ -202,7 +202,7 @@ void AddUncertainty(std::vector<JobKey>* t) {
   const Uncertainty u;
   t->insert(t->end(), {
       {"uncertainty", "samples", "integer >= 1", "", Num(u.samples), "plant samples drawn (robust costs use the first ones)"},
-      {"uncertainty", "seed", "whole number", "", Num(static_cast<double>(u.seed)), "seed of the draws (robustness adds its own offset)"},
+      {"uncertainty", "seed", "whole number", "", Num(static_cast<double>(u.seed)), "seed of the draws (robustness draws its own stream of it)"},
       {"uncertainty", "identified", "mapping", "", "none", "draw from an identification result (twbmr identify's)"},
       {"uncertainty", "parameters", "mapping", "", "none", "independent distributions of plant parameters"},
       {"uncertainty.identified", "file", "text", "", "required", "the result file, relative to the job"},
@@ -216,6 +216,10 @@ void AddUncertainty(std::vector<JobKey>* t) {
       {"uncertainty.parameters.<parameter>.uniform", "lower", "number", "the parameter's", "required", "lower end"},
       {"uncertainty.parameters.<parameter>.uniform", "upper", "number > lower", "the parameter's", "required", "upper end"},
       {"uncertainty.parameters.<parameter>.relative", "std", "number > 0", "", "required", "standard deviation as a fraction of the nominal value"},
+      {"uncertainty", "drift", "mapping", "", "none", "what a log cannot know: offsets from each scenario's own (or the identified) value, per sample"},
+      {"uncertainty.drift", "sensors.bias.<channel>", "mapping", "rad, m/s, rad/s", "none", "alpha, v, alpha_dot or beta_dot: an added normal {mean, std} or uniform {lower, upper}"},
+      {"uncertainty.drift", "sensors.delay", "mapping", "samples", "none", "{offsets: [whole samples], probabilities: [summing to 1]}, added (never below 0)"},
+      {"uncertainty.drift", "actuator.time_constant", "mapping", "", "none", "{relative: {std}}: the lag times 1 + std z, drawn again until positive"},
   });
 }
 

@@ -18,8 +18,43 @@
 #include "report/metrics_table.h"
 #include "report/on_robot.h"
 #include "report/paper_claims.h"
+#include "verify/tune_checks.h"
 
 namespace twbmr {
+
+namespace {
+
+// The last tuning stage's requirements as the set meets them on the
+// nominal plant, and its free parameters at a bound, as `tune` prints them.
+std::string ChecksSection(const Job& job, const Gains& gains, const std::vector<std::string>& names,
+                          const std::vector<RunMetrics>& metrics) {
+  if (!job.tuning || job.tuning->stages.empty()) return "";
+  const std::vector<RequirementCheck> requirements = CheckRequirements(job.tuning->stages.back().cost, names, metrics);
+  const std::vector<BoundCheck> bounds =
+      ParametersAtBounds(*job.tuning, GainSet{gains, job.controller.boundary_layer, job.controller.eps, job.controller.lowpass});
+  if (requirements.empty() && bounds.empty()) return "";
+  fmt::memory_buffer out;
+  auto o = std::back_inserter(out);
+  fmt::format_to(o, "## Requirements and bounds\n\n");
+  if (!requirements.empty()) {
+    fmt::format_to(o, "The last tuning stage's requirements, this set on the nominal plant (its robust samples are in "
+                      "`robustness`'s report):\n\n| scenario | metric | value | bound | |\n|---|---|---:|---:|---|\n");
+    for (const RequirementCheck& r : requirements) {
+      fmt::format_to(o, "| {} | {} | {:.6g} | <= {:.6g} | {} |\n", r.scenario, r.metric, r.value, r.max, r.met ? "met" : "**NOT met**");
+    }
+    fmt::format_to(o, "\n");
+  }
+  fmt::format_to(o, "{}", bounds.empty() ? "No free parameter ended within 0.1 % of its range of a bound.\n\n"
+                                         : "Free parameters within 0.1 % of their range of a bound (the search pushes "
+                                           "against them):\n\n| parameter | value | bound | stage |\n|---|---:|---|---|\n");
+  for (const BoundCheck& b : bounds) {
+    fmt::format_to(o, "| {} | {:.8g} | {} {:.8g} | {} |\n", b.parameter, b.value, b.upper ? "upper" : "lower", b.bound, b.stage);
+  }
+  if (!bounds.empty()) fmt::format_to(o, "\n");
+  return fmt::to_string(out);
+}
+
+}  // namespace
 
 std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions& options) {
   namespace fs = std::filesystem;
@@ -70,6 +105,7 @@ std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions&
   for (const Scenario& sc : job.scenarios) titles.push_back(sc.name);
   fmt::format_to(o, "## Metrics per scenario\n\nSettling: last time outside the band; integrals over the whole run; "
                     "torques in N m.\n\n{}\n", FormatMetricsTable(titles, metrics, TableStyle::kMarkdown));
+  fmt::format_to(o, "{}", ChecksSection(job, gains, titles, metrics));
   fmt::format_to(o, "{}", OnARobot(options.out_dir));
   fmt::format_to(o, "{}", SearchSection(options.out_dir));
   fmt::format_to(o, "{}", FrontsSection(fronts, failed));

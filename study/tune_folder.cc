@@ -19,7 +19,7 @@
 #include "report/report.h"
 #include "io/file_hash.h"
 #include "tuner/tune_files.h"
-#include "study/tune_checks.h"
+#include "verify/tune_checks.h"
 #include "study/tune_seeds.h"
 #include "tuner/tuner.h"
 

@@ -1,4 +1,4 @@
-#include "study/tune_checks.h"
+#include "verify/tune_checks.h"
 
 #include <algorithm>
 #include <array>

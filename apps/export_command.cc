@@ -12,6 +12,7 @@
 #include "io/atomic_file.h"
 #include "io/c_controller.h"
 #include "io/gain_export.h"
+#include "objectives/metrics.h"
 #include "verify/export_check.h"
 
 namespace twbmr {
@@ -54,6 +55,15 @@ int CheckExport(const ExportOptions& o, const DeployedController& c, const Job& 
   std::cout << "scenario,rows,max_torque_difference_Nm,max_relative\n";
   for (const ScenarioReplay& s : check.scenarios) {
     std::cout << s.scenario << "," << s.rows << "," << fmt::format("{:.3e},{:.3e}", s.max_difference, s.max_relative) << "\n";
+  }
+  std::cout << "\nclosed loop (the compiled controller in the simulator's loop / the simulator's own controller):\n"
+               "scenario,outcome,settle_all_s,overshoot_alpha_rad,chatter_u1_late_Nm_per_s,chatter_u2_late_Nm_per_s\n";
+  for (const ClosedLoopRun& r : check.closed_loop) {
+    const RunMetrics &e = r.exported, &s = r.simulator;
+    std::cout << fmt::format("{},{} / {},{:.4g} / {:.4g},{:.4g} / {:.4g},{:.4g} / {:.4g},{:.4g} / {:.4g}\n", r.scenario,
+                             OutcomeName(e.outcome), OutcomeName(s.outcome), ReportedMetric(e, "settle_all"),
+                             ReportedMetric(s, "settle_all"), e.overshoot_alpha, s.overshoot_alpha, e.chatter_u1_late,
+                             s.chatter_u1_late, e.chatter_u2_late, s.chatter_u2_late);
   }
   std::cerr << fmt::format("checked {} ({} with {} -std=c99 -Wall -Wextra -Werror -pedantic) against the simulator on {} "
                            "scenarios: largest torque difference {:.3e} N m ({:.3e} relative)\n",

@@ -1,7 +1,8 @@
 // The options and outputs of the sampled hybrid controller of docs/model.md §3:
 // backstepping kinematics (eq. 40), two-layer fast terminal SMC for u1
 // (eqs. 45-47) and conventional SMC for u2 (eqs. 52-56); the HSMC baseline
-// drops the terminal terms. Its law is in core/lane_kernel.cc.
+// drops the terminal terms. Its law is in core/lane_controller-inl.h; the
+// exported C controller (io/c_controller.cc) writes the same law out.
 #pragma once
 
 #include <optional>

@@ -34,6 +34,18 @@ struct LaneRunInputs {
   double time_constant;           // the actuator's lag; 0: ideal
 };
 
+// A controller outside twbmr run in the loop in place of the lanes' own (an
+// exported controller, compiled): each sample it is handed what the lanes'
+// controller is handed before its filter, and the reference, and gives the
+// wheel torques T_L, T_R the plant then receives. One run per batch.
+class ExternalController {
+ public:
+  virtual void Step(const double reading[kStateSize], const ReferenceSample& ref, double torque[2]) = 0;
+
+ protected:
+  ~ExternalController() = default;
+};
+
 // What the runs of one batch share.
 struct LaneSharedInputs {
   double nominal[kNumPlantParams];  // the controller's model
@@ -48,6 +60,7 @@ struct LaneSharedInputs {
   bool jittered = false;            // the sample clock jitters
   int disturbance_channel = 0;      // 0: on u1, 1: on u2
   bool metrics = false;             // accumulate RunMetrics sums
+  ExternalController* external = nullptr;  // in place of the lanes' controller (one run)
   Bands bands;
   int row_stride = 0;               // rows handed to the sink every row_stride samples; 0: none
 };

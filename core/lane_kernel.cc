@@ -95,6 +95,18 @@ Outcome FailureOf(unsigned bit, unsigned non_finite_state, unsigned fell, unsign
   return Outcome::kCompleted;
 }
 
+// The external controller's torques for lane 0 in place of the lanes' own;
+// the sums follow from them (u1 = T_L + T_R, u2 = T_R - T_L).
+void ExternalTorques(ExternalController* external, const LaneState& handed, const ReferenceSample& ref, Control* c) {
+  double reading[kStateSize], torque[2];
+  for (int i = 0; i < kStateSize; ++i) reading[i] = LaneOf(handed[i], 0);
+  external->Step(reading, ref, torque);
+  c->T_L = L(torque[0]);
+  c->T_R = L(torque[1]);
+  c->u1 = c->T_L + c->T_R;
+  c->u2 = c->T_R - c->T_L;
+}
+
 }  // namespace
 
 int LaneWidth() { return Width(); }
@@ -127,17 +139,17 @@ void RunLanes(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n,
     const double t = k * Ts + offset;
     const ReferenceSample ref = timeline.Reference(t);
     Control c;
-    const LaneState* seen = nullptr;
+    // What the controller is handed: late and noisy, or the truth.
+    const LaneState& handed = sensors.empty() ? s : sensors.front().Measure(k, s);
+    const LaneState* seen = sensors.empty() ? nullptr : &handed;
     if (!sensors.empty() || !filter.empty()) {
-      // What the controller is handed (late and noisy, or the truth), then filtered.
-      const LaneState& handed = sensors.empty() ? s : sensors.front().Measure(k, s);
-      if (!sensors.empty()) seen = &handed;
       c = controller.Step(filter.empty() ? handed : filter.front().Filter(handed), ref);
       // The row's errors are the robot's true ones; the controller's were of what it saw.
       c.e = TrackingErrors(s, ref);
     } else {
       c = controller.Step(s, ref);
     }
+    if (shared.external) ExternalTorques(shared.external, handed, ref, &c);
     if (shared.excited) {
       ApplyTorques(c.u1 + L(timeline.ExcitationU1(t)), c.u2 + L(timeline.ExcitationU2(t)), controller.has_limit(),
                    controller.limit(), &c);

@@ -113,6 +113,7 @@ LaneSharedInputs SharedOf(const PlantParams& nominal, const Scenario& sc, const 
   s.metrics = options.bands != nullptr;
   if (options.bands) s.bands = *options.bands;
   s.row_stride = options.row_stride;
+  s.external = options.external;
   return s;
 }
 
@@ -155,6 +156,7 @@ std::vector<LaneResult> RunBatch(const PlantParams& nominal, const std::vector<L
     throw std::logic_error("RunBatch: 1 to " + std::to_string(code.width()) + " runs");
   }
   const Scenario& sc = *runs.front().scenario;
+  if (options.external && runs.size() != 1) throw std::logic_error("RunBatch: an external controller runs one run");
   std::vector<LaneRunInputs> inputs;
   for (const LaneRun& r : runs) {
     if (!ShareLanes(sc, *r.scenario)) throw std::logic_error("RunBatch: runs of different time lines");

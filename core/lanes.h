@@ -40,6 +40,7 @@ struct LaneBatchOptions {
   const Bands* bands = nullptr;  // accumulate metrics with these bands; none: no metrics
   int row_stride = 0;            // hand every row_stride-th row to the sink
   LaneSink* sink = nullptr;
+  ExternalController* external = nullptr;  // the controller of the batch's one run, when not the lanes' own
 };
 
 // Runs up to MachineLanes() runs that ShareLanes, with the controller's

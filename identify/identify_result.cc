@@ -30,7 +30,10 @@ IdentificationFile ToIdentificationFile(const IdentifyResult& r, const IdentifyP
                         r.delay_profiled || Estimated(r, kActuatorTau) ? "Robot parameters" : "Plant parameters",
                         r.interrupted ? " (INTERRUPTED: best so far)" : "");
   for (const ParameterEstimate& e : r.estimates) {
-    IdentificationFile::Estimate out{EstimateName(e.param), e.value, e.std_dev, std::nullopt};
+    IdentificationFile::Estimate out;
+    out.name = EstimateName(e.param);
+    out.value = e.value;
+    out.std_dev = e.std_dev;
     if (e.param != kDelayParam) out.initial = e.initial;
     if (std::isfinite(e.limit_95)) out.at_bound = e.at_lower ? "lower" : "upper", out.limit_95 = e.limit_95;
     f.estimates.push_back(out);

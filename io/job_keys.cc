@@ -217,9 +217,19 @@ void AddUncertainty(std::vector<JobKey>* t) {
       {"uncertainty.parameters.<parameter>.uniform", "upper", "number > lower", "the parameter's", "required", "upper end"},
       {"uncertainty.parameters.<parameter>.relative", "std", "number > 0", "", "required", "standard deviation as a fraction of the nominal value"},
       {"uncertainty", "drift", "mapping", "", "none", "what a log cannot know: offsets from each scenario's own (or the identified) value, per sample"},
-      {"uncertainty.drift", "sensors.bias.<channel>", "mapping", "rad, m/s, rad/s", "none", "alpha, v, alpha_dot or beta_dot: an added normal {mean, std} or uniform {lower, upper}"},
-      {"uncertainty.drift", "sensors.delay", "mapping", "samples", "none", "{offsets: [whole samples], probabilities: [summing to 1]}, added (never below 0)"},
-      {"uncertainty.drift", "actuator.time_constant", "mapping", "", "none", "{relative: {std}}: the lag times 1 + std z, drawn again until positive"},
+      {"uncertainty.drift", "<bias>", "mapping", "rad, m/s, rad/s", "none", "sensors.bias.<alpha|v|alpha_dot|beta_dot>: one of normal, uniform, added to the bias"},
+      {"uncertainty.drift.<bias>", "normal", "mapping", "", "", "{mean, std}"},
+      {"uncertainty.drift.<bias>", "uniform", "mapping", "", "", "{lower, upper}"},
+      {"uncertainty.drift.<bias>.normal", "mean", "number", "the bias's", "required", "mean offset"},
+      {"uncertainty.drift.<bias>.normal", "std", "number > 0", "the bias's", "required", "standard deviation"},
+      {"uncertainty.drift.<bias>.uniform", "lower", "number", "the bias's", "required", "lower end of the offset"},
+      {"uncertainty.drift.<bias>.uniform", "upper", "number > lower", "the bias's", "required", "upper end of the offset"},
+      {"uncertainty.drift", "sensors.delay", "mapping", "", "none", "whole-sample offsets of the sensors' delay, added (never below 0)"},
+      {"uncertainty.drift.sensors.delay", "offsets", "list of whole numbers", "samples", "required", "the offsets, at most 1000 either way"},
+      {"uncertainty.drift.sensors.delay", "probabilities", "list of numbers > 0", "", "required", "one per offset, summing to 1"},
+      {"uncertainty.drift", "actuator.time_constant", "mapping", "", "none", "{relative: {std}}: the motor's lag times 1 + std z"},
+      {"uncertainty.drift.actuator.time_constant", "relative", "mapping", "", "required", "{std}"},
+      {"uncertainty.drift.actuator.time_constant.relative", "std", "number > 0", "", "required", "standard deviation of the factor (drawn again until positive)"},
   });
 }
 
@@ -321,6 +331,8 @@ std::vector<std::string> PlaceholderNames(const std::string& placeholder) {
     for (const char* channel : kStateNames) names.push_back(std::string("lowpass.") + channel);
   } else if (placeholder == "<parameter>") {
     names.assign(std::begin(kPlantParamNames), std::end(kPlantParamNames));
+  } else if (placeholder == "<bias>") {
+    for (int i = kBiasAlpha; i < kActuatorTau; ++i) names.push_back(RobotParamName(i));
   } else if (placeholder == "<estimate>") {
     for (int i = 0; i < kNumRobotParams; ++i) names.push_back(RobotParamName(i));
   } else if (placeholder == "<signal>") {
@@ -408,7 +420,7 @@ std::string FormatJobReference() {
                     "`sensors:` take the keys of the job's own, and override them for that run. `robustness:` "
                     "takes the keys of a stage's `cost:` but `terms`. Names in angle brackets stand for any "
                     "name of their kind: `<gain>` for kx ... zeta (and eps, boundary_layer, lowpass.x ... lowpass.beta_dot), `<parameter>` for "
-                    "a plant parameter, `<estimate>` for what identification may free, `<signal>` for a log's "
+                    "a plant parameter, `<bias>` for sensors.bias.alpha, .v, .alpha_dot or .beta_dot, `<estimate>` for what identification may free, `<signal>` for a log's "
                     "signal (t, x, y, beta, alpha, v, alpha_dot, beta_dot, T_L, T_R), `<metric>` for a metric of `twbmr simulate`'s table, `<torque>` for u1 "
                     "or u2.\n");
   std::string place = "-";

@@ -26,11 +26,15 @@ int ParameterIndex(MapReader& r, const std::string& key) {
   return i;
 }
 
-ParameterDistribution ReadDistribution(MapReader r, int param) {
+// normal, uniform or (where relative is allowed) relative.
+ParameterDistribution ReadDistribution(MapReader r, int param, bool relative_allowed = true) {
   ParameterDistribution d;
   d.param = param;
   const std::vector<std::string> keys = r.Keys();
-  if (keys.size() != 1) r.Fail(keys.empty() ? "normal" : keys.back(), "give exactly one of normal, uniform or relative");
+  if (keys.size() != 1) {
+    r.Fail(keys.empty() ? "normal" : keys.back(),
+           relative_allowed ? "give exactly one of normal, uniform or relative" : "give exactly one of normal or uniform");
+  }
   if (r.Has("normal")) {
     MapReader n = r.Map("normal");
     if (!n.Read("mean", &d.mean)) n.FailMissing("mean");
@@ -44,7 +48,7 @@ ParameterDistribution ReadDistribution(MapReader r, int param) {
     if (!n.Read("upper", &d.upper)) n.FailMissing("upper");
     if (!(d.upper > d.lower)) n.Fail("upper", fmt::format("must be above lower ({}), got {}", d.lower, d.upper));
     n.Finish();
-  } else if (r.Has("relative")) {
+  } else if (relative_allowed && r.Has("relative")) {
     d.kind = ParameterDistribution::Kind::kRelative;
     MapReader n = r.Map("relative");
     if (!n.Read("std", &d.std_dev)) n.FailMissing("std");
@@ -99,11 +103,7 @@ Drift ReadDrift(MapReader r) {
       rel.Finish();
       d.Finish();
     } else if (param >= kBiasAlpha && param < kActuatorTau) {
-      ParameterDistribution d = ReadDistribution(r.Map(name), param);
-      if (d.kind == ParameterDistribution::Kind::kRelative) {
-        r.Fail(name, "a bias drifts by a normal or uniform offset, not a relative one");
-      }
-      drift.bias.push_back(d);
+      drift.bias.push_back(ReadDistribution(r.Map(name), param, false));
     } else {
       r.Fail(name, "drifts are sensors.bias.<alpha|v|alpha_dot|beta_dot>, sensors.delay and actuator.time_constant");
     }

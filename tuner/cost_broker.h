@@ -13,7 +13,7 @@
 //   the order they come, one after another without sleeping between two:
 //   a worker that handed its place to a woken searcher instead would leave
 //   its core idle for the wake-up, about a tenth of a balancing stage's time
-//   on this project's 2-core virtual machines.
+//   on a 2-core virtual machine.
 #pragma once
 
 #include <condition_variable>

@@ -3,5 +3,5 @@
 # (twbmr check). report/ presents what they find.
 add_library(twbmr_verify robustness.cc regression.cc verdicts.cc export_check.cc tune_checks.cc)
 add_library(twbmr::verify ALIAS twbmr_verify)
-target_link_libraries(twbmr_verify PUBLIC twbmr::io twbmr::batch PRIVATE fmt::fmt)
+target_link_libraries(twbmr_verify PUBLIC twbmr::io twbmr::batch PRIVATE fmt::fmt ${CMAKE_DL_LIBS})
 twbmr_target_defaults(twbmr_verify)

@@ -1,5 +1,6 @@
 #include "verify/export_check.h"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -9,13 +10,16 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "base/input_error.h"
 #include "base/private_folder.h"
 #include "base/program.h"
+#include "core/lanes.h"
 #include "core/simulator.h"
+#include "objectives/metrics.h"
 #include "io/atomic_file.h"
 
 namespace twbmr {
@@ -125,6 +129,69 @@ void AppendRaw(std::string* bytes, const T& value) {
   bytes->append(reinterpret_cast<const char*>(&value), sizeof value);
 }
 
+// The compiled controller loaded from its shared library, stepped in the
+// simulator's loop. Its state lives in a buffer larger than any NAME_state
+// (eleven reals and an int).
+class LoadedController final : public ExternalController {
+ public:
+  LoadedController(const std::string& library, const std::string& name, CPrecision precision)
+      : float_(precision == CPrecision::kFloat), handle_(::dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL)) {
+    if (!handle_) throw std::runtime_error(library + ": cannot load: " + ::dlerror());
+    Symbol(name + "_init", &init_);
+    Symbol(name + "_step", &step_);
+  }
+  ~LoadedController() { ::dlclose(handle_); }
+  LoadedController(const LoadedController&) = delete;
+  LoadedController& operator=(const LoadedController&) = delete;
+
+  void Reset() { init_(state_); }
+  void Step(const double reading[kStateSize], const ReferenceSample& ref, double torque[2]) override {
+    const double r[6] = {ref.x_d, ref.y_d, ref.beta_d, ref.V_d, ref.V_d_dot, ref.beta_dot_d};
+    if (!float_) {
+      reinterpret_cast<void (*)(void*, const double*, const double*, double*)>(step_)(state_, reading, r, torque);
+      return;
+    }
+    float h[kStateSize], rf[6], t[2];
+    for (int i = 0; i < kStateSize; ++i) h[i] = static_cast<float>(reading[i]);
+    for (int i = 0; i < 6; ++i) rf[i] = static_cast<float>(r[i]);
+    reinterpret_cast<void (*)(void*, const float*, const float*, float*)>(step_)(state_, h, rf, t);
+    torque[0] = t[0];
+    torque[1] = t[1];
+  }
+
+ private:
+  // dlsym's object pointer as a function pointer (POSIX allows it; copied, since C++ casts may not).
+  template <class F>
+  void Symbol(const std::string& name, F* out) {
+    void* symbol = ::dlsym(handle_, name.c_str());
+    if (!symbol) throw std::runtime_error(name + ": not in the compiled controller");
+    std::memcpy(out, &symbol, sizeof symbol);
+  }
+
+  bool float_;
+  void* handle_;
+  void (*init_)(void*) = nullptr;
+  void (*step_)() = nullptr;
+  alignas(64) unsigned char state_[1024] = {};
+};
+
+// Each scenario with the compiled controller in the loop, and the simulator's own run.
+std::vector<ClosedLoopRun> RunClosedLoops(const DeployedController& c, const std::vector<Scenario>& scenarios,
+                                          const std::string& library, const std::string& name, CPrecision precision) {
+  LoadedController loaded(library, name, precision);
+  std::vector<ClosedLoopRun> out;
+  const Bands bands;
+  for (const Scenario& sc : scenarios) {
+    loaded.Reset();
+    LaneBatchOptions options;
+    options.bands = &bands;
+    options.external = &loaded;
+    const LaneResult r = RunBatch(c.plant, {LaneRun{&sc, &c.set.gains}}, options).front();
+    out.push_back({sc.name, FinishMetrics(r.sums, sc.duration, r.summary.outcome), EvaluateScenario(c.plant, c.set.gains, sc, bands)});
+  }
+  return out;
+}
+
 }  // namespace
 
 CompileCommand StrictC99(const std::string& compiler) {
@@ -159,10 +226,12 @@ ExportCheck CheckCController(const DeployedController& c, const Job& job, const 
 
   ExportCheck check;
   std::vector<std::vector<Sample>> runs;
+  std::vector<Scenario> scenarios;
   std::string readings;
   for (const Scenario& sc : job.scenarios) {
     if (sc.excitation.active()) continue;  // the simulator adds known torques to the controller's there
-    runs.push_back(RecordRun(c.plant, c.set.gains, WithDeployedController(sc, c.controller)));
+    scenarios.push_back(WithDeployedController(sc, c.controller));
+    runs.push_back(RecordRun(c.plant, c.set.gains, scenarios.back()));
     check.scenarios.push_back({sc.name, static_cast<int>(runs.back().size()), 0, 0});
     AppendRaw(&readings, static_cast<int>(runs.back().size()));
     for (const Sample& row : runs.back()) {
@@ -209,6 +278,19 @@ ExportCheck CheckCController(const DeployedController& c, const Job& job, const 
         s.max_relative = std::max(s.max_relative, d / std::max(1.0, std::abs(simulated)));
       }
     }
+  }
+
+  CompileCommand shared = command;
+  for (const char* arg : {"-shared", "-fPIC", "-o"}) shared.push_back(arg);
+  shared.push_back("lib" + name + ".so");
+  shared.push_back(name + ".c");
+  for (const char* arg : {"-x", "none", "-lm"}) shared.push_back(arg);
+  check.problem = Run(shared, dir, "shared.log");
+  if (!check.problem.empty()) return check;
+  try {
+    check.closed_loop = RunClosedLoops(c, scenarios, dir + "/lib" + name + ".so", name, precision);
+  } catch (const std::runtime_error& e) {
+    check.problem = e.what();
   }
   return check;
 }

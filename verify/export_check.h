@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/run_metrics.h"
 #include "io/c_controller.h"
 #include "job/job.h"
 
@@ -28,11 +29,20 @@ struct ScenarioReplay {
   double max_relative = 0;    // the same over max(1 N m, |T_simulator|)
 };
 
+// One scenario run in closed loop with the compiled controller in place of
+// the simulator's (the plant, sensors and motor twbmr's), beside the
+// simulator's own run.
+struct ClosedLoopRun {
+  std::string scenario;
+  RunMetrics exported, simulator;
+};
+
 struct ExportCheck {
   bool compiled = false;
   std::string problem;  // why it did not compile or run (with the compiler's output), or ""
   std::vector<ScenarioReplay> scenarios;
   double seconds_per_step = 0;  // the generated step's time per call (when asked for)
+  std::vector<ClosedLoopRun> closed_loop;
 
   double MaxRelative() const;
   double MaxDifference() const;
@@ -41,6 +51,8 @@ struct ExportCheck {
 // Compiles c as `name` in precision with command, replays every scenario of
 // job (with the deployed controller in place of the scenario's own) and
 // compares. timing_repeats > 0 also times that many replays of all rows.
+// Then the code, built as a shared library, runs each scenario in closed
+// loop (closed_loop).
 ExportCheck CheckCController(const DeployedController& c, const Job& job, const std::string& name,
                              CPrecision precision, const CompileCommand& command, int timing_repeats = 0);
 

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/apps/run_twbmr.h"
+#include "tests/same_text.h"
 #include <yaml-cpp/yaml.h>
 
 namespace {
@@ -26,7 +27,7 @@ TEST(IdentifyCli, TheShippedLogIsReproducedByTwbmrLog) {
   std::stringstream sa, sb;
   sa << a.rdbuf();
   sb << b.rdbuf();
-  EXPECT_TRUE(sa.str() == sb.str());
+  EXPECT_TRUE(twbmr::SameText(sa.str(), sb.str()));
 }
 
 TEST(IdentifyCli, TheShippedRobotLogIsReproducedByTwbmrLogInTheRobotsLayout) {
@@ -40,7 +41,7 @@ TEST(IdentifyCli, TheShippedRobotLogIsReproducedByTwbmrLogInTheRobotsLayout) {
   sb << b.rdbuf();
   EXPECT_EQ(sa.str().substr(0, sa.str().find('\n')),
             "time_s,pitch_deg,speed_mps,pitch_rate_dps,yaw_rate_dps,torque_left_Nm,torque_right_Nm");
-  EXPECT_TRUE(sa.str() == sb.str());
+  EXPECT_TRUE(twbmr::SameText(sa.str(), sb.str()));
 }
 
 TEST(IdentifyCli, AJobOfOnlyPlantAndIdentifyEstimatesTheRobotThatMadeTheLog) {

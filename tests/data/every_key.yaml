@@ -39,6 +39,11 @@ uncertainty:
     I_C: {normal: {mean: 0.002, std: 0.0001}}
     m_w: {uniform: {lower: 1.9, upper: 2.1}}
     K: {relative: {std: 0.1}}
+  drift:
+    sensors.bias.alpha: {uniform: {lower: -0.01, upper: 0.01}}
+    sensors.bias.v: {normal: {mean: 0, std: 0.001}}
+    sensors.delay: {offsets: [0, 1], probabilities: [0.5, 0.5]}
+    actuator.time_constant: {relative: {std: 0.2}}
 tuning:
   seed: 3
   stages:

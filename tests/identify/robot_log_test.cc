@@ -66,9 +66,9 @@ TEST(RobotLog, AGapLongerThanTheBoundSplitsTheLogIntoSegments) {
   EXPECT_EQ(log.segments.size(), 1u);
 }
 
-// What the hidden robot's check asks, on this log: the latency exactly, the
-// plant within 2 % (m_p) and 5 % (c, J) and 10 % (I_B) of the scenario's,
-// the bias within 0.001 rad and the lag within 30 %.
+// What a user needs from this log to tune for its robot: the latency
+// exactly, the plant within 2 % (m_p) and 5 % (c, J) and 10 % (I_B) of the
+// scenario's, the bias within 0.001 rad and the lag within 30 %.
 TEST(RobotLog, IdentifiesTheLatencyTheBiasAndTheLag) {
   const RobotLog ex;
   IdentifySpec spec = *ex.job.identify;

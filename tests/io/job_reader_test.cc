@@ -194,8 +194,8 @@ TEST(IdentifiedRobot, DrawsTheBiasAndTheLagFromTheResultsCovariance) {
   }
 }
 
-// The robot job's drift: around each scenario's own bias (+-0.005 rad), a
-// uniform offset of +-0.015 rad; the delay 2 samples one either way; the lag
+// The robot job's drift: around each scenario's own bias (none), a
+// uniform offset of +-0.012 rad; the delay 2 samples one either way; the lag
 // times a positive normal factor of std 0.3. Over many draws each has the
 // moments of its distribution (uniform on [-a, a]: variance a^2 / 3).
 TEST(IdentifiedRobot, TheJobsDriftMovesTheBiasTheDelayAndTheLagOfEverySample) {
@@ -207,7 +207,7 @@ TEST(IdentifiedRobot, TheJobsDriftMovesTheBiasTheDelayAndTheLagOfEverySample) {
     for (int j = 0; j < n; ++j) {
       const Scenario s = SampleScenario(sc, DrawParameters(*job.uncertainty, job.plant, j, Stream::kTuning), j, Stream::kTuning);
       const double offset = s.sensors.bias[kAlpha] - sc.sensors.bias[kAlpha];
-      ASSERT_LE(std::abs(offset), 0.015 + 1e-3) << sc.name << ": beyond the drift and the identified spread";
+      ASSERT_LE(std::abs(offset), 0.012 + 1e-3) << sc.name << ": beyond the drift and the identified spread";
       sum += offset;
       sum2 += offset * offset;
       ++delays[s.sensors.delay];
@@ -217,8 +217,8 @@ TEST(IdentifiedRobot, TheJobsDriftMovesTheBiasTheDelayAndTheLagOfEverySample) {
       lag_sum2 += factor * factor;
     }
     const double mean = sum / n, var = sum2 / n - mean * mean;
-    EXPECT_NEAR(mean, 0, 4 * 0.015 / std::sqrt(3.0 * n)) << sc.name;
-    EXPECT_NEAR(var, 0.015 * 0.015 / 3, 0.1 * 0.015 * 0.015 / 3) << sc.name;
+    EXPECT_NEAR(mean, 0, 4 * 0.012 / std::sqrt(3.0 * n)) << sc.name;
+    EXPECT_NEAR(var, 0.012 * 0.012 / 3, 0.1 * 0.012 * 0.012 / 3) << sc.name;
     const double lag_mean = lag_sum / n, lag_sd = std::sqrt(lag_sum2 / n - lag_mean * lag_mean);
     EXPECT_NEAR(lag_mean, 1, 4 * 0.3 / std::sqrt(n)) << sc.name;
     EXPECT_NEAR(lag_sd, 0.3, 0.03) << sc.name;

@@ -28,6 +28,19 @@ const std::string kJob = kSource + "/tests/data/export_c/job.yaml";
 const std::string kGains = kSource + "/tests/data/export_c/gains.yaml";
 constexpr double kTolerance = 1e-9;  // relative, or N m below 1 N m
 
+// In closed loop the compiled controller's runs end as the simulator's and
+// settle within two samples of them, their steady torque rates within
+// `relative` of them.
+void ExpectSameClosedLoop(const ExportCheck& check, const std::string& what, double relative) {
+  ASSERT_EQ(check.closed_loop.size(), check.scenarios.size()) << what;
+  for (const ClosedLoopRun& r : check.closed_loop) {
+    EXPECT_EQ(r.exported.outcome, r.simulator.outcome) << what << ", " << r.scenario;
+    EXPECT_NEAR(r.exported.settle_all, r.simulator.settle_all, 2.1e-3) << what << ", " << r.scenario;
+    EXPECT_NEAR(r.exported.chatter_u1_late, r.simulator.chatter_u1_late, relative * r.simulator.chatter_u1_late)
+        << what << ", " << r.scenario;
+  }
+}
+
 // Checks c in both languages; every scenario must have run most of its rows.
 void ExpectMatchesSimulator(const DeployedController& c, const Job& job, const std::string& what) {
   for (const CompileCommand& command : {StrictC99("cc"), AsCpp11("c++")}) {
@@ -40,6 +53,7 @@ void ExpectMatchesSimulator(const DeployedController& c, const Job& job, const s
       EXPECT_LE(s.max_relative, kTolerance) << what << " (" << command[1] << "), scenario " << s.scenario
                                             << ": largest torque difference " << s.max_difference << " N m";
     }
+    ExpectSameClosedLoop(check, what, 1e-6);
   }
 }
 
@@ -96,6 +110,8 @@ TEST(ExportedC, FloatCompilesAndStaysWithinSinglePrecisionOfTheSimulator) {
   // and any wrong function or constant exceeds it.
   EXPECT_LT(check.MaxRelative(), 1e-2);
   EXPECT_GT(check.MaxRelative(), 1e-9) << "the float code computes in double";
+  // In the loop float's rounding moves the steady torque rate by far less than a percent.
+  ExpectSameClosedLoop(check, "float", 1e-2);
 }
 
 // The gain file's path and its recorded cost are the only text of a file
@@ -104,12 +120,12 @@ TEST(ExportedC, FloatCompilesAndStaysWithinSinglePrecisionOfTheSimulator) {
 TEST(ExportedC, HostileTextInTheGainFileStaysInsideComments) {
   const PrivateFolder dir("/tmp", "twbmr-hostile");
   // A path holds `*/` where a folder's name ends in `*`.
-  const std::string folder = dir.path() + "/we\"ird\n*/ int injected_a; /* ??";
+  const std::string folder = dir.path() + "/we\"ird\n*/ int injected_a; /* ?\?";
   std::filesystem::create_directories(folder);
   const std::string name = folder + "/\n.yaml";
   std::ifstream in(kGains);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text += "cost: \"1 */ int injected_b; /*\\n\\\" ??/\"\n";
+  text += "cost: \"1 */ int injected_b; /*\\n\\\" ?\?/\"\n";
   WriteFileAtomically(name, text);
   Job job;
   const DeployedController c = DeployGainFile(name, kJob, "", &job);

@@ -70,7 +70,14 @@ std::string FormatHeader(const DeployedController& c, const std::string& name, c
                            YamlFloatText(c.controller.Ts), t.delay, YamlFloatText(t.lag), YamlFloatText(t.bias[kAlpha])),
                name, r);
   if (!t.differs.empty()) code += " (the largest magnitude; by scenario: " + CommentText(t.differs) + ")";
-  code += " */\n\n";
+  code += " */\n";
+  code += Fill(fmt::format("/* The tuning also drew, per sample, the pitch bias within +-{} rad of that, the delay {} sample(s)\n"
+                           "   either way and the lag times 1 + {} z: what the set holds against. */\n"
+                           "#define $N_TUNED_BIAS_ALPHA_DRIFT {} /* rad */\n#define $N_TUNED_DELAY_DRIFT {} /* samples */\n"
+                           "#define $N_TUNED_LAG_DRIFT {} /* relative standard deviation */\n\n",
+                           YamlFloatText(t.bias_alpha_drift), t.delay_drift, YamlFloatText(t.lag_drift),
+                           YamlFloatText(t.bias_alpha_drift), t.delay_drift, YamlFloatText(t.lag_drift)),
+               name, r);
   code += Fill(R"(#ifdef __cplusplus
 extern "C" {
 #endif

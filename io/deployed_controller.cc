@@ -67,6 +67,16 @@ TunedAgainst TunedAgainstOf(const Job& job) {
     t.delay = std::max(t.delay, sc.sensors.delay);
     for (int i = 0; i < kStateSize; ++i) biases[i].push_back(sc.sensors.bias[i]);
   }
+  if (job.uncertainty) {
+    const Drift& d = job.uncertainty->drift;
+    for (const ParameterDistribution& b : d.bias) {
+      if (b.param != kBiasAlpha) continue;
+      t.bias_alpha_drift = b.kind == ParameterDistribution::Kind::kUniform ? std::max(std::abs(b.lower), std::abs(b.upper))
+                                                                            : std::abs(b.mean) + 3 * b.std_dev;
+    }
+    for (const int o : d.delay_offsets) t.delay_drift = std::max(t.delay_drift, std::abs(o));
+    t.lag_drift = d.lag_std;
+  }
   for (int i = 0; i < kStateSize; ++i) {
     const std::vector<double>& b = biases[i];
     if (b.empty()) continue;

@@ -21,6 +21,10 @@ struct TunedAgainst {
   double lag = 0;                         // s, the motor's time constant
   std::array<double, kStateSize> bias{};  // in the state's order and units
   std::string differs;                    // "alpha: balance 0.005, track -0.005", or ""
+  // The job's drift around them (uncertainty.drift), 0 where it has none:
+  double bias_alpha_drift = 0;  // rad, the largest offset drawn (uniform), or |mean| + 3 std (normal)
+  int delay_drift = 0;          // samples, the largest offset either way
+  double lag_drift = 0;         // the relative std of the lag
 };
 TunedAgainst TunedAgainstOf(const Job& job);
 

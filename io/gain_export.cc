@@ -84,6 +84,12 @@ void EmitParameters(ParameterEmitter& e, const DeployedController& c) {
   e.Key("bias");
   e.out() << YAML::BeginMap;
   for (int i = 0; i < kStateSize; ++i) e.Float(kStateNames[i], c.tuned.bias[i]);
+  e.out() << YAML::EndMap;
+  e.Key("drift");
+  e.out() << YAML::BeginMap;
+  e.Float("bias_alpha", c.tuned.bias_alpha_drift);
+  e.Int("delay", c.tuned.delay_drift);
+  e.Float("lag", c.tuned.lag_drift);
   e.out() << YAML::EndMap << YAML::EndMap;
 }
 
@@ -158,7 +164,11 @@ std::string FormatHeader(const DeployedController& c, const std::string& name) {
                     "namespace TunedAgainst {{\nconstexpr int delay = {};\nconstexpr double lag = {};\nconstexpr double bias[Filter::kChannels] = {{",
                  t.differs.empty() ? "" : ": " + CommentText(t.differs), t.delay, YamlFloatText(t.lag));
   for (int i = 0; i < kStateSize; ++i) fmt::format_to(o, "{}{}", i ? ", " : "", YamlFloatText(t.bias[i]));
-  fmt::format_to(o, "}};\n}}  // namespace TunedAgainst\n\n}}  // namespace {}\n", name);
+  fmt::format_to(o, "}};\n// The tuning's draws around them: the pitch bias within +-bias_alpha_drift (rad), the delay\n"
+                    "// within +-delay_drift samples, the lag times 1 + lag_drift z.\n"
+                    "constexpr double bias_alpha_drift = {};\nconstexpr int delay_drift = {};\nconstexpr double lag_drift = {};\n",
+                 YamlFloatText(t.bias_alpha_drift), t.delay_drift, YamlFloatText(t.lag_drift));
+  fmt::format_to(o, "}}  // namespace TunedAgainst\n\n}}  // namespace {}\n", name);
   return fmt::to_string(b);
 }
 

@@ -32,8 +32,10 @@ def expected_parameters(source):
     p["plant"] = {**PLANT_DEFAULTS, **gains["plant"]}
     # The loop the set was tuned against: this job has neither sensors nor a motor lag.
     assert "sensors" not in job and "actuator" not in job
+    assert "uncertainty" not in job
     p["tuned_against"] = {"delay": 0, "lag": 0.0,
-                          "bias": {ch: 0.0 for ch in ["x", "y", "beta", "alpha", "v", "alpha_dot", "beta_dot"]}}
+                          "bias": {ch: 0.0 for ch in ["x", "y", "beta", "alpha", "v", "alpha_dot", "beta_dot"]},
+                          "drift": {"bias_alpha": 0.0, "delay": 0, "lag": 0.0}}
     return p
 
 
@@ -109,6 +111,9 @@ def test_the_tuned_job_is_found_from_any_folder(source, tmp_path):
     header = (tmp_path / "c" / "bal.h").read_text()
     assert "the job the set was tuned on" in header
     assert "#define bal_TUNED_DELAY 2" in header and "#define bal_TUNED_LAG 0.005" in header
+    # The robot job draws its pitch bias within +-0.012 rad, the delay a sample either way, the lag +-30 %.
+    assert "#define bal_TUNED_BIAS_ALPHA_DRIFT 0.012" in header and "#define bal_TUNED_DELAY_DRIFT 1" in header
+    assert "#define bal_TUNED_LAG_DRIFT 0.3" in header
 
 
 @pytest.mark.parametrize("args,problem", [

@@ -67,7 +67,8 @@ twbmr_test(figures_test twbmr::report report/figures_test.cc)
 twbmr_test(study_test twbmr::study study/study_test.cc)
 twbmr_test(statistics_test twbmr::base base/statistics_test.cc)
 twbmr_test(two_samples_test twbmr::base base/two_samples_test.cc)
-twbmr_cli_test(cli_test apps/cli_test.cc)
+twbmr_cli_test(cli_test apps/cli_simulate_test.cc apps/cli_bench_test.cc apps/cli_tune_test.cc apps/cli_check_test.cc
+  apps/cli_report_test.cc)
 # The exported header is compiled by the machine's C++ compiler, as firmware would.
 target_compile_definitions(cli_test PRIVATE TWBMR_CXX="${CMAKE_CXX_COMPILER}")
 twbmr_cli_test(bad_inputs_test apps/bad_inputs_test.cc)

@@ -1,8 +1,11 @@
 #include "core/simulator.h"
 
+#include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "core/plant_model.h"
+#include "core/random.h"
 #include "objectives/metrics.h"
 
 namespace twbmr {
@@ -73,25 +76,44 @@ TEST(Simulator, UncontrolledRobotFallsAndTheLastRowIsTheFirstFallenState) {
   EXPECT_LT(std::abs(rows[rows.size() - 2].s[kAlpha]), M_PI / 2);
 }
 
+// The limit holds each wheel within +-30 N m, and it acts: from 0.8 rad the
+// unlimited controller asks more at the first sample, which the limited one
+// commands as exactly the limit (the plant then receives the clamped sum).
 TEST(Simulator, TorqueLimitClampsEachWheel) {
   Scenario sc = Tilted(0.8);
-  sc.controller.torque_limit = 30;
   sc.controller.boundary_layer = 0.05;
-  for (const Sample& r : RecordRun(PlantParams{}, GoldenGains(), sc)) {
+  const auto free = RecordRun(PlantParams{}, GoldenGains(), sc);
+  sc.controller.torque_limit = 30;
+  const auto limited = RecordRun(PlantParams{}, GoldenGains(), sc);
+  ASSERT_GT(std::abs(free[0].control.T_L), 30.0) << "the test needs a start that asks for more than the limit";
+  EXPECT_EQ(std::abs(limited[0].control.T_L), 30.0);
+  int at_limit = 0;
+  for (const Sample& r : limited) {
     ASSERT_LE(std::abs(r.control.T_L), 30.0);
     ASSERT_LE(std::abs(r.control.T_R), 30.0);
-    ASSERT_DOUBLE_EQ(r.control.u1, r.control.T_L + r.control.T_R);
+    at_limit += std::abs(r.control.T_L) == 30.0 || std::abs(r.control.T_R) == 30.0;
   }
+  EXPECT_GT(at_limit, 0);
 }
 
-TEST(Simulator, DisturbanceMovesTheTrajectory) {
+// d(t) = A sin(w t) adds to u1 (docs/model.md §4), which enters the plant
+// through the input gains: over the first sample, from the same state and
+// with the same command, alpha_dot changes by g1 A (1 - cos(w Ts)) / w and v
+// by g2 times the same, to first order in Ts.
+TEST(Simulator, ADisturbanceOnU1EntersThroughTheInputGains) {
   Scenario sc = Tilted(0.5);
   sc.controller.boundary_layer = 0.05;
   Scenario d = sc;
-  d.disturbance = Disturbance{Channel::kU1, 5.0, 40.0, 0.0};
+  const double A = 5.0, w = 40.0;
+  d.disturbance = Disturbance{Channel::kU1, A, w, 0.0};
   const auto a = RecordRun(PlantParams{}, GoldenGains(), sc);
   const auto b = RecordRun(PlantParams{}, GoldenGains(), d);
-  EXPECT_GT(std::abs(a[500].s[kAlpha] - b[500].s[kAlpha]), 1e-6);
+  ASSERT_EQ(a[0].control.u1, b[0].control.u1);
+  const AffineDynamics<double> g = ComputeAffineDynamics(PlantParams{}, a[0].s);
+  const double impulse = A * (1 - std::cos(w * sc.controller.Ts)) / w;
+  EXPECT_NEAR(b[1].s[kAlphaDot] - a[1].s[kAlphaDot], g.g1 * impulse, 0.02 * std::abs(g.g1 * impulse));
+  EXPECT_NEAR(b[1].s[kV] - a[1].s[kV], g.g2 * impulse, 0.02 * std::abs(g.g2 * impulse));
+  EXPECT_EQ(b[1].s[kBetaDot], a[1].s[kBetaDot]);  // u2 carries none of it
 }
 
 // docs/model.md §10 with no noise, no bias and no delay hands the controller the
@@ -138,17 +160,25 @@ TEST(Sensors, AnAlphaBiasLeavesTheRobotUprightAndTheRowsTrue) {
   EXPECT_EQ(rows.front().s[kAlpha], 0.3);  // the true initial state, not the reading
 }
 
-TEST(Sensors, TheNoiseStreamFollowsTheSeed) {
+// The noise is the documented stream (docs/model.md §10): SplitMix64 seeded
+// with sensors.seed, seven Box-Muller normals a sample in the state's order,
+// each times its channel's std. The scalar generator of core/random.h,
+// written apart from the lanes' vector one, predicts every reading.
+TEST(Sensors, TheNoiseIsTheSeedsSplitMix64StreamSevenNormalsASample) {
   Scenario sc = Tilted(0.5);
   sc.sensors.present = true;
   sc.sensors.noise[kAlpha] = 0.002;
+  sc.sensors.noise[kBetaDot] = 0.01;
   sc.sensors.seed = 5;
-  const auto a = RecordRun(PlantParams{}, GoldenGains(), sc);
-  const auto again = RecordRun(PlantParams{}, GoldenGains(), sc);
-  sc.sensors.seed = 6;
-  const auto other = RecordRun(PlantParams{}, GoldenGains(), sc);
-  EXPECT_EQ(a.back().s, again.back().s);
-  EXPECT_NE(a.back().s, other.back().s);
+  const auto rows = RecordRun(PlantParams{}, GoldenGains(), sc);
+  SplitMix64 rng(5);
+  for (std::size_t k = 0; k < 200; ++k) {
+    double z[kStateSize];
+    for (double& x : z) x = rng.Normal();
+    EXPECT_NEAR(rows[k].seen[kAlpha] - rows[k].s[kAlpha], 0.002 * z[kAlpha], 1e-15) << k;
+    EXPECT_NEAR(rows[k].seen[kBetaDot] - rows[k].s[kBetaDot], 0.01 * z[kBetaDot], 1e-14) << k;
+    EXPECT_EQ(rows[k].seen[kX], rows[k].s[kX]) << k;
+  }
 }
 
 }  // namespace

@@ -330,6 +330,10 @@ bool ParseCPrecision(const std::string& text, CPrecision* out) {
 
 const char* CRealType(CPrecision precision) { return precision == CPrecision::kFloat ? "float" : "double"; }
 
+std::string FillCTemplate(const std::string& code, const std::string& name, CPrecision precision) {
+  return Fill(code, name, Real(precision));
+}
+
 CController FormatCController(const DeployedController& c, const std::string& name, CPrecision precision) {
   const Real r(precision);
   return {FormatHeader(c, name, r), FormatSource(c, name, r)};

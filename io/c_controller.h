@@ -24,6 +24,11 @@ struct CController {
   std::string source;  // NAME.c
 };
 
+// code with its $-words filled for the node and precision: $N the node,
+// $R the real type, $sin( and the other <math.h> calls of that type. For
+// code written beside the controller (a driver that calls it).
+std::string FillCTemplate(const std::string& code, const std::string& name, CPrecision precision);
+
 // The controller's two files. name must pass ExportNameProblem. Text from
 // files (paths, the recorded cost) reaches them only inside comments, with
 // control characters, `*/` and `??` broken.

@@ -89,14 +89,6 @@ int main(int argc, char **argv) {
 }
 )";
 
-std::string Filled(std::string code, const std::string& name, CPrecision precision) {
-  for (std::size_t at = code.find("$N"); at != std::string::npos; at = code.find("$N", at)) code.replace(at, 2, name);
-  for (std::size_t at = code.find("$R"); at != std::string::npos; at = code.find("$R", at)) {
-    code.replace(at, 2, CRealType(precision));
-  }
-  return code;
-}
-
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -222,7 +214,7 @@ ExportCheck CheckCController(const DeployedController& c, const Job& job, const 
   const CController code = FormatCController(c, name, precision);
   WriteFileAtomically(dir + "/" + name + ".h", code.header);
   WriteFileAtomically(dir + "/" + name + ".c", code.source);
-  WriteFileAtomically(dir + "/replay.c", Filled(kDriver, name, precision));
+  WriteFileAtomically(dir + "/replay.c", FillCTemplate(kDriver, name, precision));
 
   ExportCheck check;
   std::vector<std::vector<Sample>> runs;

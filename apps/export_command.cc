@@ -51,7 +51,6 @@ int CheckExport(const ExportOptions& o, const DeployedController& c, const Job& 
     std::cerr << "twbmr: check: " << check.problem << "\n";
     return 1;
   }
-  constexpr double kTolerance = 1e-9;  // relative, or N m below 1 N m
   std::cout << "scenario,rows,max_torque_difference_Nm,max_relative\n";
   for (const ScenarioReplay& s : check.scenarios) {
     std::cout << s.scenario << "," << s.rows << "," << fmt::format("{:.3e},{:.3e}", s.max_difference, s.max_relative) << "\n";
@@ -69,7 +68,7 @@ int CheckExport(const ExportOptions& o, const DeployedController& c, const Job& 
                            "scenarios: largest torque difference {:.3e} N m ({:.3e} relative)\n",
                            o.node, CRealType(precision), compiler, check.scenarios.size(), check.MaxDifference(),
                            check.MaxRelative());
-  if (precision == CPrecision::kDouble && check.MaxRelative() > kTolerance) {
+  if (precision == CPrecision::kDouble && check.MaxRelative() > kExportTolerance) {
     std::cerr << "twbmr: check: NOT met: the exported controller differs from the simulator's by more than 1e-9\n";
     return 1;
   }

@@ -14,6 +14,10 @@
 
 namespace twbmr {
 
+// How close the exported double controller's torques must be to the
+// simulator's: relative, or in N m below 1 N m.
+inline constexpr double kExportTolerance = 1e-9;
+
 // The compiler and its flags, without the files: {"cc", "-std=c99", ...}.
 using CompileCommand = std::vector<std::string>;
 

@@ -29,13 +29,19 @@ using twbmr::CsvTable;
 using twbmr::ParseCsvTable;
 using twbmr::ReadCsvTable;
 
-// The template is a job: it simulates, and its stage tunes.
-TEST(Cli, TheTemplateIsAJobThatSimulatesAndTunes) {
-  const std::string dir = FreshDir("template_job");
+// `twbmr template` written as DIR/job.yaml, in a fresh folder named name.
+std::string TemplateJobIn(const std::string& name) {
+  const std::string dir = FreshDir(name);
   std::filesystem::create_directories(dir);
   const Result t = RunTwbmr("template");
-  ASSERT_EQ(t.status, 0) << t.output;
+  EXPECT_EQ(t.status, 0) << t.output;
   std::ofstream(dir + "/job.yaml") << t.output;
+  return dir;
+}
+
+// The template is a job: it simulates, and its stage tunes.
+TEST(Cli, TheTemplateIsAJobThatSimulatesAndTunes) {
+  const std::string dir = TemplateJobIn("template_job");
   const Result sim = RunTwbmr("simulate " + dir + "/job.yaml");
   EXPECT_EQ(sim.status, 0) << sim.output;
   EXPECT_NE(sim.output.find("scenario balance: completed"), std::string::npos) << sim.output;
@@ -47,11 +53,7 @@ TEST(Cli, TheTemplateIsAJobThatSimulatesAndTunes) {
 // The template's own tuning gives a set that settles in every scenario it
 // names, with a torque that does not chatter: the whole tuning, run.
 TEST(Cli, TheTemplatesTuningSettlesEveryScenarioWithoutChatter) {
-  const std::string dir = FreshDir("template_tuned");
-  std::filesystem::create_directories(dir);
-  const Result t = RunTwbmr("template");
-  ASSERT_EQ(t.status, 0) << t.output;
-  std::ofstream(dir + "/job.yaml") << t.output;
+  const std::string dir = TemplateJobIn("template_tuned");
   const Result tune = RunTwbmr("tune " + dir + "/job.yaml --quiet --no-report --threads 2 --out " + dir + "/out");
   ASSERT_EQ(tune.status, 0) << tune.output;
   const YAML::Node job = YAML::LoadFile(dir + "/job.yaml");

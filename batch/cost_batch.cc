@@ -8,31 +8,36 @@
 namespace twbmr {
 namespace {
 
-// An evaluation as doubles: cost, pruned, worst outcome, t_fail, index of the
-// failed scenario (-1: none).
-constexpr int kWidth = 5;
+// A run's end as doubles: pruned, its partial cost, its metrics.
+constexpr int kEndWidth = 2 + kMetricsWidth;
 
-void Encode(const Evaluation& ev, const Objective& objective, double* out) {
-  int failed = -1;
-  const std::vector<Scenario>& scenarios = objective.scenarios();
-  for (std::size_t i = 0; i < scenarios.size() && failed < 0 && !ev.failed_scenario.empty(); ++i) {
-    if (scenarios[i].name == ev.failed_scenario) failed = static_cast<int>(i);
-  }
-  out[0] = ev.cost;
-  out[1] = ev.pruned ? 1 : 0;
-  out[2] = static_cast<double>(ev.worst);
-  out[3] = ev.t_fail;
-  out[4] = failed;
+void EncodeEnd(const RunEnd& end, double* out) {
+  out[0] = end.pruned ? 1 : 0;
+  out[1] = end.partial;
+  EncodeMetrics(end.metrics, out + 2);
 }
 
-Evaluation Decode(const double* in, const Objective& objective) {
-  Evaluation ev;
-  ev.cost = in[0];
-  ev.pruned = in[1] != 0;
-  ev.worst = static_cast<Outcome>(static_cast<int>(in[2]));
-  ev.t_fail = in[3];
-  if (in[4] >= 0) ev.failed_scenario = objective.scenarios()[static_cast<std::size_t>(in[4])].name;
-  return ev;
+RunEnd DecodeEnd(const double* in) {
+  RunEnd end;
+  end.pruned = in[0] != 0;
+  end.partial = in[1];
+  end.metrics = DecodeMetrics(in + 2);
+  return end;
+}
+
+// Lane batches that give every worker one where the runs allow: the widest
+// such, then as narrow as the same number of batches allows, so that they
+// are even (16 candidates of one scenario keep two workers at 8 lanes each,
+// 8 at 4 each; 1 candidate of 6 scenarios is a batch per time line).
+std::vector<std::vector<CandidateRun>> Planned(const Objective& objective, std::size_t n, int workers) {
+  int width = Lanes();
+  std::size_t count = objective.CandidateBatches(n, width).size();
+  for (int w = width - 1; w >= 1 && static_cast<int>(count) < workers; --w) {
+    width = w;
+    count = objective.CandidateBatches(n, width).size();
+  }
+  while (width > 1 && objective.CandidateBatches(n, width - 1).size() == count) --width;
+  return objective.CandidateBatches(n, width);
 }
 
 // Over plant samples, every lane batch of every request is a task of its own
@@ -76,35 +81,38 @@ std::vector<Evaluation> EvaluateRuns(const BatchEvaluator& evaluator, const Obje
 std::vector<Evaluation> EvaluateCosts(const BatchEvaluator& evaluator, const Objective& objective,
                                       const std::vector<CostRequest>& requests) {
   if (objective.OverSamples()) return EvaluateRuns(evaluator, objective, requests);
-  // Candidates as lanes: a task is up to Lanes() consecutive requests, and
-  // the tasks are a multiple of the workers while the requests last, so that
-  // 16 requests keep two workers of 8 lanes busy, 8 keep them at 4 lanes
-  // each, 20 at 5. A lane's result does not depend on its neighbours.
-  const std::size_t n = std::max<std::size_t>(1, requests.size());
-  const std::size_t workers = static_cast<std::size_t>(std::max(1, evaluator.workers()));
-  const std::size_t full = (n + static_cast<std::size_t>(Lanes()) - 1) / static_cast<std::size_t>(Lanes());
-  const std::size_t split = std::min(n, (full + workers - 1) / workers * workers);
-  const std::size_t lanes = (n + split - 1) / split;
-  const std::size_t tasks = (requests.size() + lanes - 1) / lanes;
-  const int width = static_cast<int>(lanes) * kWidth;
-  const std::vector<double> flat = evaluator.Map(static_cast<int>(tasks), width, [&](int t, double* out) {
-    const std::size_t begin = static_cast<std::size_t>(t) * lanes, end = std::min(requests.size(), begin + lanes);
-    std::vector<GainSet> sets;
-    std::vector<bool> apply;
-    std::vector<double> bounds;
-    for (std::size_t i = begin; i < end; ++i) {
-      sets.push_back(requests[i].set);
-      apply.push_back(requests[i].apply_options);
-      bounds.push_back(requests[i].bound);
-    }
-    const std::vector<Evaluation> evs = objective.EvaluateEach(sets, apply, bounds);
-    for (std::size_t i = 0; i < evs.size(); ++i) Encode(evs[i], objective, out + i * kWidth);
+  // Every run of every candidate as a lane of its own (Objective::
+  // CandidateBatches): a lane's end does not depend on its neighbours, so
+  // the plan only decides how busy the workers are.
+  std::vector<GainSet> sets;
+  std::vector<bool> apply;
+  std::vector<double> bounds;
+  for (const CostRequest& r : requests) {
+    sets.push_back(r.set);
+    apply.push_back(r.apply_options);
+    bounds.push_back(r.bound);
+  }
+  const std::vector<std::vector<CandidateRun>> batches = Planned(objective, requests.size(), evaluator.workers());
+  std::size_t widest = 1;
+  for (const auto& b : batches) widest = std::max(widest, b.size());
+  const int width = static_cast<int>(widest) * kEndWidth;
+  const std::vector<double> flat = evaluator.Map(static_cast<int>(batches.size()), width, [&](int t, double* out) {
+    const std::vector<RunEnd> ends = objective.RunCandidates(batches[static_cast<std::size_t>(t)], sets, apply, bounds);
+    for (std::size_t j = 0; j < ends.size(); ++j) EncodeEnd(ends[j], out + j * kEndWidth);
   });
+  std::vector<std::vector<RunEnd>> ends(requests.size(), std::vector<RunEnd>(objective.scenarios().size()));
+  for (std::size_t t = 0; t < batches.size(); ++t) {
+    const double* row = flat.data() + t * static_cast<std::size_t>(width);
+    for (std::size_t j = 0; j < batches[t].size(); ++j) {
+      ends[batches[t][j].candidate][batches[t][j].scenario] = DecodeEnd(row + j * kEndWidth);
+    }
+  }
   std::vector<Evaluation> out;
   out.reserve(requests.size());
-  for (std::size_t i = 0; i < requests.size(); ++i) {
-    const double* task = flat.data() + (i / lanes) * static_cast<std::size_t>(width);
-    out.push_back(Decode(task + (i % lanes) * kWidth, objective));
+  for (const std::vector<RunEnd>& e : ends) {
+    Evaluation ev = objective.FromEnds(e);
+    ev.metrics.clear();  // as the other costs of a batch: without per-scenario metrics
+    out.push_back(std::move(ev));
   }
   return out;
 }

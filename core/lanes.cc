@@ -1,5 +1,7 @@
 #include "core/lanes.h"
 
+#include <algorithm>
+
 #include <hwy/targets.h>
 
 #include <stdexcept>
@@ -169,8 +171,8 @@ std::vector<LaneResult> RunBatch(const PlantParams& nominal, const std::vector<L
   return out;
 }
 
-std::vector<std::pair<std::size_t, std::size_t>> LaneBatches(const std::vector<LaneRun>& runs) {
-  const std::size_t width = static_cast<std::size_t>(Lanes());
+std::vector<std::pair<std::size_t, std::size_t>> LaneBatches(const std::vector<LaneRun>& runs, int lanes) {
+  const std::size_t width = static_cast<std::size_t>(std::max(1, std::min(lanes, Lanes())));
   std::vector<std::pair<std::size_t, std::size_t>> batches;
   std::size_t begin = 0;
   while (begin < runs.size()) {

@@ -48,9 +48,10 @@ struct LaneBatchOptions {
 std::vector<LaneResult> RunBatch(const PlantParams& nominal, const std::vector<LaneRun>& runs,
                                  const LaneBatchOptions& options);
 
-// The runs grouped into batches of at most Lanes() that ShareLanes, in order:
+// The runs grouped into batches of at most min(width, Lanes()) that
+// ShareLanes, in order:
 // each batch is [begin, end) of the runs.
-std::vector<std::pair<std::size_t, std::size_t>> LaneBatches(const std::vector<LaneRun>& runs);
+std::vector<std::pair<std::size_t, std::size_t>> LaneBatches(const std::vector<LaneRun>& runs, int width = Lanes());
 
 // The metrics of each run, batch by batch.
 std::vector<RunMetrics> EvaluateInLanes(const PlantParams& nominal, const std::vector<LaneRun>& runs,

@@ -69,21 +69,26 @@ Evaluation Objective::FromRuns(const std::vector<RunMetrics>& runs) const {
 
 namespace {
 
-// Stops a lane once its partial cost, a lower bound of its final one, is
-// above its bound.
+// Stops a lane once its scenario's cost so far, combined alone (a lower
+// bound of the candidate's final cost: every term grows along a run and no
+// scenario's cost is negative), is above the candidate's bound.
 class PruningSink final : public LaneSink {
  public:
   using Partial = std::function<double(std::size_t lane, const RunMetrics& so_far)>;
-  PruningSink(double duration, std::vector<double> bounds, Partial partial)
-      : duration_(duration), bounds_(std::move(bounds)), partial_(std::move(partial)), last_(bounds_.size(), 0.0) {}
+  using Alone = std::function<double(std::size_t lane, double partial)>;
+  PruningSink(double duration, std::vector<double> bounds, Partial partial, Alone alone)
+      : duration_(duration),
+        bounds_(std::move(bounds)),
+        partial_(std::move(partial)),
+        alone_(std::move(alone)),
+        last_(bounds_.size(), 0.0) {}
   unsigned OnRow(const LaneRows& rows, const LaneProgress& progress) override {
     if (rows.k == 0) return 0;
     unsigned stop = 0;
     for (std::size_t i = 0; i < bounds_.size(); ++i) {
       if (!(rows.active >> i & 1u) || std::isinf(bounds_[i])) continue;
-      // Every term is non-decreasing in time, so this is a lower bound.
       last_[i] = partial_(i, FinishMetrics(progress.Sums(static_cast<int>(i)), duration_, Outcome::kCompleted));
-      if (!(last_[i] <= bounds_[i])) stop |= 1u << i;
+      if (!(alone_(i, last_[i]) <= bounds_[i])) stop |= 1u << i;
     }
     return stop;
   }
@@ -93,10 +98,86 @@ class PruningSink final : public LaneSink {
   double duration_;
   std::vector<double> bounds_;
   Partial partial_;
+  Alone alone_;
   std::vector<double> last_;
 };
 
 }  // namespace
+
+std::vector<std::vector<CandidateRun>> Objective::CandidateBatches(std::size_t n, int width) const {
+  std::vector<CandidateRun> order;
+  std::vector<LaneRun> lanes;
+  const Gains none;
+  for (std::size_t i = 0; i < scenarios_.size(); ++i) {
+    for (std::size_t c = 0; c < n; ++c) {
+      order.push_back({c, i});
+      lanes.push_back({&scenarios_[i], &none});
+    }
+  }
+  std::vector<std::vector<CandidateRun>> batches;
+  for (const auto& [begin, end] : LaneBatches(lanes, width)) {
+    batches.emplace_back(order.begin() + static_cast<std::ptrdiff_t>(begin),
+                         order.begin() + static_cast<std::ptrdiff_t>(end));
+  }
+  return batches;
+}
+
+std::vector<RunEnd> Objective::RunCandidates(const std::vector<CandidateRun>& batch, const std::vector<GainSet>& sets,
+                                             const std::vector<bool>& apply_options,
+                                             const std::vector<double>& bounds) const {
+  std::vector<Scenario> runs;
+  runs.reserve(batch.size());
+  std::vector<double> lane_bounds;
+  for (const CandidateRun& r : batch) {
+    const Scenario& sc = scenarios_[r.scenario];
+    runs.push_back(apply_options[r.candidate] ? WithOptions(sc, sets[r.candidate]) : sc);
+    lane_bounds.push_back(bounds[r.candidate]);
+  }
+  std::vector<LaneRun> lanes;
+  for (std::size_t j = 0; j < batch.size(); ++j) lanes.push_back({&runs[j], &sets[batch[j].candidate].gains});
+  const double duration = runs.front().duration;
+  PruningSink sink(duration, lane_bounds, [&](std::size_t, const RunMetrics& so_far) {
+    return ScenarioCost(spec_, so_far);
+  }, [&](std::size_t lane, double partial) { return Combine(0.0, partial, batch[lane].scenario); });
+  LaneBatchOptions options;
+  options.bands = &spec_.bands;
+  options.row_stride = kPruneEvery;
+  options.sink = &sink;
+  const std::vector<LaneResult> results = RunBatch(nominal_, lanes, options);
+  std::vector<RunEnd> ends(batch.size());
+  for (std::size_t j = 0; j < batch.size(); ++j) {
+    if (results[j].summary.outcome == Outcome::kStopped) {
+      ends[j].pruned = true;
+      ends[j].partial = sink.last(j);
+    } else {
+      ends[j].metrics = FinishMetrics(results[j].sums, duration, results[j].summary.outcome);
+    }
+  }
+  return ends;
+}
+
+Evaluation Objective::FromEnds(const std::vector<RunEnd>& ends) const {
+  Evaluation ev;
+  double total = 0;
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    const RunEnd& end = ends[i];
+    if (end.pruned) {
+      ev.pruned = true;
+      total = Combine(total, end.partial, i);
+      continue;
+    }
+    if (Failed(end.metrics.outcome) && ev.worst == Outcome::kCompleted) {
+      ev.worst = end.metrics.outcome;
+      ev.failed_scenario = scenarios_[i].name;
+      ev.t_fail = end.metrics.t_end;
+    }
+    total = Combine(total, ScenarioCost(spec_, end.metrics), i);
+    ev.metrics.push_back(end.metrics);
+  }
+  if (ev.pruned) ev.metrics.clear();
+  ev.cost = total;
+  return ev;
+}
 
 std::vector<Evaluation> Objective::EvaluateEach(const std::vector<GainSet>& sets,
                                                 const std::vector<bool>& apply_options,
@@ -110,58 +191,12 @@ std::vector<Evaluation> Objective::EvaluateEach(const std::vector<GainSet>& sets
     }
     return out;
   }
-  std::vector<double> total(sets.size(), 0.0);
-  std::vector<std::size_t> alive(sets.size());
-  for (std::size_t c = 0; c < sets.size(); ++c) alive[c] = c;
-  for (std::size_t i = 0; i < scenarios_.size() && !alive.empty(); ++i) {
-    const Scenario& sc = scenarios_[i];
-    std::vector<Scenario> runs;
-    for (const std::size_t c : alive) runs.push_back(apply_options[c] ? WithOptions(sc, sets[c]) : sc);
-    std::vector<LaneRun> lanes;
-    std::vector<double> lane_bounds;
-    for (std::size_t j = 0; j < alive.size(); ++j) {
-      lanes.push_back({&runs[j], &sets[alive[j]].gains});
-      lane_bounds.push_back(bounds[alive[j]]);
-    }
-    std::vector<std::size_t> still;
-    for (const auto& range : LaneBatches(lanes)) {
-      const std::size_t begin = range.first, end = range.second;
-      const std::vector<LaneRun> batch(lanes.begin() + static_cast<std::ptrdiff_t>(begin),
-                                       lanes.begin() + static_cast<std::ptrdiff_t>(end));
-      PruningSink sink(sc.duration,
-                       std::vector<double>(lane_bounds.begin() + static_cast<std::ptrdiff_t>(begin),
-                                           lane_bounds.begin() + static_cast<std::ptrdiff_t>(end)),
-                       [&](std::size_t lane, const RunMetrics& so_far) {
-                         return Combine(total[alive[begin + lane]], ScenarioCost(spec_, so_far), i);
-                       });
-      LaneBatchOptions options;
-      options.bands = &spec_.bands;
-      options.row_stride = kPruneEvery;
-      options.sink = &sink;
-      const std::vector<LaneResult> results = RunBatch(nominal_, batch, options);
-      for (std::size_t j = 0; j < batch.size(); ++j) {
-        const std::size_t c = alive[begin + j];
-        Evaluation& ev = out[c];
-        if (results[j].summary.outcome == Outcome::kStopped) {
-          ev.pruned = true;
-          ev.cost = sink.last(j);
-          ev.metrics.clear();
-          continue;
-        }
-        const RunMetrics m = FinishMetrics(results[j].sums, sc.duration, results[j].summary.outcome);
-        if (Failed(m.outcome) && ev.worst == Outcome::kCompleted) {
-          ev.worst = m.outcome;
-          ev.failed_scenario = sc.name;
-          ev.t_fail = m.t_end;
-        }
-        total[c] = Combine(total[c], ScenarioCost(spec_, m), i);
-        ev.metrics.push_back(m);
-        still.push_back(c);
-      }
-    }
-    alive = std::move(still);
+  std::vector<std::vector<RunEnd>> ends(sets.size(), std::vector<RunEnd>(scenarios_.size()));
+  for (const std::vector<CandidateRun>& batch : CandidateBatches(sets.size(), Lanes())) {
+    const std::vector<RunEnd> done = RunCandidates(batch, sets, apply_options, bounds);
+    for (std::size_t j = 0; j < batch.size(); ++j) ends[batch[j].candidate][batch[j].scenario] = done[j];
   }
-  for (const std::size_t c : alive) out[c].cost = total[c];
+  for (std::size_t c = 0; c < sets.size(); ++c) out[c] = FromEnds(ends[c]);
   return out;
 }
 

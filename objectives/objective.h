@@ -11,6 +11,20 @@
 
 namespace twbmr {
 
+// Candidate `candidate` of a batch of requests in scenario `scenario`.
+struct CandidateRun {
+  std::size_t candidate;
+  std::size_t scenario;
+};
+
+// How one run of a candidate ended: its metrics, or pruned, with the
+// scenario's cost as far as it ran (a lower bound of its final cost).
+struct RunEnd {
+  RunMetrics metrics;
+  bool pruned = false;
+  double partial = 0;
+};
+
 class Objective {
  public:
   // scenarios: the spec's scenarios resolved, in spec order; with
@@ -28,6 +42,18 @@ class Objective {
   // Every evaluation is what Evaluate gives for that set alone.
   std::vector<Evaluation> EvaluateEach(const std::vector<GainSet>& sets, const std::vector<bool>& apply_options,
                                        const std::vector<double>& bounds) const;
+
+  // On the nominal plant (no samples) every run of every candidate is
+  // independent: a run stops once its own scenario's partial cost alone is
+  // above the candidate's bound, so the evaluation does not depend on which
+  // runs share a batch or a worker. The runs of n candidates as lane batches
+  // of at most `width` runs, scenario by scenario, the candidates in order:
+  std::vector<std::vector<CandidateRun>> CandidateBatches(std::size_t n, int width) const;
+  // One such batch, each run's end in batch order.
+  std::vector<RunEnd> RunCandidates(const std::vector<CandidateRun>& batch, const std::vector<GainSet>& sets,
+                                    const std::vector<bool>& apply_options, const std::vector<double>& bounds) const;
+  // A candidate's evaluation from its runs' ends, in scenarios() order.
+  Evaluation FromEnds(const std::vector<RunEnd>& ends) const;
 
   // Over plant samples (spec.samples > 0) an evaluation is its runs, one per
   // resolved scenario, combined: the runs are independent, so a batch

@@ -9,7 +9,9 @@
 
 #include "batch/cost_batch.h"
 #include "core/lanes.h"
+#include "core/simulator.h"
 #include "io/job_reader.h"
+#include "objectives/metrics.h"
 
 namespace twbmr {
 namespace {
@@ -115,6 +117,88 @@ TEST(CostBatch, CostsDoNotDependOnTheLaneCount) {
     if (!objective.OverSamples()) {
       EXPECT_GT(pruned, 0) << file;
     }
+  }
+}
+
+// The paper job's polish stage, six scenarios of four time lines, cut to 2 s
+// a run.
+struct MultiScenario {
+  Job job;
+  CostSpec cost;
+  std::vector<Scenario> scenarios;
+};
+
+MultiScenario PaperPolish() {
+  MultiScenario m{LoadJob(std::string(TWBMR_SOURCE_DIR) + "/configs/paper.yaml"), {}, {}};
+  for (Scenario& sc : m.job.scenarios) sc.duration = 2.0;
+  m.cost = m.job.tuning->stages.back().cost;
+  m.scenarios = ResolveScenarios(m.job, m.cost);
+  return m;
+}
+
+std::vector<CostRequest> Candidates(const Gains& start, int n) {
+  std::vector<CostRequest> batch;
+  for (int i = 0; i < n; ++i) {
+    CostRequest r;
+    r.set.gains = start;
+    r.set.gains.k2 *= 0.3 + 0.25 * i;
+    r.set.gains.c3 *= 1.5 - 0.1 * i;
+    batch.push_back(r);
+  }
+  return batch;
+}
+
+// A cost over several scenarios is the weighted sum of each scenario's cost,
+// its metrics taken from the run's recorded rows (the row accumulator, not
+// the lanes' one).
+TEST(CostBatch, AMultiScenarioCostIsTheWeightedSumOfItsScenariosRecordedAlone) {
+  const MultiScenario m = PaperPolish();
+  ASSERT_EQ(m.scenarios.size(), 6u);
+  const Objective objective(m.job.plant, m.cost, m.scenarios);
+  const std::vector<CostRequest> batch = Candidates(*m.job.gains, 3);
+  const std::vector<Evaluation> got = EvaluateCosts(OpenMpEvaluator(2), objective, batch);
+  for (std::size_t c = 0; c < batch.size(); ++c) {
+    double expected = 0;
+    for (std::size_t i = 0; i < m.scenarios.size(); ++i) {
+      RunSummary summary;
+      const std::vector<Sample> rows = RecordRun(m.job.plant, batch[c].set.gains, m.scenarios[i], &summary);
+      expected += m.cost.scenario_weights[i] * ScenarioCost(m.cost, MetricsOfRows(rows, m.scenarios[i], summary));
+    }
+    EXPECT_FALSE(got[c].pruned) << c;
+    EXPECT_NEAR(got[c].cost, expected, 1e-9 * expected) << c;
+  }
+}
+
+// Pruned or not, the costs of a multi-scenario batch are the same bits for
+// one lane and the machine's width, and for 1, 2 and 3 workers; a pruned
+// cost lies above its bound and at most at the full cost.
+TEST(CostBatch, MultiScenarioCostsDoNotDependOnLanesOrWorkers) {
+  const MultiScenario m = PaperPolish();
+  const Objective objective(m.job.plant, m.cost, m.scenarios);
+  std::vector<CostRequest> batch = Candidates(*m.job.gains, 5);
+  const std::vector<Evaluation> full = EvaluateCosts(SerialEvaluator(), objective, batch);
+  for (std::size_t c = 0; c < batch.size(); ++c) {
+    ASSERT_FALSE(full[c].pruned) << c;
+    if (c % 2 == 0) batch[c].bound = 0.3 * full[c].cost;
+  }
+  SetLanes(1);
+  const std::vector<Evaluation> one = EvaluateCosts(OpenMpEvaluator(1), objective, batch);
+  SetLanes(0);
+  for (int workers : {1, 2, 3}) {
+    const std::vector<Evaluation> wide = EvaluateCosts(OpenMpEvaluator(workers), objective, batch);
+    for (std::size_t c = 0; c < batch.size(); ++c) {
+      EXPECT_EQ(std::memcmp(&one[c].cost, &wide[c].cost, sizeof(double)), 0) << workers << " " << c;
+      EXPECT_EQ(one[c].Describe(), wide[c].Describe()) << workers << " " << c;
+    }
+  }
+  for (std::size_t c = 0; c < batch.size(); ++c) {
+    EXPECT_EQ(one[c].pruned, c % 2 == 0) << c;
+    if (!one[c].pruned) {
+      EXPECT_EQ(one[c].cost, full[c].cost) << c;
+      continue;
+    }
+    EXPECT_GT(one[c].cost, batch[c].bound) << c;
+    EXPECT_LE(one[c].cost, full[c].cost) << c;
   }
 }
 

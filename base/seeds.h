@@ -42,8 +42,8 @@ inline std::uint64_t NoiseSeed(std::uint64_t sensors_seed, Stream stream, int j)
 }
 
 // The tuner's: the random start point of (stage, start), the screening
-// design of a stage, the seed of a start in a halving round, and of the
-// i-th optimizer of a start.
+// design of a stage, the seed of a start in a halving round, where a fork
+// of a round begins, and the seed of the i-th optimizer of a start.
 inline std::uint64_t StartPointSeed(std::uint64_t tuning_seed, int stage, int start) {
   return tuning_seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + static_cast<std::uint64_t>(start);
 }
@@ -53,6 +53,10 @@ inline std::uint64_t ScreeningSeed(std::uint64_t tuning_seed, int stage) {
 inline unsigned long RoundSeed(unsigned long tuning_seed, int stage, int start, int round) {
   return tuning_seed * 131 + static_cast<unsigned long>(stage) * 17 + static_cast<unsigned long>(start) +
          static_cast<unsigned long>(round) * 104729ul;
+}
+// Where fork `start` of a halving round begins around its survivor's best.
+inline std::uint64_t ForkPointSeed(std::uint64_t tuning_seed, int stage, int start, int round) {
+  return seeds::Mix(StartPointSeed(tuning_seed, stage, start) ^ (static_cast<std::uint64_t>(round) << 48));
 }
 inline unsigned long OptimizerSeed(unsigned long start_seed, std::size_t optimizer) {
   return start_seed * 7919 + optimizer;

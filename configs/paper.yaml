@@ -92,13 +92,15 @@ tuning:
           settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
       # A quasi-random screening of 12000 points (cheap: run as lanes), then
-      # subplex from the best 16 with successive halving down to one
-      # (docs/search.md): with CRS2 from 8 starts one seed in three ended
-      # in a basin of twice the cost.
+      # subplex from the best 16, raced by successive halving with forks:
+      # every round keeps 16 searchers, the survivors' forks drawn close
+      # around their best (docs/search.md). 16 points a step fill two cores
+      # of 8 lanes, where one start alone would leave 15 of them idle.
       optimizers:
         - {algorithm: LN_SBPLX, max_evals: 800}
       screen: 12000
       starts: 16
+      fork_spread: 0.02
     - name: heading
       free:
         c5: {lower: 0.1, upper: 20, scale: log}
@@ -148,9 +150,11 @@ tuning:
         requirements:
           settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
-      # 16 starts around the set so far, halved round by round: the deep
-      # last rounds are what makes the final cost the same for every seed.
+      # 16 starts close around the set so far, raced with forks as the
+      # balancing stage is: starts and forks drawn closer than this (0.03 and
+      # 0.01) or wider (0.1 and 0.05) left the seeds further apart.
       optimizers:
         - {algorithm: LN_SBPLX, max_evals: 300}
       starts: 16
-      start_spread: 0.1
+      start_spread: 0.05
+      fork_spread: 0.02

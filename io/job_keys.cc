@@ -182,6 +182,7 @@ void AddTuning(std::vector<JobKey>* t) {
       {"tuning.stages[]", "optimizers", "list", "", "required", "run in sequence, each from the previous best (a global method, then a local polish)"},
       {"tuning.stages[]", "starts", "integer >= 1", "", Num(s.starts), "independent multistarts: start 0 from the current gains"},
       {"tuning.stages[]", "halving", "true | false", "", s.halving ? "true" : "false", "successive halving: the better half of the starts continue, round by round, with the last optimizer"},
+      {"tuning.stages[]", "fork_spread", "number in [0, 1]", "", Num(s.fork_spread), "with halving, > 0: every round keeps all starts, the survivors continued by forks drawn in a box of this fraction of each range around their best"},
       {"tuning.stages[]", "start_spread", "number in (0, 1]", "", Num(s.start_spread), "starts 1.. are drawn in a box of this fraction of each range around the current gains"},
       {"tuning.stages[]", "screen", "integer", "", Num(s.screen), "points of a quasi-random design evaluated first; its best become the starts (0: none)"},
       {"tuning.stages[].free", "<gain>", "mapping", "", "", "a gain (or eps, boundary_layer, lowpass.<channel> in Hz) this stage searches"},

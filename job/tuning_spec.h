@@ -56,6 +56,11 @@ struct StageSpec {
   // continue with the last optimizer from their best point, then the better
   // half of those, each round spending what the first did, down to one.
   bool halving = true;
+  // With halving, fork_spread > 0 keeps every round at `starts` searchers:
+  // each surviving start is continued by starts / survivors forks, the first
+  // from its best point, the others from points drawn in a box of this
+  // fraction of each coordinate's range around it (docs/search.md).
+  double fork_spread = 0;
 };
 
 struct TuningSpec {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -16,8 +17,8 @@
 namespace twbmr {
 namespace {
 
-std::vector<double> UnitPoint(unsigned long seed, int stage, int start, int n) {
-  SplitMix64 rng(StartPointSeed(seed, stage, start));
+std::vector<double> UnitPoint(std::uint64_t seed, int n) {
+  SplitMix64 rng(seed);
   std::vector<double> u(static_cast<std::size_t>(n));
   for (double& x : u) x = rng.Uniform();
   return u;
@@ -124,6 +125,49 @@ std::vector<int> Better(const std::vector<StartResult>& results, const std::vect
   return order;
 }
 
+// A round of halving with forks: the better half of the lineages (by their
+// searchers' best cost, the lower searcher on a tie) survive, and every
+// searcher takes one up in turn: the first of a lineage from its best point
+// (and cost), the others from a point drawn around it. A searcher keeps its
+// own history and count.
+void Fork(double spread, const SearchSpace& space, unsigned long seed, int si, int round, std::vector<int>* lineage,
+          std::vector<StartResult>* results) {
+  const std::size_t n = results->size();
+  std::vector<int> best_of;  // per lineage still running: its best searcher, in lineage order
+  for (std::size_t k = 0; k < n; ++k) {
+    const int l = (*lineage)[k];
+    if (static_cast<std::size_t>(l) >= best_of.size()) best_of.resize(static_cast<std::size_t>(l) + 1, -1);
+    int& b = best_of[static_cast<std::size_t>(l)];
+    if (b < 0 || (*results)[k].best_cost < (*results)[static_cast<std::size_t>(b)].best_cost) b = static_cast<int>(k);
+  }
+  std::vector<int> heads;
+  for (int b : best_of) {
+    if (b >= 0) heads.push_back(b);
+  }
+  const std::vector<int> kept = Better(*results, heads, (heads.size() + 1) / 2);
+  std::vector<StartResult> bests;
+  std::vector<int> lineages;
+  for (int b : kept) {
+    bests.push_back((*results)[static_cast<std::size_t>(b)]);
+    lineages.push_back((*lineage)[static_cast<std::size_t>(b)]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t l = k % kept.size();
+    StartResult& r = (*results)[k];
+    (*lineage)[k] = lineages[l];
+    if (k < kept.size()) {
+      r.z_best = bests[l].z_best;
+      r.best_cost = bests[l].best_cost;
+      r.best_stays_up = bests[l].best_stays_up;
+      continue;
+    }
+    const std::vector<double> u = UnitPoint(ForkPointSeed(seed, si, static_cast<int>(k), round), space.dimension());
+    r.z_best = space.Around(bests[l].z_best, u, spread);
+    r.best_cost = std::numeric_limits<double>::infinity();
+    r.best_stays_up = false;
+  }
+}
+
 }  // namespace
 
 
@@ -202,7 +246,7 @@ std::vector<std::vector<double>> StartPoints(const StageSpec& stage, const Searc
   }
   const std::vector<double> centre = space.FromGainSet(current);
   for (int i = 0; i < stage.starts; ++i) {
-    const std::vector<double> u = UnitPoint(seed, si, i, space.dimension());
+    const std::vector<double> u = UnitPoint(StartPointSeed(seed, si, i), space.dimension());
     z0.push_back(i == 0                     ? centre
                  : stage.start_spread >= 1 ? space.FromUnit(u)
                                            : space.Around(centre, u, stage.start_spread));
@@ -246,12 +290,19 @@ std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& s
   for (const OptimizerSpec& o : stage.optimizers) chain += o.max_evals;
   for (const OptimizerSpec& o : first) chain0 += o.max_evals;
   const long rest = static_cast<long>(n) * (chain - chain0);
+  std::vector<int> lineage = alive;  // with forks: the start each searcher continues
+  const std::vector<int> everyone = alive;
   for (int round = 1; round <= rounds; ++round) {
     bool interrupted = false;
     for (int i : alive) interrupted = interrupted || results[static_cast<std::size_t>(i)].interrupted;
     if (interrupted || stopped()) break;
-    alive = Better(results, alive, (alive.size() + 1) / 2);
     const long share = rest * round / rounds - rest * (round - 1) / rounds;
+    if (stage.fork_spread > 0) {
+      Fork(stage.fork_spread, space, seed, si, round, &lineage, &results);
+      run(Shared(stage.optimizers.back(), share, n), round, everyone);
+      continue;
+    }
+    alive = Better(results, alive, (alive.size() + 1) / 2);
     run(Shared(stage.optimizers.back(), share, alive.size()), round, alive);
   }
   return results;

@@ -68,6 +68,7 @@ tuning:
         - {algorithm: LN_SBPLX, max_evals: 20, initial_step: 0.05}
       starts: 2
       start_spread: 0.5
+      fork_spread: 0.05
       screen: 4
 robustness:
   scenarios: [balance]

@@ -108,7 +108,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown reference", Replace(kGood, "type: hold", "type: spiral"),
                 "^JOB:8:23: scenarios\\[0\\].reference.type: expected hold, line or circle"},
         BadCase{"duplicate key", Replace(kGood, "m_p: 27", "m_p: 27, m_p: 28"), "^JOB:1:18: plant.m_p: duplicate key$"},
-        BadCase{"syntax", Replace(kGood, "plant: {m_p: 27}", "plant: {m_p: 27"), "^JOB:2:.*YAML syntax error"}),
+        BadCase{"syntax", Replace(kGood, "plant: {m_p: 27}", "plant: {m_p: 27"), "^JOB:2:.*YAML syntax error"},
+        BadCase{"fork spread above 1",
+                std::string(kGood) + "tuning:\n  stages:\n    - name: s\n      free: {k2: {lower: 1, upper: 9}}\n"
+                                     "      cost: {scenarios: [balance], terms: {settle_all: 1}}\n"
+                                     "      optimizers: [{algorithm: LN_SBPLX, max_evals: 10}]\n"
+                                     "      fork_spread: 1.5\n",
+                "^JOB:15:20: tuning.stages\\[0\\].fork_spread: must be in \\[0, 1\\], got 1.5$"}),
     CaseName);
 
 TEST(JobReader, MissingFileIsAnInputError) {

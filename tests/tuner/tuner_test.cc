@@ -1,11 +1,13 @@
 #include "tuner/tuner.h"
 
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include <gtest/gtest.h>
 
 #include "base/interrupt.h"
+#include "core/lanes.h"
 #include "objectives/objective.h"
 #include "io/job_reader.h"
 
@@ -216,6 +218,34 @@ TEST(Tuner, AStopAtAStageBoundaryKeepsTheFinishedStagesFiniteCost) {
   EXPECT_TRUE(std::isfinite(r.final_cost));
   EXPECT_EQ(r.final_cost, r.stages[0].cost);
   EXPECT_EQ(r.evaluations, first);
+}
+
+// Halving with forks: every start runs in every round (4 starts, 2 rounds
+// after the first), the stage ends at the least cost any of its evaluations
+// found (a fork drawn away from its survivor never loses the survivor's
+// best), within its budget, and the history is the same bits for 1 and 2
+// threads and for one lane.
+TEST(Tuner, ForkedHalvingRunsEveryStartEveryRoundAndKeepsTheBestFound) {
+  Job job = SmallJob();
+  StageSpec& stage = job.tuning->stages[0];
+  stage.fork_spread = 0.05;
+  const TuneResult one = TuneWith(job, 1);
+  ASSERT_EQ(one.stages.size(), 1u);
+  ASSERT_EQ(one.stages[0].starts.size(), 4u);
+  for (const StartSummary& s : one.stages[0].starts) EXPECT_EQ(s.rounds, 3) << s.start;
+  double least = std::numeric_limits<double>::infinity();
+  for (const HistoryRow& h : one.history) least = std::min(least, h.cost);
+  EXPECT_EQ(one.stages[0].cost, least);
+  EXPECT_LE(one.evaluations, StageBudget(stage));
+  SetLanes(1);
+  const TuneResult narrow = TuneWith(job, 2);
+  SetLanes(0);
+  ASSERT_EQ(one.history.size(), narrow.history.size());
+  for (std::size_t i = 0; i < one.history.size(); ++i) {
+    ASSERT_EQ(one.history[i].z, narrow.history[i].z) << "row " << i;
+    ASSERT_EQ(one.history[i].cost, narrow.history[i].cost) << "row " << i;
+  }
+  EXPECT_EQ(one.best.ToArray(), narrow.best.ToArray());
 }
 
 }  // namespace

@@ -9,8 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build/twbmr identify configs/identify.yaml --out reports/paper/identify/identified.yaml --report reports/paper/identify
-# The paper set is the best of 4 tunings from seeds 1 to 4; the report shows all four.
-build/twbmr tune configs/paper.yaml --seeds 4 --out reports/paper --no-report "$@"
+# The paper set is the best of 8 tunings from seeds 1 to 8; the report shows all eight.
+build/twbmr tune configs/paper.yaml --seeds 8 --out reports/paper --no-report "$@"
 # The robot of the identification example: its plant identified from its log,
 # tuned with its sensors, delay, bias, torque limit, motor lag and uncertainty,
 # then the sets verified on 1000 fresh plants of it (the paper's, the robot's

@@ -15,25 +15,25 @@ records:
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [balance, track, robust_dist, robust_payload], terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}}
     recorded:
-      cost: 16.59038226471285
+      cost: 16.260468602926416
       metrics:
-        balance.settle_all: 2.95
-        balance.overshoot_alpha: 0.608951788597424
-        balance.peak_torque: 3125.6559204355904
-        track.settle_all: 2.95
-        robust_payload.settle_all: 2.9250000000000003
+        balance.settle_all: 2.945
+        balance.overshoot_alpha: 0.6134937021022444
+        balance.peak_torque: 3356.7782398781465
+        track.settle_all: 2.9
+        robust_payload.settle_all: 2.8850000000000002
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: tuned_hsmc_compare
     job: paper.yaml
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [compare, compare_hsmc, compare_dist, compare_dist_hsmc], terms: {settle_alpha: 1, settle_e_beta: 1, overshoot_alpha: 1}}
     recorded:
-      cost: 21.360933973116307
+      cost: 18.716279036376886
       metrics:
-        compare.settle_alpha: 3.028
-        compare_hsmc.settle_alpha: 3.314
-        compare.overshoot_alpha: 0.5710182929190709
-        compare_hsmc.overshoot_alpha: 0.632471725301933
+        compare.settle_alpha: 3.0340000000000003
+        compare_hsmc.settle_alpha: 2.793
+        compare.overshoot_alpha: 0.540938361876204
+        compare_hsmc.overshoot_alpha: 0.5621961175444716
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: robot_set_robust
     job: robot.yaml

@@ -4,22 +4,22 @@ controllers: [ftsmc, hsmc]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8]
 metrics:
   cost:
-    ftsmc: {median: 56.202854791082984, low_95: 55.14148559774842, high_95: 61.13396951237163}
-    hsmc: {median: 61.20082995252427, low_95: 56.49386540243814, high_95: 62.12837204231599}
-    mann_whitney_u: 17.0
-    p: 0.1303807303807304
+    ftsmc: {median: 55.794233422254685, low_95: 54.62369164438183, high_95: 56.65840232876595}
+    hsmc: {median: 54.78128627057951, low_95: 53.71234323995758, high_95: 61.01534186244729}
+    mann_whitney_u: 35.0
+    p: 0.7984459984459984
     exact: true
   compare.settle_alpha:
-    ftsmc: {median: 3.0789999999999997, low_95: 3.034, high_95: 3.09}
-    hsmc: {median: 3.0520000000000005, low_95: 2.988, high_95: 3.061}
-    mann_whitney_u: 47.0
-    p: 0.1303807303807304
-    exact: true
+    ftsmc: {median: 3.0570000000000004, low_95: 3.0020000000000002, high_95: 3.1035000000000004}
+    hsmc: {median: 3.04, low_95: 3.028, high_95: 3.096}
+    mann_whitney_u: 35.0
+    p: 0.792746526993248
+    exact: false
   compare.overshoot_alpha:
-    ftsmc: {median: 0.5752053167869138, low_95: 0.542990355619615, high_95: 0.602113549646187}
-    hsmc: {median: 0.5874113331081514, low_95: 0.56121322860229, high_95: 0.6113070331250913}
-    mann_whitney_u: 22.0
-    p: 0.3282051282051282
+    ftsmc: {median: 0.5571651827232745, low_95: 0.5478946333425148, high_95: 0.56687881149692}
+    hsmc: {median: 0.550768555200312, low_95: 0.5424298932966318, high_95: 0.5825967788283963}
+    mann_whitney_u: 38.0
+    p: 0.5737373737373738
     exact: true
   compare.settle_all:
     ftsmc: {median: .inf, low_95: .inf, high_95: .inf}
@@ -28,16 +28,16 @@ metrics:
     p: 1.0
     exact: false
   compare_dist.settle_alpha:
-    ftsmc: {median: 3.0815, low_95: 3.0275, high_95: 3.093}
-    hsmc: {median: 3.0495, low_95: 2.988, high_95: 3.061}
-    mann_whitney_u: 47.0
-    p: 0.1303807303807304
+    ftsmc: {median: 3.0570000000000004, low_95: 3.001, high_95: 3.1055}
+    hsmc: {median: 3.0395000000000003, low_95: 3.027, high_95: 3.099}
+    mann_whitney_u: 35.0
+    p: 0.7984459984459984
     exact: true
   compare_dist.overshoot_alpha:
-    ftsmc: {median: 0.575249017371465, low_95: 0.542989380355911, high_95: 0.6021180987501986}
-    hsmc: {median: 0.5874871827011385, low_95: 0.5612974148170667, high_95: 0.611255209526755}
-    mann_whitney_u: 22.0
-    p: 0.3282051282051282
+    ftsmc: {median: 0.5571727861372606, low_95: 0.5479150627244216, high_95: 0.5669088988489699}
+    hsmc: {median: 0.5507462332807223, low_95: 0.5424179018851583, high_95: 0.5826708996877318}
+    mann_whitney_u: 38.0
+    p: 0.5737373737373738
     exact: true
   compare_dist.settle_all:
     ftsmc: {median: .inf, low_95: .inf, high_95: .inf}

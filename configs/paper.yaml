@@ -122,12 +122,13 @@ tuning:
         terms: {settle_all: 1, itae_e_x: 0.5, itae_e_y: 0.5, overshoot_alpha: 1}
         requirements:
           settle_all: {max: 3.0, weight: 20}
-      # Screened and raced like the balancing stage: the set it hands the
-      # polish decides which basin the polish ends in.
+      # Screened and raced with forks like the balancing stage: the set it
+      # hands the polish decides which basin the polish ends in.
       optimizers:
         - {algorithm: LN_SBPLX, max_evals: 150}
       screen: 500
       starts: 16
+      fork_spread: 0.02
     - name: robust_polish
       free:
         kx: {lower: 0.01, upper: 10, scale: log}

@@ -5,7 +5,29 @@
 // evaluated at every RK4 stage time; tau = 0 is the ideal actuator, w = u_k.
 #pragma once
 
+#include <cmath>
+
 namespace twbmr {
+
+// The lag's one rule, for every scalar the model is computed in (double,
+// ceres::Jet for identification, a lane vector for the batched loop):
+// the decay exp(-s / tau) a time s after the sample,
+template <class T>
+T LagDecay(double s, const T& tau) {
+  using std::exp;
+  return exp(T(-s) / tau);
+}
+
+// and the torque received there, from w at the sample towards the held
+// command u.
+template <class T>
+T Lagged(const T& w, const T& u, const T& decay) {
+  return u + (w - u) * decay;
+}
+
+// RK4 asks for the torques at the sample, half a step after it and a step
+// after it (per substep): a time s after the sample is this many half steps.
+inline int HalfStepsAfterSample(double s, double half_step) { return static_cast<int>(std::lround(s / half_step)); }
 
 struct ActuatorModel {
   double time_constant = 0;  // s; 0: ideal

@@ -93,18 +93,18 @@ class LaneActuator {
     ideal_ = tau <= L(0.0);
     any_lag_ = BitsOf(NotOf(ideal_)) != 0;
     tau_ = IfElse(ideal_, L(1.0), tau);
-    decay_per_sample_ = exp(L(-shared.Ts) / tau_);
+    decay_per_sample_ = LagDecay(shared.Ts, tau_);
     if (any_lag_ && !shared.jittered) {
-      for (int m = 0; m <= 2 * shared.substeps; ++m) stage_decay_.push_back(exp(L(-(m * half_step_)) / tau_));
+      for (int m = 0; m <= 2 * shared.substeps; ++m) stage_decay_.push_back(LagDecay(m * half_step_, tau_));
     }
   }
 
   // What the wheels receive dt after the sample, for the command u.
-  L Received(const L& w, const L& u, const L& decay) const { return IfElse(ideal_, u, u + (w - u) * decay); }
+  L Received(const L& w, const L& u, const L& decay) const { return IfElse(ideal_, u, Lagged(w, u, decay)); }
   std::pair<L, L> At(const L& u1, const L& u2, double dt) const {
     if (!any_lag_) return {u1, u2};
-    const L decay = stage_decay_.empty() ? exp(L(-dt) / tau_)
-                                         : stage_decay_[static_cast<std::size_t>(std::lround(dt / half_step_))];
+    const L decay = stage_decay_.empty() ? LagDecay(dt, tau_)
+                                         : stage_decay_[static_cast<std::size_t>(HalfStepsAfterSample(dt, half_step_))];
     return {Received(w1_, u1, decay), Received(w2_, u2, decay)};
   }
   void Advance(const L& u1, const L& u2) {
@@ -114,7 +114,7 @@ class LaneActuator {
   }
   void AdvanceOver(const L& u1, const L& u2, double h) {
     if (!any_lag_) return;
-    const L decay = exp(L(-h) / tau_);
+    const L decay = LagDecay(h, tau_);
     w1_ = Received(w1_, u1, decay);
     w2_ = Received(w2_, u2, decay);
   }

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/actuator.h"
 #include "core/lane_inputs.h"
 #include "core/plant_model.h"
 #include "core/rk4.h"

@@ -224,7 +224,7 @@ void LimitsAtBounds(IdentifyProblem* b, const IdentifySpec& spec, IdentifyResult
   cost();  // the lag's cache back at the estimates
 }
 
-void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res) {
+void Summarise(const IdentifyProblem& b, const std::vector<double>& r, IdentifyResult* res) {
   const int channels = static_cast<int>(b.channels.size());
   res->channels = b.channels;
   res->rms.assign(channels, 0.0);
@@ -239,7 +239,6 @@ void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::ve
   }
   for (ParameterEstimate& e : res->estimates) {
     const std::string name = RobotParamName(e.param);
-    const FreeParameter& f = *std::find_if(spec.free.begin(), spec.free.end(), [&](const FreeParameter& x) { return x.param == e.param; });
     if (e.at_bound) {
       const bool no_lag = e.param == kActuatorTau && e.at_lower && e.value <= kIdealLag;
       res->warnings.push_back(fmt::format(

@@ -37,7 +37,7 @@ void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Infor
 // held has risen by half the chi-square(1) 90 % quantile.
 void LimitsAtBounds(IdentifyProblem* b, const IdentifySpec& spec, IdentifyResult* res);
 
-void Summarise(const IdentifyProblem& b, const IdentifySpec& spec, const std::vector<double>& r, IdentifyResult* res);
+void Summarise(const IdentifyProblem& b, const std::vector<double>& r, IdentifyResult* res);
 
 
 }  // namespace twbmr

@@ -270,7 +270,7 @@ IdentifyResult FitAtDelay(const PlantParams& nominal, const IdentifySpec& spec, 
   res.std_scale = std::sqrt(std::max(1.0, 2 * res.final_cost / dof));
   ComputeCovariance(&b, spec, info, &res);
   LimitsAtBounds(&b, spec, &res);
-  Summarise(b, spec, info.residuals, &res);
+  Summarise(b, info.residuals, &res);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

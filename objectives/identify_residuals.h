@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <ceres/jet.h>
 
+#include "core/actuator.h"
 #include "core/plant_model.h"
 #include "core/rk4.h"
 #include "objectives/identify_spec.h"
@@ -187,8 +188,7 @@ struct LaggedInputs {
 
   LaggedInputs(const T& u1_, const T& u2_, const T& w1_, const T& w2_, const T& tau, double t_k_, double h_, bool ideal_)
       : u1(u1_), u2(u2_), w1(w1_), w2(w2_), t_k(t_k_), h(h_), ideal(ideal_), half(T(0)) {
-    using std::exp;
-    if (!ideal) half = exp(-T(0.5 * h) / tau);
+    if (!ideal) half = LagDecay(0.5 * h, tau);
   }
   // exp(-h / tau), the decay over the whole period.
   T Full() const { return half * half; }
@@ -196,15 +196,15 @@ struct LaggedInputs {
   std::pair<T, T> End() const {
     if (ideal) return {u1, u2};
     const T e = Full();
-    return {u1 + (w1 - u1) * e, u2 + (w2 - u2) * e};
+    return {Lagged(w1, u1, e), Lagged(w2, u2, e)};
   }
 
   std::pair<T, T> operator()(double t) const {
     if (ideal) return {u1, u2};
-    const double s = t - t_k;
-    if (s < 0.25 * h) return {w1, w2};
-    const T e = s < 0.75 * h ? half : Full();
-    return {u1 + (w1 - u1) * e, u2 + (w2 - u2) * e};
+    const int stage = HalfStepsAfterSample(t - t_k, 0.5 * h);
+    if (stage == 0) return {w1, w2};
+    const T e = stage == 1 ? half : Full();
+    return {Lagged(w1, u1, e), Lagged(w2, u2, e)};
   }
 };
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/actuator.h"
+
 namespace twbmr {
 namespace {
 
@@ -13,11 +15,11 @@ struct LagStep {
 
 LagStep Advance(double w, double dw, double u, double h, double tau) {
   if (tau <= kIdealLag) return {u, 0, u, 0};
-  const double e = std::exp(-h / tau);
+  const double e = LagDecay(h, tau);
   const double de = e * h / (tau * tau);
   const double g = tau / h * (1 - e);         // the average of exp(-s / tau) over [0, h)
   const double dg = (1 - e) / h - e / tau;
-  return {u + (w - u) * e, dw * e + (w - u) * de, u + (w - u) * g, dw * g + (w - u) * dg};
+  return {Lagged(w, u, e), dw * e + (w - u) * de, Lagged(w, u, g), dw * g + (w - u) * dg};
 }
 
 }  // namespace

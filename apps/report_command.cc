@@ -23,7 +23,7 @@ int RunReport(const ReportCommandOptions& o) {
   ReportOptions options{o.out, o.gains, o.history, std::nullopt, std::nullopt};
   if (!o.claims.empty()) options.claims = ReadClaimsFile(o.claims);
   if (!o.figures.empty()) options.figures = ReadFiguresFile(o.figures);
-  const std::string failed = WriteReport(job, gains, options);
+  const std::string failed = WriteReport(job, gains, RecordNominalRuns(job, gains), options);
   std::cout << "wrote " << o.out << "/report.md" << (failed.empty() ? "" : " (figures missing: " + failed + ")") << "\n";
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iterator>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -56,19 +57,19 @@ std::string ChecksSection(const Job& job, const Gains& gains, const std::vector<
 
 }  // namespace
 
-std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions& options) {
+std::string WriteReport(const Job& job, const Gains& gains, const std::vector<RecordedRun>& runs,
+                        const ReportOptions& options) {
   namespace fs = std::filesystem;
   // A figures file that names what the job lacks fails before anything is written.
   std::vector<Figure> figures;
   if (options.figures) figures = FiguresOf(*options.figures, job);
   const std::string data = options.out_dir + "/data";
   MakeDirectories(data, "report");
+  if (runs.size() != job.scenarios.size()) throw std::logic_error("WriteReport: one run per scenario of the job");
   std::vector<RunMetrics> metrics;
-  for (const Scenario& sc : job.scenarios) {
-    RunSummary summary;
-    const std::vector<Sample> rows = RecordRun(job.plant, gains, sc, &summary);
-    WriteFileAtomically(data + "/" + FileStem(sc.name) + ".csv", FormatRunCsv(rows));
-    metrics.push_back(MetricsOfRows(rows, sc, summary));
+  for (const RecordedRun& run : runs) {
+    WriteFileAtomically(data + "/" + FileStem(run.scenario) + ".csv", FormatRunCsv(run.rows));
+    metrics.push_back(run.metrics);
   }
   const bool have_history = !options.history_file.empty() && fs::exists(options.history_file);
   if (have_history && fs::path(options.history_file) != fs::path(options.out_dir + "/history.csv")) {

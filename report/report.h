@@ -10,6 +10,7 @@
 #include "io/claims_file.h"
 #include "io/figures_file.h"
 #include "job/job.h"
+#include "verify/nominal_runs.h"
 
 namespace twbmr {
 
@@ -23,6 +24,9 @@ struct ReportOptions {
 
 // Returns "" when every figure was drawn, else why they are missing (gnuplot
 // not found, or how it failed).
-std::string WriteReport(const Job& job, const Gains& gains, const ReportOptions& options);
+// runs: the set's nominal run of every scenario of the job, in job order
+// (RecordNominalRuns).
+std::string WriteReport(const Job& job, const Gains& gains, const std::vector<RecordedRun>& runs,
+                        const ReportOptions& options);
 
 }  // namespace twbmr

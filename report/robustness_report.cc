@@ -10,6 +10,7 @@
 #include <iostream>
 #include <iterator>
 #include <mutex>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -17,7 +18,6 @@
 #include "batch/batch_evaluator.h"
 #include "batch/processes.h"
 #include "batch/run_codec.h"
-#include "core/simulator.h"
 #include "io/atomic_file.h"
 #include "base/statistics.h"
 #include "report/gnuplot.h"
@@ -123,12 +123,12 @@ struct SteadyTorques {
   double peak_frequency = 0, peak_amplitude = 0;  // the largest line above 0 Hz
 };
 
-SteadyTorques SteadyTorquesOf(const Job& job, const Gains& gains, const Scenario& sc) {
+SteadyTorques SteadyTorquesOf(const std::vector<Sample>& run, const Scenario& sc) {
   SteadyTorques out;
   std::vector<double> u1;
   fmt::memory_buffer rows;
   fmt::format_to(std::back_inserter(rows), "t,u1,T_L,T_R,u2\n");
-  for (const Sample& row : RecordRun(job.plant, gains, sc)) {
+  for (const Sample& row : run) {
     if (row.t < 0.5 * sc.duration) continue;
     u1.push_back(row.control.u1);
     fmt::format_to(std::back_inserter(rows), "{},{},{},{},{}\n", row.t, row.control.u1, row.control.T_L, row.control.T_R,
@@ -218,7 +218,8 @@ std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const 
 }  // namespace
 
 std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncertainty& u, const CostSpec& criteria,
-                                const std::vector<ScenarioRobustness>& results, const RobustnessOptions& options) {
+                                const std::vector<ScenarioRobustness>& results, const std::vector<RecordedRun>& nominal,
+                                const RobustnessOptions& options) {
   fmt::memory_buffer out;
   auto o = std::back_inserter(out);
   const std::vector<std::string> quoted = QuotedMetrics(criteria);
@@ -259,9 +260,11 @@ std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncert
   std::vector<std::pair<std::string, std::string>> tables = {{"samples.csv", SamplesCsv(results, params)},
                                                              {"summary.csv", SummaryCsv(results)}};
   std::vector<SteadyTorques> steady;
-  for (const ScenarioRobustness& r : results) {
+  if (nominal.size() != results.size()) throw std::logic_error("SummariseRobustness: one nominal run per scenario");
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const ScenarioRobustness& r = results[i];
     tables.emplace_back("envelope_" + FileStem(r.scenario) + ".csv", EnvelopeCsv(r));
-    steady.push_back(SteadyTorquesOf(job, gains, *job.FindScenario(r.scenario)));
+    steady.push_back(SteadyTorquesOf(nominal[i].rows, *job.FindScenario(r.scenario)));
     tables.emplace_back("torques_" + FileStem(r.scenario) + ".csv", steady.back().csv);
     tables.emplace_back("spectrum_" + FileStem(r.scenario) + ".csv", steady.back().spectrum_csv);
   }

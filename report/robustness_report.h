@@ -6,13 +6,17 @@
 #include <string>
 #include <vector>
 
+#include "verify/nominal_runs.h"
 #include "verify/robustness.h"
 
 namespace twbmr {
 
 // The printed summary; writes samples.csv and report.md (with figures) into
 // options.out_dir when it is not empty.
+// nominal: the set's nominal run of each scenario of results, in that order
+// (RecordNominalRuns): the steady torques the report draws.
 std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncertainty& u, const CostSpec& criteria,
-                                const std::vector<ScenarioRobustness>& results, const RobustnessOptions& options);
+                                const std::vector<ScenarioRobustness>& results, const std::vector<RecordedRun>& nominal,
+                                const RobustnessOptions& options);
 
 }  // namespace twbmr

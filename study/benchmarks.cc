@@ -18,6 +18,7 @@
 #include "objectives/metrics.h"
 #include "identify/identifier.h"
 #include "base/input_error.h"
+#include "base/seeds.h"
 #include "io/log_csv.h"
 #include "io/job_reader.h"
 #include "tuner/tuner.h"
@@ -125,7 +126,7 @@ int RunBench(const BenchSpec& o) {
   // The runs differ in their sensors' seeds, as the plant samples of a
   // robust cost do, and are run Lanes() at a time with their metrics.
   std::vector<Scenario> runs(static_cast<std::size_t>(o.repeat), sc);
-  for (int i = 0; i < o.repeat; ++i) runs[static_cast<std::size_t>(i)].sensors.seed = sc.sensors.seed + i;
+  for (int i = 0; i < o.repeat; ++i) runs[static_cast<std::size_t>(i)].sensors.seed = NoiseSeed(sc.sensors.seed, Stream::kTuning, i);
   std::vector<LaneRun> lanes;
   for (const Scenario& run : runs) lanes.push_back({&run, &gains});
   long long samples = 0;

@@ -108,7 +108,7 @@ int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFol
   WriteFileAtomically(out + "/history.csv", FormatHistoryCsv(r));
   WriteFileAtomically(out + "/starts.csv", FormatStartsCsv(r));
   if (!o.quiet) std::cout << FormatStartsSummary(r);
-  if (!o.no_report && !r.interrupted) WriteReport(tuned, r.best, {out, out + "/gains.yaml", out + "/history.csv", std::nullopt, std::nullopt});
+  if (!o.no_report && !r.interrupted) WriteReport(tuned, r.best, RecordNominalRuns(tuned, r.best), {out, out + "/gains.yaml", out + "/history.csv", std::nullopt, std::nullopt});
   std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet && !metrics.empty()) std::cout << FormatMetricsTable(names, metrics);

@@ -2,11 +2,16 @@
 
 #include <cstdio>
 #include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "base/input_error.h"
+#include "core/simulator.h"
+#include "io/run_csv.h"
 #include "io/job_reader.h"
 #include "tests/temp_file.h"
 
@@ -103,14 +108,31 @@ TEST(Figures, EachPanelShowsOnlyItsOwnLabelsTitleAndRange) {
   EXPECT_NE(script.find("'data/balance.csv' using 2:3 with lines lw 2 title 'path'"), std::string::npos) << script;
 }
 
+// The columns a scenario's figure plots, by the names the run CSV writer
+// gives them (its header, not the figure code's column numbers): the three
+// tracking errors, tilt, speed and both wheel torques, against t.
 TEST(Figures, AScenarioFigureDrawsErrorsTiltSpeedAndTorques) {
   const Figure f = ScenarioFigure("a'b");
   EXPECT_EQ(f.file, "scenario_a%27b.png");
   EXPECT_EQ(f.needs, std::vector<std::string>{"a'b"});
   EXPECT_NE(f.script.find("set multiplot layout 3,1 title 'Scenario a''b'"), std::string::npos) << f.script;
-  for (const char* column : {"using 1:13 ", "using 1:14 ", "using 1:15 ", "using 1:6 ", "using 1:5 ", "using 1:11 ", "using 1:12 "}) {
-    EXPECT_NE(f.script.find(column), std::string::npos) << column;
+  const Job job = LoadJob(kSource + "/configs/paper.yaml");
+  Scenario sc = job.scenarios.front();
+  sc.duration = 0.002;
+  const std::string csv = FormatRunCsv(RecordRun(job.plant, *job.gains, sc));
+  std::vector<std::string> header;
+  std::stringstream first(csv.substr(0, csv.find('\n')));
+  for (std::string name; std::getline(first, name, ',');) header.push_back(name);
+  std::set<std::string> plotted;
+  const std::regex using_column("using (\\d+):(\\d+) ");
+  for (auto it = std::sregex_iterator(f.script.begin(), f.script.end(), using_column); it != std::sregex_iterator(); ++it) {
+    const std::size_t x = std::stoul((*it)[1]), y = std::stoul((*it)[2]);
+    ASSERT_GE(x, 1u);
+    ASSERT_LE(y, header.size()) << f.script;
+    EXPECT_EQ(header[x - 1], "t");
+    plotted.insert(header[y - 1]);
   }
+  EXPECT_EQ(plotted, (std::set<std::string>{"e_x", "e_y", "e_beta", "alpha", "v", "T_L", "T_R"}));
 }
 
 }  // namespace

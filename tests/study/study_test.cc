@@ -1,6 +1,11 @@
-// The arithmetic of studies: a sweep's front, and the budget a search
-// strategy spends, against values worked out by hand.
+// The arithmetic of studies: a sweep's front, the budget a search strategy
+// spends, against values worked out by hand, and the strategy a sweep picks.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -64,15 +69,30 @@ TEST(SearchStrategy, APosedStageSpendsExactlyItsBudget) {
   EXPECT_EQ(StageBudget(shared), 1000);
 }
 
-// A sweep searches a stage of the benchmark's bounded problems with the
-// strategy the file names for them, and any other stage with its own.
-TEST(SearchStrategy, ASweepDefaultsToTheWinnerOfTheBoundedProblemsOfItsStage) {
-  const std::string source = TWBMR_SOURCE_DIR;
-  const std::string file = source + "/bench/search.yaml";
-  EXPECT_EQ(SweepDefaultStrategy(file, source + "/configs/paper.yaml", "balancing"), "screen_sbplx_linear");
-  EXPECT_EQ(SweepDefaultStrategy(file, source + "/configs/paper.yaml", "heading"), "");
-  EXPECT_EQ(SweepDefaultStrategy(file, source + "/configs/robot.yaml", "robust"), "");  // no bound there
-  EXPECT_EQ(SweepDefaultStrategy(source + "/no_such_file.yaml", source + "/configs/paper.yaml", "balancing"), "");
+// A sweep searches a stage that one of a strategies file's bounded problems
+// poses (the same job, the same stage, with a bound) with the file's
+// sweep_strategy, and any other stage, an unbounded problem's stage, another
+// job's stage or a missing file with the stage's own search ("").
+TEST(SearchStrategy, ASweepDefaultsToTheStrategyNamedForTheBoundedProblemsOfItsStage) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("twbmr_strategy_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "jobs");
+  const std::string job = (dir / "jobs" / "a.yaml").string(), other = (dir / "jobs" / "b.yaml").string();
+  std::ofstream(job) << "# a job\n";
+  std::ofstream(other) << "# another\n";
+  const std::string file = (dir / "strategies.yaml").string();
+  std::ofstream(file) << "problems:\n"
+                         "  - {name: p, job: jobs/a.yaml, stage: inner}\n"
+                         "  - {name: q, job: jobs/a.yaml, stage: inner, bound: {overshoot_alpha: 0.4}}\n"
+                         "  - {name: r, job: jobs/a.yaml, stage: outer}\n"
+                         "sweep_strategy: the_winner\n"
+                         "strategies: []\n";
+  EXPECT_EQ(SweepDefaultStrategy(file, job, "inner"), "the_winner");
+  EXPECT_EQ(SweepDefaultStrategy(file, (dir / "jobs" / ".." / "jobs" / "a.yaml").string(), "inner"), "the_winner");
+  EXPECT_EQ(SweepDefaultStrategy(file, job, "outer"), "");  // posed without a bound
+  EXPECT_EQ(SweepDefaultStrategy(file, other, "inner"), "");
+  EXPECT_EQ(SweepDefaultStrategy((dir / "none.yaml").string(), job, "inner"), "");
+  fs::remove_all(dir);
 }
 
 }  // namespace

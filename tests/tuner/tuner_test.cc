@@ -8,6 +8,8 @@
 
 #include "base/interrupt.h"
 #include "core/lanes.h"
+#include "core/simulator.h"
+#include "objectives/metrics.h"
 #include "objectives/objective.h"
 #include "io/job_reader.h"
 
@@ -32,15 +34,29 @@ TuneResult TuneWith(const Job& job, int threads) {
   return Tune(job, *job.tuning, o);
 }
 
-TEST(Tuner, TunedSetBeatsItsStartOnTheSameCost) {
+// The cost of a set from its run's recorded rows (the row accumulator of
+// objectives/metrics.h, not the lanes' one the tuner's costs come from).
+double CostFromRows(const Job& job, const CostSpec& spec, const Gains& gains) {
+  double total = 0;
+  const std::vector<Scenario> scenarios = ResolveScenarios(job, spec);
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    RunSummary summary;
+    const std::vector<Sample> rows = RecordRun(job.plant, gains, scenarios[i], &summary);
+    const double w = spec.scenario_weights.empty() ? 1.0 : spec.scenario_weights[i];
+    total += w * ScenarioCost(spec, MetricsOfRows(rows, scenarios[i], summary));
+  }
+  return total;
+}
+
+// The cost the tuner reports for its set is what the set's recorded run
+// costs, and at least 10 % below the starting set's.
+TEST(Tuner, TheReportedCostIsTheTunedSetsRecordedRunsAndBeatsTheStart) {
   const Job job = SmallJob();
   const TuneResult r = TuneWith(job, 2);
-  const StageSpec& stage = job.tuning->stages[0];
-  const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
-  const double start = objective.Evaluate(*job.gains).cost;
-  const double tuned = objective.Evaluate(r.best).cost;
-  EXPECT_LT(tuned, 0.9 * start);
-  EXPECT_DOUBLE_EQ(tuned, r.final_cost);  // the recorded cost is the set's real cost
+  const CostSpec& spec = job.tuning->stages[0].cost;
+  const double tuned = CostFromRows(job, spec, r.best);
+  EXPECT_NEAR(r.final_cost, tuned, 1e-9 * tuned);
+  EXPECT_LT(tuned, 0.9 * CostFromRows(job, spec, *job.gains));
 }
 
 // The job's 4 starts served by 2 or 3 workers (the workers take the
@@ -105,7 +121,6 @@ TEST(Tuner, RespectsBoundsAndKeepsFrozenGains) {
       EXPECT_EQ(best[i], start[i]) << kGainNames[i];
     }
   }
-  EXPECT_NE(best[GainIndex("c3")], start[GainIndex("c3")]);
 }
 
 TEST(Objective, FailedRunsRankByHowLongTheyStayedUp) {

@@ -251,10 +251,15 @@ std::vector<std::array<double, 6>> SweepRows(const std::string& dir) {
   return rows;
 }
 
+// A sweep of the small job's balancing stage into a fresh folder `out`.
+Result SweepSmallJob(const std::string& folder, const std::string& args, std::string* out) {
+  *out = FreshDir(folder);
+  return RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing " + args + " --quiet --out " + *out);
+}
+
 TEST(Cli, OvershootSweepHonoursEachBoundAndItsFrontNeverRises) {
-  const std::string out = FreshDir("sweep_front");
-  const Result r = RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing --requirement overshoot_alpha "
-                            "--values 0.9,0.6,0.75 --quiet --out " + out);
+  std::string out;
+  const Result r = SweepSmallJob("sweep_front", "--requirement overshoot_alpha --values 0.9,0.6,0.75", &out);
   ASSERT_EQ(r.status, 0) << r.output;
   const auto rows = SweepRows(out);
   ASSERT_EQ(rows.size(), 3u);
@@ -276,9 +281,8 @@ TEST(Cli, OvershootSweepHonoursEachBoundAndItsFrontNeverRises) {
 }
 
 TEST(Cli, TorqueLimitSweepClampsEveryWheel) {
-  const std::string out = FreshDir("sweep_torque");
-  const Result r = RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing --torque-limits 40,400 "
-                            "--settle 3.5 --quiet --out " + out);
+  std::string out;
+  const Result r = SweepSmallJob("sweep_torque", "--torque-limits 40,400 --settle 3.5", &out);
   ASSERT_EQ(r.status, 0) << r.output;
   const auto rows = SweepRows(out);
   ASSERT_EQ(rows.size(), 2u);

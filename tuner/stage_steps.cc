@@ -145,24 +145,29 @@ void Fork(double spread, const SearchSpace& space, unsigned long seed, int si, i
     if (b >= 0) heads.push_back(b);
   }
   const std::vector<int> kept = Better(*results, heads, (heads.size() + 1) / 2);
-  std::vector<StartResult> bests;
-  std::vector<int> lineages;
+  struct Survivor {
+    int lineage;
+    std::vector<double> z_best;
+    double best_cost;
+    bool best_stays_up;
+  };
+  std::vector<Survivor> survivors;  // copied first: the searchers' own results are overwritten below
   for (int b : kept) {
-    bests.push_back((*results)[static_cast<std::size_t>(b)]);
-    lineages.push_back((*lineage)[static_cast<std::size_t>(b)]);
+    const StartResult& r = (*results)[static_cast<std::size_t>(b)];
+    survivors.push_back({(*lineage)[static_cast<std::size_t>(b)], r.z_best, r.best_cost, r.best_stays_up});
   }
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t l = k % kept.size();
+    const Survivor& s = survivors[k % survivors.size()];
     StartResult& r = (*results)[k];
-    (*lineage)[k] = lineages[l];
-    if (k < kept.size()) {
-      r.z_best = bests[l].z_best;
-      r.best_cost = bests[l].best_cost;
-      r.best_stays_up = bests[l].best_stays_up;
+    (*lineage)[k] = s.lineage;
+    if (k < survivors.size()) {
+      r.z_best = s.z_best;
+      r.best_cost = s.best_cost;
+      r.best_stays_up = s.best_stays_up;
       continue;
     }
     const std::vector<double> u = UnitPoint(ForkPointSeed(seed, si, static_cast<int>(k), round), space.dimension());
-    r.z_best = space.Around(bests[l].z_best, u, spread);
+    r.z_best = space.Around(s.z_best, u, spread);
     r.best_cost = std::numeric_limits<double>::infinity();
     r.best_stays_up = false;
   }

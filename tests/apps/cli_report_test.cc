@@ -251,17 +251,18 @@ std::vector<std::array<double, 6>> SweepRows(const std::string& dir) {
   return rows;
 }
 
-// A sweep of the small job's balancing stage into a fresh folder `out`.
-Result SweepSmallJob(const std::string& folder, const std::string& args, std::string* out) {
-  *out = FreshDir(folder);
-  return RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing " + args + " --quiet --out " + *out);
+// The rows of a sweep of the small job's balancing stage into a fresh
+// folder (none when the command failed); r: how it ended.
+std::vector<std::array<double, 6>> SweepSmallJob(const std::string& folder, const std::string& args, Result* r) {
+  const std::string out = FreshDir(folder);
+  *r = RunTwbmr("sweep " + kSource + "/tests/data/tune_small.yaml --stage balancing " + args + " --quiet --out " + out);
+  return r->status == 0 ? SweepRows(out) : std::vector<std::array<double, 6>>{};
 }
 
 TEST(Cli, OvershootSweepHonoursEachBoundAndItsFrontNeverRises) {
-  std::string out;
-  const Result r = SweepSmallJob("sweep_front", "--requirement overshoot_alpha --values 0.9,0.6,0.75", &out);
+  Result r;
+  const auto rows = SweepSmallJob("sweep_front", "--requirement overshoot_alpha --values 0.9,0.6,0.75", &r);
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto rows = SweepRows(out);
   ASSERT_EQ(rows.size(), 3u);
   const int by_bound[] = {1, 2, 0};  // 0.6, 0.75, 0.9: the rows keep the command's order
   for (int k = 0; k < 3; ++k) {
@@ -281,10 +282,9 @@ TEST(Cli, OvershootSweepHonoursEachBoundAndItsFrontNeverRises) {
 }
 
 TEST(Cli, TorqueLimitSweepClampsEveryWheel) {
-  std::string out;
-  const Result r = SweepSmallJob("sweep_torque", "--torque-limits 40,400 --settle 3.5", &out);
+  Result r;
+  const auto rows = SweepSmallJob("sweep_torque", "--torque-limits 40,400 --settle 3.5", &r);
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto rows = SweepRows(out);
   ASSERT_EQ(rows.size(), 2u);
   for (const auto& row : rows) EXPECT_LE(row[4], row[0] + 1e-9) << "peak torque above the limit " << row[0];
   EXPECT_NE(r.output.find("torque limit"), std::string::npos) << r.output;

@@ -9,9 +9,8 @@
 
 #include "batch/cost_batch.h"
 #include "core/lanes.h"
-#include "core/simulator.h"
 #include "io/job_reader.h"
-#include "objectives/metrics.h"
+#include "tests/recorded_cost.h"
 
 namespace twbmr {
 namespace {
@@ -157,13 +156,9 @@ TEST(CostBatch, AMultiScenarioCostIsTheWeightedSumOfItsScenariosRecordedAlone) {
   const Objective objective(m.job.plant, m.cost, m.scenarios);
   const std::vector<CostRequest> batch = Candidates(*m.job.gains, 3);
   const std::vector<Evaluation> got = EvaluateCosts(OpenMpEvaluator(2), objective, batch);
+  ASSERT_EQ(m.cost.scenario_weights.size(), 6u);  // the job's own weights, not the default
   for (std::size_t c = 0; c < batch.size(); ++c) {
-    double expected = 0;
-    for (std::size_t i = 0; i < m.scenarios.size(); ++i) {
-      RunSummary summary;
-      const std::vector<Sample> rows = RecordRun(m.job.plant, batch[c].set.gains, m.scenarios[i], &summary);
-      expected += m.cost.scenario_weights[i] * ScenarioCost(m.cost, MetricsOfRows(rows, m.scenarios[i], summary));
-    }
+    const double expected = CostFromRecordedRows(m.job.plant, m.cost, m.scenarios, batch[c].set.gains);
     EXPECT_FALSE(got[c].pruned) << c;
     EXPECT_NEAR(got[c].cost, expected, 1e-9 * expected) << c;
   }

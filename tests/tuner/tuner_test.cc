@@ -8,10 +8,9 @@
 
 #include "base/interrupt.h"
 #include "core/lanes.h"
-#include "core/simulator.h"
-#include "objectives/metrics.h"
 #include "objectives/objective.h"
 #include "io/job_reader.h"
+#include "tests/recorded_cost.h"
 
 namespace twbmr {
 namespace {
@@ -34,29 +33,16 @@ TuneResult TuneWith(const Job& job, int threads) {
   return Tune(job, *job.tuning, o);
 }
 
-// The cost of a set from its run's recorded rows (the row accumulator of
-// objectives/metrics.h, not the lanes' one the tuner's costs come from).
-double CostFromRows(const Job& job, const CostSpec& spec, const Gains& gains) {
-  double total = 0;
-  const std::vector<Scenario> scenarios = ResolveScenarios(job, spec);
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    RunSummary summary;
-    const std::vector<Sample> rows = RecordRun(job.plant, gains, scenarios[i], &summary);
-    const double w = spec.scenario_weights.empty() ? 1.0 : spec.scenario_weights[i];
-    total += w * ScenarioCost(spec, MetricsOfRows(rows, scenarios[i], summary));
-  }
-  return total;
-}
-
 // The cost the tuner reports for its set is what the set's recorded run
 // costs, and at least 10 % below the starting set's.
 TEST(Tuner, TheReportedCostIsTheTunedSetsRecordedRunsAndBeatsTheStart) {
   const Job job = SmallJob();
   const TuneResult r = TuneWith(job, 2);
   const CostSpec& spec = job.tuning->stages[0].cost;
-  const double tuned = CostFromRows(job, spec, r.best);
+  const std::vector<Scenario> scenarios = ResolveScenarios(job, spec);
+  const double tuned = CostFromRecordedRows(job.plant, spec, scenarios, r.best);
   EXPECT_NEAR(r.final_cost, tuned, 1e-9 * tuned);
-  EXPECT_LT(tuned, 0.9 * CostFromRows(job, spec, *job.gains));
+  EXPECT_LT(tuned, 0.9 * CostFromRecordedRows(job.plant, spec, scenarios, *job.gains));
 }
 
 // The job's 4 starts served by 2 or 3 workers (the workers take the

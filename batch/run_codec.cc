@@ -8,35 +8,15 @@ namespace twbmr {
 void EncodeMetrics(const RunMetrics& m, double* out) {
   *out++ = static_cast<double>(static_cast<int>(m.outcome));
   *out++ = m.duration;
-  *out++ = m.t_end;
-  for (const SignalMetrics& s : m.signal) {
-    *out++ = s.iae;
-    *out++ = s.ise;
-    *out++ = s.itae;
-    *out++ = s.settle;
-  }
-  for (double v : {m.settle_all, m.overshoot_alpha, m.max_abs_alpha, m.effort, m.peak_torque, m.chatter_u1, m.chatter_u2,
-                   m.chatter_u1_late, m.chatter_u2_late, m.chatter_TL_late, m.chatter_TR_late, m.saturation}) {
-    *out++ = v;
-  }
+  ForEachMetric(m, [&](const double& v) { *out++ = v; });
 }
 
 RunMetrics DecodeMetrics(const double* in) {
   RunMetrics m;
   m.outcome = static_cast<Outcome>(static_cast<int>(in[0]));
   m.duration = in[1];
-  m.t_end = in[2];
-  in += 3;
-  for (SignalMetrics& s : m.signal) {
-    s.iae = *in++;
-    s.ise = *in++;
-    s.itae = *in++;
-    s.settle = *in++;
-  }
-  for (double* v : {&m.settle_all, &m.overshoot_alpha, &m.max_abs_alpha, &m.effort, &m.peak_torque, &m.chatter_u1, &m.chatter_u2,
-                    &m.chatter_u1_late, &m.chatter_u2_late, &m.chatter_TL_late, &m.chatter_TR_late, &m.saturation}) {
-    *v = *in++;
-  }
+  in += 2;
+  ForEachMetric(m, [&](double& v) { v = *in++; });
   return m;
 }
 

@@ -10,7 +10,7 @@
 namespace twbmr {
 
 // Doubles of an encoded RunMetrics.
-constexpr int kMetricsWidth = 3 + 4 * kNumSignals + 12;
+constexpr int kMetricsWidth = 2 + kNumSignalMetrics * kNumSignals + kNumRunMetrics;
 
 void EncodeMetrics(const RunMetrics& m, double* out);
 RunMetrics DecodeMetrics(const double* in);

@@ -37,25 +37,7 @@ class Progress final : public LaneProgress {
   MetricSums Sums(int lane) const override {
     const MetricSumsT<L>& s = observer_->sums();
     MetricSums out;
-    for (int i = 0; i < kNumSignals; ++i) {
-      out.iae[i] = LaneOf(s.iae[i], lane);
-      out.ise[i] = LaneOf(s.ise[i], lane);
-      out.itae[i] = LaneOf(s.itae[i], lane);
-      out.settle[i] = LaneOf(s.settle[i], lane);
-    }
-    out.overshoot_alpha = LaneOf(s.overshoot_alpha, lane);
-    out.max_abs_alpha = LaneOf(s.max_abs_alpha, lane);
-    out.effort = LaneOf(s.effort, lane);
-    out.peak_torque = LaneOf(s.peak_torque, lane);
-    out.chatter_u1 = LaneOf(s.chatter_u1, lane);
-    out.chatter_u2 = LaneOf(s.chatter_u2, lane);
-    out.late_u1 = LaneOf(s.late_u1, lane);
-    out.late_u2 = LaneOf(s.late_u2, lane);
-    out.late_TL = LaneOf(s.late_TL, lane);
-    out.late_TR = LaneOf(s.late_TR, lane);
-    out.rows = LaneOf(s.rows, lane);
-    out.saturated = LaneOf(s.saturated, lane);
-    out.t_end = LaneOf(s.t_end, lane);
+    ForEachSum(out, s, [lane](double& one, const L& all) { one = LaneOf(all, lane); });
     return out;
   }
 

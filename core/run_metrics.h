@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "core/metric_table.h"
 #include "core/run_outcome.h"
 
 namespace twbmr {
@@ -21,35 +22,35 @@ struct Bands {
 // The error signals the metrics watch.
 enum Signal : int { kSigEx = 0, kSigEy, kSigEbeta, kSigAlpha, kSigV, kNumSignals };
 inline constexpr const char* kSignalNames[kNumSignals] = {"e_x", "e_y", "e_beta", "alpha", "v"};
+inline constexpr const char* kSignalUnits[kNumSignals] = {"m", "m", "rad", "rad", "m/s"};
 
+// A field per entry of the tables (core/metric_table.h).
+#define TWBMR_METRIC_FIELD(name, unit, finish, quoted) double name = 0;
 struct SignalMetrics {
-  double iae = 0;     // int |z| dt
-  double ise = 0;     // int z^2 dt
-  double itae = 0;    // int t |z| dt
-  double settle = 0;  // s, last time |z| > band (0 when never)
+  TWBMR_SIGNAL_METRICS(TWBMR_METRIC_FIELD)
 };
 
 struct RunMetrics {
   Outcome outcome = Outcome::kCompleted;
-  double duration = 0;      // s, the scenario's
-  double t_end = 0;         // s, last row; when it fell for a failed run
+  double duration = 0;  // s, the scenario's
   SignalMetrics signal[kNumSignals];
-  double settle_all = 0;    // s, max of the five settling times
-  double overshoot_alpha = 0;  // rad, swing of alpha past 0 against the sign of alpha(0)
-  double max_abs_alpha = 0;    // rad
-  double effort = 0;        // N^2 m^2 s, int (T_L^2 + T_R^2) dt
-  double peak_torque = 0;   // N m, max |T_L|, |T_R|
-  double chatter_u1 = 0;    // N m/s, sum |u1[k] - u1[k-1]| / T
-  double chatter_u2 = 0;
-  // The same over the run's second half, [T/2, T] (the pairs of samples from
-  // t_{k-1} >= T/2 on, divided by T/2): the steady state, without the
-  // reaching transient a whole-run figure mixes in.
-  double chatter_u1_late = 0;
-  double chatter_u2_late = 0;
-  double chatter_TL_late = 0;  // each wheel's own, which u1 and u2 together set
-  double chatter_TR_late = 0;
-  double saturation = 0;    // fraction of the samples at which either wheel's command is at torque_limit
+  TWBMR_RUN_METRICS(TWBMR_METRIC_FIELD)
 };
+#undef TWBMR_METRIC_FIELD
+
+// f(value) for every metric of m (const or not): each signal's, signal by
+// signal, then the run's, in the tables' order.
+template <typename Metrics, typename F>
+void ForEachMetric(Metrics& m, F f) {
+#define TWBMR_SIGNAL_VALUE(name, unit, finish, quoted) f(sig.name);
+#define TWBMR_RUN_VALUE(name, unit, finish, quoted) f(m.name);
+  for (auto& sig : m.signal) {
+    TWBMR_SIGNAL_METRICS(TWBMR_SIGNAL_VALUE)
+  }
+  TWBMR_RUN_METRICS(TWBMR_RUN_VALUE)
+#undef TWBMR_SIGNAL_VALUE
+#undef TWBMR_RUN_VALUE
+}
 
 // The lane operations the accumulation uses, for one run. A lane type
 // provides the same names beside itself.
@@ -59,15 +60,33 @@ inline double MaxOf(double a, double b) { return a < b ? b : a; }  // std::max's
 inline bool BothOf(bool a, bool b) { return a && b; }
 inline bool EitherOf(bool a, bool b) { return a || b; }
 
-// The running sums behind RunMetrics.
+// The running values behind RunMetrics, one per metric and of the same
+// name (before MetricFinish), and the rows counted.
 template <typename T>
 struct MetricSumsT {
-  T iae[kNumSignals], ise[kNumSignals], itae[kNumSignals], settle[kNumSignals];
-  T overshoot_alpha, max_abs_alpha, effort, peak_torque;
-  T chatter_u1, chatter_u2, late_u1, late_u2, late_TL, late_TR;  // sums of |u[k] - u[k-1]|
-  T rows, saturated, t_end;
+#define TWBMR_SIGNAL_SUM(name, unit, finish, quoted) T name[kNumSignals];
+#define TWBMR_RUN_SUM(name, unit, finish, quoted) T name;
+  TWBMR_SIGNAL_METRICS(TWBMR_SIGNAL_SUM)
+  TWBMR_RUN_METRICS(TWBMR_RUN_SUM)
+#undef TWBMR_SIGNAL_SUM
+#undef TWBMR_RUN_SUM
+  T rows;
 };
 using MetricSums = MetricSumsT<double>;
+
+// f(a's value, b's value) for every running value of two sums, in the same
+// order: how sums are cleared, and how one lane's are read out of a vector's.
+template <typename A, typename B, typename F>
+void ForEachSum(A& a, B& b, F f) {
+#define TWBMR_SIGNAL_PAIR(name, unit, finish, quoted) \
+  for (int i = 0; i < kNumSignals; ++i) f(a.name[i], b.name[i]);
+#define TWBMR_RUN_PAIR(name, unit, finish, quoted) f(a.name, b.name);
+  TWBMR_SIGNAL_METRICS(TWBMR_SIGNAL_PAIR)
+  TWBMR_RUN_METRICS(TWBMR_RUN_PAIR)
+#undef TWBMR_SIGNAL_PAIR
+#undef TWBMR_RUN_PAIR
+  f(a.rows, b.rows);
+}
 
 // The metrics from the sums of a run of that duration and outcome.
 RunMetrics FinishMetrics(const MetricSums& sums, double duration, Outcome outcome);
@@ -83,10 +102,8 @@ class MetricsObserverT {
       : duration_(duration), Ts_(Ts), limit_(torque_limit), has_limit_(has_limit),
         band_{T(bands.position), T(bands.position), T(bands.angle), T(bands.angle), T(bands.speed)} {
     const T zero(0.0);
-    for (int i = 0; i < kNumSignals; ++i) s_.iae[i] = s_.ise[i] = s_.itae[i] = s_.settle[i] = prev_z_[i] = zero;
-    s_.overshoot_alpha = s_.max_abs_alpha = s_.effort = s_.peak_torque = zero;
-    s_.chatter_u1 = s_.chatter_u2 = s_.late_u1 = s_.late_u2 = s_.late_TL = s_.late_TR = zero;
-    s_.rows = s_.saturated = s_.t_end = zero;
+    ForEachSum(s_, s_, [&](T& x, const T&) { x = zero; });
+    for (int i = 0; i < kNumSignals; ++i) prev_z_[i] = zero;
     alpha0_ = prev_u1_ = prev_u2_ = prev_TL_ = prev_TR_ = prev_effort_ = zero;
   }
 
@@ -109,20 +126,25 @@ class MetricsObserverT {
       Add(active, &s_.chatter_u1, d1);
       Add(active, &s_.chatter_u2, d2);
       if (prev_t_ >= 0.5 * duration_) {
-        Add(active, &s_.late_u1, d1);
-        Add(active, &s_.late_u2, d2);
-        Add(active, &s_.late_TL, AbsOf(T_L - prev_TL_));
-        Add(active, &s_.late_TR, AbsOf(T_R - prev_TR_));
+        Add(active, &s_.chatter_u1_late, d1);
+        Add(active, &s_.chatter_u2_late, d2);
+        Add(active, &s_.chatter_TL_late, AbsOf(T_L - prev_TL_));
+        Add(active, &s_.chatter_TR_late, AbsOf(T_R - prev_TR_));
       }
     }
     const T one(1.0), now(t);
     Add(active, &s_.rows, one);
     const M at_limit = BothOf(has_limit_, EitherOf(AbsOf(T_L) >= limit_, AbsOf(T_R) >= limit_));
-    Add(BothOf(active, at_limit), &s_.saturated, one);
+    Add(BothOf(active, at_limit), &s_.saturation, one);
+    M outside = AbsOf(z[0]) > band_[0];
     for (int i = 0; i < kNumSignals; ++i) {
-      s_.settle[i] = IfElse(BothOf(active, AbsOf(z[i]) > band_[i]), now, s_.settle[i]);
+      const M out_i = AbsOf(z[i]) > band_[i];
+      s_.settle[i] = IfElse(BothOf(active, out_i), now, s_.settle[i]);
+      outside = EitherOf(outside, out_i);
       prev_z_[i] = z[i];
     }
+    // The last time any signal was outside its band: the latest of the five.
+    s_.settle_all = IfElse(BothOf(active, outside), now, s_.settle_all);
     const T against = IfElse(alpha0_ >= T(0.0), -alpha, alpha);
     s_.overshoot_alpha = IfElse(active, MaxOf(s_.overshoot_alpha, against), s_.overshoot_alpha);
     s_.max_abs_alpha = IfElse(active, MaxOf(s_.max_abs_alpha, AbsOf(alpha)), s_.max_abs_alpha);

@@ -10,56 +10,70 @@ namespace twbmr {
 namespace {
 
 struct MetricField {
-  const char* name;
-  double (*get)(const RunMetrics&);
+  std::string name;
+  const char* unit;
+  bool quoted;
+  int signal;                          // the Signal, or -1 for a run metric
+  double SignalMetrics::*of_signal;  // where signal >= 0
+  double RunMetrics::*of_run;        // where signal < 0
+
+  double Of(const RunMetrics& m) const { return signal >= 0 ? m.signal[signal].*of_signal : m.*of_run; }
 };
 
-// One table decides every metric's public name.
+// The public names, in the order of ForEachMetric: what files list.
 const std::vector<MetricField>& MetricTable() {
   static const std::vector<MetricField> table = [] {
     std::vector<MetricField> t;
-#define TWBMR_SIGNAL_METRICS(I, N)                                                   \
-  t.push_back({"iae_" N, [](const RunMetrics& m) { return m.signal[I].iae; }});       \
-  t.push_back({"ise_" N, [](const RunMetrics& m) { return m.signal[I].ise; }});       \
-  t.push_back({"itae_" N, [](const RunMetrics& m) { return m.signal[I].itae; }});     \
-  t.push_back({"settle_" N, [](const RunMetrics& m) { return m.signal[I].settle; }});
-    TWBMR_SIGNAL_METRICS(kSigEx, "e_x")
-    TWBMR_SIGNAL_METRICS(kSigEy, "e_y")
-    TWBMR_SIGNAL_METRICS(kSigEbeta, "e_beta")
-    TWBMR_SIGNAL_METRICS(kSigAlpha, "alpha")
-    TWBMR_SIGNAL_METRICS(kSigV, "v")
-#undef TWBMR_SIGNAL_METRICS
-    t.push_back({"settle_all", [](const RunMetrics& m) { return m.settle_all; }});
-    t.push_back({"overshoot_alpha", [](const RunMetrics& m) { return m.overshoot_alpha; }});
-    t.push_back({"max_abs_alpha", [](const RunMetrics& m) { return m.max_abs_alpha; }});
-    t.push_back({"effort", [](const RunMetrics& m) { return m.effort; }});
-    t.push_back({"peak_torque", [](const RunMetrics& m) { return m.peak_torque; }});
-    t.push_back({"chatter_u1", [](const RunMetrics& m) { return m.chatter_u1; }});
-    t.push_back({"chatter_u2", [](const RunMetrics& m) { return m.chatter_u2; }});
-    t.push_back({"t_end", [](const RunMetrics& m) { return m.t_end; }});
-    t.push_back({"chatter_u1_late", [](const RunMetrics& m) { return m.chatter_u1_late; }});
-    t.push_back({"chatter_u2_late", [](const RunMetrics& m) { return m.chatter_u2_late; }});
-    t.push_back({"chatter_TL_late", [](const RunMetrics& m) { return m.chatter_TL_late; }});
-    t.push_back({"chatter_TR_late", [](const RunMetrics& m) { return m.chatter_TR_late; }});
-    t.push_back({"saturation", [](const RunMetrics& m) { return m.saturation; }});
+    for (int i = 0; i < kNumSignals; ++i) {
+      const std::string signal = kSignalNames[i];
+#define TWBMR_SIGNAL_FIELD(name, unit, finish, quoted) \
+  t.push_back({#name "_" + signal, unit, quoted, i, &SignalMetrics::name, nullptr});
+      TWBMR_SIGNAL_METRICS(TWBMR_SIGNAL_FIELD)
+#undef TWBMR_SIGNAL_FIELD
+    }
+#define TWBMR_RUN_FIELD(name, unit, finish, quoted) t.push_back({#name, unit, quoted, -1, nullptr, &RunMetrics::name});
+    TWBMR_RUN_METRICS(TWBMR_RUN_FIELD)
+#undef TWBMR_RUN_FIELD
     return t;
   }();
   return table;
+}
+
+const MetricField* FieldNamed(const std::string& name) {
+  for (const MetricField& f : MetricTable()) {
+    if (name == f.name) return &f;
+  }
+  return nullptr;
 }
 
 }  // namespace
 
 std::vector<std::string> MetricNames() {
   std::vector<std::string> names;
-  for (const MetricField& f : MetricTable()) names.emplace_back(f.name);
+  for (const MetricField& f : MetricTable()) names.push_back(f.name);
+  return names;
+}
+
+std::vector<std::string> QuotedMetricNames() {
+  std::vector<std::string> names;
+  for (const MetricField& f : MetricTable()) {
+    if (f.quoted) names.push_back(f.name);
+  }
   return names;
 }
 
 double MetricByName(const RunMetrics& m, const std::string& name) {
-  for (const MetricField& f : MetricTable()) {
-    if (name == f.name) return f.get(m);
-  }
-  return std::nan("");
+  const MetricField* f = FieldNamed(name);
+  return f ? f->Of(m) : std::nan("");
+}
+
+std::string MetricUnit(const std::string& name) {
+  const MetricField* f = FieldNamed(name);
+  if (!f) return "";
+  const std::string unit = f->unit;
+  const std::size_t z = unit.find('z');
+  if (f->signal < 0 || z == std::string::npos) return unit;
+  return unit.substr(0, z) + kSignalUnits[f->signal] + unit.substr(z + 1);
 }
 
 double ReportedMetric(const RunMetrics& m, const std::string& name) {
@@ -68,10 +82,7 @@ double ReportedMetric(const RunMetrics& m, const std::string& name) {
   return settling && NeverSettled(m, value) ? std::numeric_limits<double>::infinity() : value;
 }
 
-bool IsMetricName(const std::string& name) {
-  const auto& t = MetricTable();
-  return std::any_of(t.begin(), t.end(), [&](const MetricField& f) { return name == f.name; });
-}
+bool IsMetricName(const std::string& name) { return FieldNamed(name) != nullptr; }
 
 MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const Bands& bands)
     : observer_(sc.duration, sc.controller.Ts, bands, sc.controller.torque_limit.value_or(0.0),

@@ -24,6 +24,10 @@ std::vector<std::string> MetricNames();
 // The metric of that name, or NaN for an unknown name.
 double MetricByName(const RunMetrics& m, const std::string& name);
 bool IsMetricName(const std::string& name);
+// Its unit as reports print it ("" for a ratio or an unknown name).
+std::string MetricUnit(const std::string& name);
+// The metrics a Monte-Carlo summary quotes whatever the requirements name.
+std::vector<std::string> QuotedMetricNames();
 
 // A settling time that never came: the run failed, or the signal was still
 // outside its band at the last sample.

@@ -31,9 +31,7 @@ constexpr std::array<double, 3> kSpread = {0.05, 0.5, 0.95};
 
 // The metrics the summary quotes, beside those the requirements name.
 std::vector<std::string> QuotedMetrics(const CostSpec& criteria) {
-  std::vector<std::string> names = {"settle_all", "overshoot_alpha", "max_abs_alpha", "peak_torque",
-                                    "chatter_u1",  "chatter_u1_late", "chatter_u2_late", "chatter_TL_late",
-                                    "chatter_TR_late", "saturation"};
+  std::vector<std::string> names = QuotedMetricNames();
   for (const Requirement& q : criteria.requirements) {
     if (std::find(names.begin(), names.end(), q.metric) == names.end()) names.push_back(q.metric);
   }
@@ -217,7 +215,7 @@ std::string FiguresScript(const std::vector<ScenarioRobustness>& results, const 
 
 }  // namespace
 
-std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncertainty& u, const CostSpec& criteria,
+std::string SummariseRobustness(const Job& job, const Uncertainty& u, const CostSpec& criteria,
                                 const std::vector<ScenarioRobustness>& results, const std::vector<RecordedRun>& nominal,
                                 const RobustnessOptions& options) {
   fmt::memory_buffer out;
@@ -241,14 +239,14 @@ std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncert
       }
       fmt::format_to(o, "\n");
     }
-    fmt::format_to(o, "| metric (samples that stayed up) | 5 % | 50 % | 95 % |\n|---|---:|---:|---:|\n");
+    fmt::format_to(o, "| metric (samples that stayed up) | unit | 5 % | 50 % | 95 % |\n|---|---|---:|---:|---:|\n");
     for (const std::string& m : quoted) {
       std::vector<double> v;
       for (const SampleRun& s : r.runs) {
         if (!Failed(s.metrics.outcome)) v.push_back(ReportedMetric(s.metrics, m));
       }
       const auto q = Quantiles(std::move(v), kSpread);
-      fmt::format_to(o, "| {} | {:.4g} | {:.4g} | {:.4g} |\n", m, q[0], q[1], q[2]);
+      fmt::format_to(o, "| {} | {} | {:.4g} | {:.4g} | {:.4g} |\n", m, MetricUnit(m), q[0], q[1], q[2]);
     }
   }
   const std::string summary = fmt::to_string(out);

@@ -15,7 +15,7 @@ namespace twbmr {
 // options.out_dir when it is not empty.
 // nominal: the set's nominal run of each scenario of results, in that order
 // (RecordNominalRuns): the steady torques the report draws.
-std::string SummariseRobustness(const Job& job, const Gains& gains, const Uncertainty& u, const CostSpec& criteria,
+std::string SummariseRobustness(const Job& job, const Uncertainty& u, const CostSpec& criteria,
                                 const std::vector<ScenarioRobustness>& results, const std::vector<RecordedRun>& nominal,
                                 const RobustnessOptions& options);
 

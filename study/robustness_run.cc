@@ -58,7 +58,7 @@ int VerifyRobustness(const RobustnessSpec& o) {
     nominal = RecordNominalRuns(job, gains, names);
   }
   std::cout << fmt::format("{} samples per scenario, plant seed {}\n", options.samples, options.seed)
-            << SummariseRobustness(job, gains, u, criteria, results, nominal, options);
+            << SummariseRobustness(job, u, criteria, results, nominal, options);
   if (!o.out.empty()) std::cout << "\nwrote " << o.out << "/samples.csv and " << o.out << "/report.md\n";
   if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
   // The verdict is the exit status: 1 when a requirement is not met, 3 when

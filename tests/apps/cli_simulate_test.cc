@@ -69,9 +69,14 @@ TEST(Cli, TorqueRateAndSaturationAreTheirDefinitionsOverTheRunsCsv) {
     }
     if (std::abs(rows[k][2]) >= 50 || std::abs(rows[k][3]) >= 50) ++at_limit;
   }
+  // The table's row of that metric: its name, its unit, then the run's value.
   const auto printed = [&](const std::string& name) {
     const auto at = r.output.find("\n" + name + " ");
-    return at == std::string::npos ? -1.0 : std::stod(r.output.substr(at + name.size() + 2));
+    if (at == std::string::npos) return -1.0;
+    std::istringstream row(r.output.substr(at + 1, r.output.find('\n', at + 1) - at - 1));
+    std::string last;
+    for (std::string cell; row >> cell;) last = cell;
+    return std::stod(last);
   };
   EXPECT_NEAR(printed("chatter_u1_late"), late / (T / 2), 1e-5 * late / (T / 2));
   EXPECT_NEAR(printed("chatter_u2_late"), late_u2 / (T / 2), 1e-5 * late_u2 / (T / 2));

@@ -62,4 +62,12 @@ inline unsigned long OptimizerSeed(unsigned long start_seed, std::size_t optimiz
   return start_seed * 7919 + optimizer;
 }
 
+// A synthetic log's, from log.seed: its own noise and outliers take the seed
+// itself; its sample clock's jitter a stream apart, so that changing how
+// much noise a log has does not move its sample times.
+inline std::uint64_t LogNoiseSeed(std::uint64_t log_seed) { return log_seed; }
+inline std::uint64_t LogClockSeed(std::uint64_t log_seed) {
+  return seeds::Mix(log_seed ^ 0x636c6f636b000000ull);  // "clock"
+}
+
 }  // namespace twbmr

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "base/seeds.h"
 #include "core/random.h"
 #include "io/run_csv.h"
 
@@ -28,7 +29,7 @@ LogData MakeSyntheticLog(const PlantParams& nominal, const Gains& gains, const S
                                  scenario.controller.Ts / 2, spec.jitter));
   }
   Scenario sc = scenario;
-  sc.clock = {spec.jitter, spec.seed};
+  sc.clock = {spec.jitter, LogClockSeed(spec.seed)};
   RunSummary summary;
   const std::vector<Sample> rows = RecordRun(nominal, gains, sc, &summary);
   if (Failed(summary.outcome)) {
@@ -40,7 +41,7 @@ LogData MakeSyntheticLog(const PlantParams& nominal, const Gains& gains, const S
   log.Ts = sc.controller.Ts;
   std::vector<double>* channels[kNumLogChannels] = {&log.x, &log.y, &log.beta, &log.alpha,
                                                     &log.v, &log.alpha_dot, &log.beta_dot};
-  SplitMix64 rng(spec.seed);
+  SplitMix64 rng(LogNoiseSeed(spec.seed));
   for (const Sample& row : rows) {
     log.t.push_back(row.t);
     for (int c = 0; c < kNumLogChannels; ++c) {

@@ -268,7 +268,7 @@ void AddIdentify(std::vector<JobKey>* t) {
   });
   t->insert(t->end(), {
       {"log", "scenario", "text", "", "the first", "twbmr log: the scenario whose run is logged"},
-      {"log", "seed", "integer >= 0", "", Num(static_cast<double>(l.seed)), "seed of the noise and outliers"},
+      {"log", "seed", "integer >= 0", "", Num(static_cast<double>(l.seed)), "seed of the noise and outliers, and (a stream apart) of the clock's jitter"},
       {"log", "noise", "mapping", "", "docs/model.md", "noise of logging sensors (a scenario without sensors only; with, the log holds their readings)"},
       {"log", "jitter", "number in [0, Ts/2)", "s", Num(l.jitter), "each sample time within +- this of k Ts"},
       {"log", "outliers", "mapping", "", "none", "spikes added to the log"},

@@ -41,14 +41,11 @@ inline std::uint64_t NoiseSeed(std::uint64_t sensors_seed, Stream stream, int j)
   return seeds::StreamBase(sensors_seed, stream) + static_cast<std::uint64_t>(j);
 }
 
-// The tuner's: the random start point of (stage, start), the screening
-// design of a stage, the seed of a start in a halving round, where a fork
+// The tuner's: the random start point of (stage, start), the seed of a
+// start in a halving round, where a fork
 // of a round begins, and the seed of the i-th optimizer of a start.
 inline std::uint64_t StartPointSeed(std::uint64_t tuning_seed, int stage, int start) {
   return tuning_seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + static_cast<std::uint64_t>(start);
-}
-inline std::uint64_t ScreeningSeed(std::uint64_t tuning_seed, int stage) {
-  return tuning_seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + 0x5c7ee11ull;
 }
 inline unsigned long RoundSeed(unsigned long tuning_seed, int stage, int start, int round) {
   return tuning_seed * 131 + static_cast<unsigned long>(stage) * 17 + static_cast<unsigned long>(start) +

@@ -91,13 +91,15 @@ tuning:
         requirements:
           settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
-      # A quasi-random screening of 12000 points (cheap: run as lanes), then
-      # subplex from the best 16, raced by successive halving with forks:
-      # every round keeps 16 searchers, the survivors' forks drawn close
-      # around their best (docs/search.md). 16 points a step fill two cores
-      # of 8 lanes, where one start alone would leave 15 of them idle.
+      # A Halton screening of 12000 points (cheap: run as lanes; the same
+      # design for every seed), then subplex from the best 16, raced by
+      # successive halving with forks: every round keeps 16 searchers, the
+      # survivors' forks drawn close around their best (docs/search.md). 16
+      # points a step fill two cores of 8 lanes, where one start alone would
+      # leave 15 of them idle. 400 evaluations a start end the stage in the
+      # same basin for every seed; the polish gets what 800 would have cost.
       optimizers:
-        - {algorithm: LN_SBPLX, max_evals: 800}
+        - {algorithm: LN_SBPLX, max_evals: 400}
       screen: 12000
       starts: 16
       fork_spread: 0.02
@@ -155,7 +157,7 @@ tuning:
       # balancing stage is: starts and forks drawn closer than this (0.03 and
       # 0.01) or wider (0.1 and 0.05) left the seeds further apart.
       optimizers:
-        - {algorithm: LN_SBPLX, max_evals: 300}
+        - {algorithm: LN_SBPLX, max_evals: 400}
       starts: 16
       start_spread: 0.05
       fork_spread: 0.02

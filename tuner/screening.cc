@@ -6,24 +6,15 @@
 
 #include <pagmo/utils/discrepancy.hpp>
 
-#include "core/random.h"
 
 namespace twbmr {
 
-std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n,
-                                                 std::uint64_t seed) {
+std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n) {
   std::vector<std::vector<double>> points;
   if (n <= 0) return points;
   points.push_back(current);
-  SplitMix64 rng(seed);
-  std::vector<double> shift(static_cast<std::size_t>(space.dimension()));
-  for (double& s : shift) s = rng.Uniform();
   pagmo::halton halton(static_cast<unsigned>(space.dimension()), 1u);
-  for (int i = 1; i < n; ++i) {
-    std::vector<double> u = halton();
-    for (std::size_t j = 0; j < u.size(); ++j) u[j] = std::fmod(u[j] + shift[j], 1.0);
-    points.push_back(space.FromUnit(u));
-  }
+  for (int i = 1; i < n; ++i) points.push_back(space.FromUnit(halton()));
   return points;
 }
 

@@ -12,11 +12,12 @@
 
 namespace twbmr {
 
-// The current point first, then n - 1 points of the Halton sequence (its
-// origin skipped), shifted modulo 1 by a random vector of the seed (a
-// Cranley-Patterson rotation: as uniform, and another design per seed).
-std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n,
-                                                 std::uint64_t seed);
+// The current point first, then the first n - 1 points of the Halton
+// sequence (its origin skipped). The design is the same for every tuning
+// seed: a space-filling design needs no randomness, and a random rotation of
+// it was what most set the seeds' results apart (docs/search.md). The seed
+// enters the searches that start from its best points.
+std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n);
 
 // Indices of the k lowest costs, ties going to the lower index.
 std::vector<int> BestIndices(const std::vector<double>& costs, int k);

@@ -1,6 +1,7 @@
 // The search machinery of a stage: pagmo's population methods, the screening
 // design, and lockstep searchers evaluated through the batch evaluator.
 #include <algorithm>
+#include <iterator>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -110,13 +111,19 @@ TEST(Screening, DesignCoversTheLogScaledBoxAndStartsAtTheCurrentPoint) {
   const Job job = SmallJob();
   const SearchSpace space(job.tuning->stages[0].free, GainSet{*job.gains});
   const std::vector<double> current = space.FromGainSet(GainSet{*job.gains});
-  const auto design = ScreeningDesign(space, current, 500, 7);
-  const auto other = ScreeningDesign(space, current, 500, 8);
-  EXPECT_NE(design[1], other[1]);  // another seed, another design
-  EXPECT_EQ(design, ScreeningDesign(space, current, 500, 7));
+  const auto design = ScreeningDesign(space, current, 500);
   ASSERT_EQ(design.size(), 500u);
   EXPECT_EQ(design[0], current);
   const std::vector<double> lo = space.Lower(), hi = space.Upper();
+  // Halton's points 1 and 2 in coordinate j are 1/p and 2/p for j's prime p
+  // (past 2: base 2 gives 1/2, 1/4), in the unit box of the coordinates.
+  const double primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41};
+  ASSERT_LE(lo.size(), std::size(primes));
+  for (std::size_t j = 0; j < lo.size(); ++j) {
+    const double p = primes[j];
+    EXPECT_NEAR((design[1][j] - lo[j]) / (hi[j] - lo[j]), 1 / p, 1e-12) << j;
+    EXPECT_NEAR((design[2][j] - lo[j]) / (hi[j] - lo[j]), p == 2 ? 0.25 : 2 / p, 1e-12) << j;
+  }
   for (std::size_t j = 0; j < lo.size(); ++j) {
     double mn = hi[j], mx = lo[j], below_mid = 0;
     for (std::size_t i = 1; i < design.size(); ++i) {

@@ -15,25 +15,25 @@ records:
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [balance, track, robust_dist, robust_payload], terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}}
     recorded:
-      cost: 16.264232838753706
+      cost: 16.303110185188867
       metrics:
-        balance.settle_all: 2.938
-        balance.overshoot_alpha: 0.6115537655291788
-        balance.peak_torque: 2994.1823855377743
-        track.settle_all: 2.9170000000000003
-        robust_payload.settle_all: 2.9010000000000002
+        balance.settle_all: 2.95
+        balance.overshoot_alpha: 0.6141635823399016
+        balance.peak_torque: 3048.172530535231
+        track.settle_all: 2.949
+        robust_payload.settle_all: 2.942
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: tuned_hsmc_compare
     job: paper.yaml
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [compare, compare_hsmc, compare_dist, compare_dist_hsmc], terms: {settle_alpha: 1, settle_e_beta: 1, overshoot_alpha: 1}}
     recorded:
-      cost: 19.784477625278505
+      cost: 18.840534503859228
       metrics:
-        compare.settle_alpha: 3.076
-        compare_hsmc.settle_alpha: 2.7960000000000003
-        compare.overshoot_alpha: 0.5362039338667477
-        compare_hsmc.overshoot_alpha: 0.5610495422180478
+        compare.settle_alpha: 3.082
+        compare_hsmc.settle_alpha: 2.662
+        compare.overshoot_alpha: 0.5432248495047354
+        compare_hsmc.overshoot_alpha: 0.5805234388750045
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: robot_set_robust
     job: robot.yaml

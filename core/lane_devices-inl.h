@@ -72,7 +72,7 @@ class LaneFilter {
       started_ = true;
       return y_;
     }
-    for (int c = 0; c < kStateSize; ++c) y_[c] = IfElse(passes_[c], h[c], y_[c] + a_[c] * (h[c] - y_[c]));
+    for (int c = 0; c < kStateSize; ++c) y_[c] = IfElse(passes_[c], h[c], LowpassStep(y_[c], h[c], a_[c]));
     return y_;
   }
 

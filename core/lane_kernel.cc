@@ -17,6 +17,7 @@
 
 #include "core/actuator.h"
 #include "core/lane_inputs.h"
+#include "core/lowpass.h"
 #include "core/plant_model.h"
 #include "core/rk4.h"
 #include "core/run_metrics.h"

@@ -37,4 +37,13 @@ inline int ChannelAtNyquist(const LowpassCutoffs& f, double Ts) {
 // The filter's coefficient a_i for cutoff f (Hz) at sample period Ts.
 inline double LowpassCoefficient(double f, double Ts) { return f > 0 ? 1 - std::exp(-2 * M_PI * f * Ts) : 1.0; }
 
+// One step of a filtered channel, y_k = y_(k-1) + a (h_k - y_(k-1)), for a
+// double or a vector of lanes (y_0 = h_0 is the caller's). The exported C
+// controller writes the same recursion (io/c_controller.cc), and
+// `twbmr export --check` runs it in the loop against this one.
+template <typename T>
+T LowpassStep(const T& y, const T& h, const T& a) {
+  return y + a * (h - y);
+}
+
 }  // namespace twbmr

@@ -4,22 +4,22 @@ controllers: [ftsmc, hsmc]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8]
 metrics:
   cost:
-    ftsmc: {median: 54.28066846133984, low_95: 53.55444818175542, high_95: 55.16552136843991}
-    hsmc: {median: 54.882578535270056, low_95: 53.8834198627246, high_95: 56.29839392632013}
-    mann_whitney_u: 19.0
-    p: 0.19487179487179487
+    ftsmc: {median: 55.17475898375789, low_95: 53.98828202884797, high_95: 57.291887812594084}
+    hsmc: {median: 56.02923149349857, low_95: 54.913444796543914, high_95: 61.795429039382725}
+    mann_whitney_u: 23.0
+    p: 0.3822843822843823
     exact: true
   compare.settle_alpha:
-    ftsmc: {median: 3.024, low_95: 3.0060000000000002, high_95: 3.068}
-    hsmc: {median: 3.0285, low_95: 3.017, high_95: 3.097}
-    mann_whitney_u: 25.0
-    p: 0.5053613053613054
+    ftsmc: {median: 3.0645, low_95: 3.047, high_95: 3.091}
+    hsmc: {median: 3.0595, low_95: 3.044, high_95: 3.072}
+    mann_whitney_u: 36.0
+    p: 0.7209013209013209
     exact: true
   compare.overshoot_alpha:
-    ftsmc: {median: 0.5447489459557739, low_95: 0.5365640840095203, high_95: 0.5625840124518465}
-    hsmc: {median: 0.5705283436920845, low_95: 0.5481696247799075, high_95: 0.5762310610112484}
-    mann_whitney_u: 13.0
-    p: 0.049883449883449886
+    ftsmc: {median: 0.5574580779847387, low_95: 0.5387570545177001, high_95: 0.5792633555679967}
+    hsmc: {median: 0.5593476855144222, low_95: 0.5430999954295578, high_95: 0.5816725315040149}
+    mann_whitney_u: 31.0
+    p: 0.9591297591297592
     exact: true
   compare.settle_all:
     ftsmc: {median: .inf, low_95: .inf, high_95: .inf}
@@ -28,16 +28,16 @@ metrics:
     p: 1.0
     exact: false
   compare_dist.settle_alpha:
-    ftsmc: {median: 3.023, low_95: 3.001, high_95: 3.0685000000000002}
-    hsmc: {median: 3.027, low_95: 3.016, high_95: 3.099}
-    mann_whitney_u: 25.0
-    p: 0.5053613053613054
-    exact: true
+    ftsmc: {median: 3.065, low_95: 3.047, high_95: 3.093}
+    hsmc: {median: 3.0585000000000004, low_95: 3.048, high_95: 3.077}
+    mann_whitney_u: 34.0
+    p: 0.8747345961020657
+    exact: false
   compare_dist.overshoot_alpha:
-    ftsmc: {median: 0.5447804954411546, low_95: 0.5365925428553411, high_95: 0.5625795156440921}
-    hsmc: {median: 0.5705469265652268, low_95: 0.5482251326498201, high_95: 0.5762337169091786}
-    mann_whitney_u: 13.0
-    p: 0.049883449883449886
+    ftsmc: {median: 0.5574509448173167, low_95: 0.538793928312775, high_95: 0.5792438584740968}
+    hsmc: {median: 0.5593161483280706, low_95: 0.5425058917530792, high_95: 0.5806112957860363}
+    mann_whitney_u: 31.0
+    p: 0.9591297591297592
     exact: true
   compare_dist.settle_all:
     ftsmc: {median: .inf, low_95: .inf, high_95: .inf}

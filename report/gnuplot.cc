@@ -10,7 +10,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <iterator>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -55,6 +57,19 @@ void MoveInto(const std::string& from, const std::string& dir) {
   }
 }
 
+// The parts' logs as one gnuplot.log, in part order, and the parts' own
+// files removed, so that only the figures and the log are moved out.
+void JoinLogs(const std::string& folder, const std::vector<std::string>& logs, std::size_t parts) {
+  std::string text;
+  for (const std::string& log : logs) {
+    std::ifstream in(log);
+    text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::remove(log.c_str());
+  }
+  for (std::size_t p = 0; p < parts; ++p) std::remove((folder + fmt::format("/part_{}.gp", p)).c_str());
+  WriteFileAtomically(folder + "/gnuplot.log", text);
+}
+
 }  // namespace
 
 std::string GnuplotPreamble() {
@@ -88,22 +103,59 @@ std::string FileStem(const std::string& name) {
   return stem.empty() ? "%" : stem;
 }
 
-std::string RunGnuplot(const std::string& dir, const std::string& script) {
-  WriteFileAtomically(dir + "/figures.gp", script);
+std::string RunGnuplot(const std::string& dir, const std::string& script) { return RunGnuplot(dir, script, {}, 1); }
+
+std::string RunGnuplot(const std::string& dir, const std::string& preamble, const std::vector<std::string>& figures,
+                       int processes) {
+  std::string whole = preamble;
+  for (const std::string& f : figures) whole += f;
+  WriteFileAtomically(dir + "/figures.gp", whole);
   RequireRegularOrAbsent(dir + "/gnuplot.log");
   const PrivateFolder drawing(dir, ".gnuplot");
-  const std::string log = drawing.path() + "/gnuplot.log";
-  const int log_fd = OpenRegularFile(log, O_WRONLY | O_CREAT | O_TRUNC);
-  if (log_fd < 0) throw InputError(log + ": cannot write: " + std::strerror(errno));
+  // Figure i is drawn by process i mod k, from the preamble and its own
+  // figures: each figure sets and unsets what it uses, so its bytes do not
+  // depend on which figures came before it in the same process.
+  const std::size_t k = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(processes, 1)), figures.size()));
+  std::vector<std::string> scripts(1, "figures.gp"), logs(1, drawing.path() + "/gnuplot.log");
+  if (k > 1) {
+    scripts.clear();
+    logs.clear();
+    for (std::size_t p = 0; p < k; ++p) {
+      std::string part = preamble;
+      for (std::size_t i = p; i < figures.size(); i += k) part += figures[i];
+      const std::string name = fmt::format("part_{}.gp", p);
+      WriteFileAtomically(drawing.path() + "/" + name, part);
+      scripts.push_back(drawing.name() + "/" + name);
+      logs.push_back(drawing.path() + fmt::format("/part_{}.log", p));
+    }
+  }
   // The folder's name is mkdtemp's: letters and digits after ".gnuplot.".
   const std::string folder = fmt::format("{}='{}/'", kFolderVariable, drawing.name());
-  const ProgramResult run = RunProgram({"gnuplot", "-e", folder, "figures.gp"}, dir, log_fd);
-  ::close(log_fd);
-  if (!run.started) return run.problem;
+  std::vector<ProgramResult> runs(scripts.size());
+  const auto draw = [&](std::size_t p) {
+    const int log_fd = OpenRegularFile(logs[p], O_WRONLY | O_CREAT | O_TRUNC);
+    if (log_fd < 0) {
+      runs[p].problem = logs[p] + ": cannot write: " + std::strerror(errno);
+      return;
+    }
+    runs[p] = RunProgram({"gnuplot", "-e", folder, scripts[p]}, dir, log_fd);
+    ::close(log_fd);
+  };
+  std::vector<std::thread> others;
+  for (std::size_t p = 1; p < scripts.size(); ++p) others.emplace_back(draw, p);
+  draw(0);
+  for (std::thread& t : others) t.join();
+  if (k > 1) JoinLogs(drawing.path(), logs, scripts.size());
+  for (const ProgramResult& run : runs) {
+    if (!run.started) return run.problem;
+  }
   MoveInto(drawing.path(), dir);
-  if (run.exit_status == 0) return "";
-  const std::string tail = LogTail(dir + "/gnuplot.log", 3);
-  return run.problem + (tail.empty() ? "" : ": " + tail);
+  for (const ProgramResult& run : runs) {
+    if (run.exit_status == 0) continue;
+    const std::string tail = LogTail(dir + "/gnuplot.log", 3);
+    return run.problem + (tail.empty() ? "" : ": " + tail);
+  }
+  return "";
 }
 
 }  // namespace twbmr

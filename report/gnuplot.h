@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace twbmr {
 
@@ -35,5 +36,11 @@ std::string FileStem(const std::string& name);
 // Returns "" when gnuplot drew every figure, else how it failed (not found,
 // or its exit status and the last lines of DIR/gnuplot.log).
 std::string RunGnuplot(const std::string& dir, const std::string& script);
+// The same for a script of a preamble and figures, each figure from its
+// `set output` on: DIR/figures.gp is the whole, and the figures are drawn by
+// up to `processes` gnuplot processes at once, figure i by process i mod
+// processes, with the same bytes as one process draws.
+std::string RunGnuplot(const std::string& dir, const std::string& preamble, const std::vector<std::string>& figures,
+                       int processes);
 
 }  // namespace twbmr

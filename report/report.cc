@@ -83,12 +83,12 @@ std::string WriteReport(const Job& job, const Gains& gains, const std::vector<Re
     });
     if (!drawn) figures.push_back(ScenarioFigure(sc.name));
   }
-  std::string script = GnuplotPreamble();
-  for (const Figure& f : figures) script += GnuplotOutput(f.file) + "set xlabel 't (s)'\nunset title\n" + f.script;
+  std::vector<std::string> scripts;
+  for (const Figure& f : figures) scripts.push_back(GnuplotOutput(f.file) + "set xlabel 't (s)'\nunset title\n" + f.script);
   const std::vector<Front> fronts = FindFronts(options.out_dir);
-  if (const std::string s = FrontsScript(fronts); !s.empty()) script += GnuplotOutput("fronts.png") + s;
+  if (const std::string s = FrontsScript(fronts); !s.empty()) scripts.push_back(GnuplotOutput("fronts.png") + s);
   std::vector<std::string> missing;
-  const std::string failed = RunGnuplot(options.out_dir, script);
+  const std::string failed = RunGnuplot(options.out_dir, GnuplotPreamble(), scripts, options.processes);
   if (!failed.empty()) {
     for (const Figure& f : figures) missing.push_back(f.file);
   }

@@ -20,6 +20,7 @@ struct ReportOptions {
   std::string history_file;  // tuning history (optional): the convergence figure
   std::optional<ClaimsFile> claims;    // a publication's claims to hold the runs against
   std::optional<FiguresFile> figures;  // the figures to draw, and pictures to show
+  int processes = 1;                   // gnuplot processes drawing the figures at once
 };
 
 // Returns "" when every figure was drawn, else why they are missing (gnuplot

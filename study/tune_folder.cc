@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -40,6 +41,10 @@ void WarnNeverSettled(const CostSpec& cost, const std::vector<std::string>& name
 }
 
 }  // namespace
+
+int ReportProcesses(const TuneFolderSpec& o) {
+  return o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+}
 
 int TuneIntoFolder(const TuneFolderSpec& o) {
   const Job job = LoadJob(o.job, o.plant, o.identified);
@@ -108,7 +113,10 @@ int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFol
   WriteFileAtomically(out + "/history.csv", FormatHistoryCsv(r));
   WriteFileAtomically(out + "/starts.csv", FormatStartsCsv(r));
   if (!o.quiet) std::cout << FormatStartsSummary(r);
-  if (!o.no_report && !r.interrupted) WriteReport(tuned, r.best, RecordNominalRuns(tuned, r.best), {out, out + "/gains.yaml", out + "/history.csv", std::nullopt, std::nullopt});
+  if (!o.no_report && !r.interrupted) {
+    WriteReport(tuned, r.best, RecordNominalRuns(tuned, r.best),
+                {out, out + "/gains.yaml", out + "/history.csv", std::nullopt, std::nullopt, ReportProcesses(o)});
+  }
   std::cout << fmt::format("{} evaluations ({} replayed from the checkpoint), final cost {:.6g}{}; wrote {}/gains.yaml and {}/history.csv\n",
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet && !metrics.empty()) std::cout << FormatMetricsTable(names, metrics);

@@ -27,6 +27,10 @@ struct TuneFolderSpec {
   int seeds = 1;        // independent tunings from seeds S, S+1, ...: the best is kept (study/tune_seeds.h)
 };
 
+// The tuned set's report draws its figures with as many gnuplot processes
+// as the tuning had threads.
+int ReportProcesses(const TuneFolderSpec& o);
+
 // What one tuning into a folder found, for a study over seeds.
 struct TuneOutcome {
   int status = 0;

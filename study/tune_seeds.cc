@@ -138,7 +138,8 @@ int TuneSeeds(const Job& job, const std::string& job_hash, const TuneFolderSpec&
   WriteFileAtomically(out + "/seeds.csv", FormatSeedsCsv(job, rows));
   const TuneOutcome& b = rows[best].outcome;
   if (!spec.no_report && !b.result.interrupted) {
-    WriteReport(b.tuned, b.result.best, RecordNominalRuns(b.tuned, b.result.best), {out, out + "/gains.yaml", out + "/history.csv", std::nullopt, std::nullopt});
+    WriteReport(b.tuned, b.result.best, RecordNominalRuns(b.tuned, b.result.best),
+                {out, out + "/gains.yaml", out + "/history.csv", std::nullopt, std::nullopt, ReportProcesses(spec)});
   }
   std::cout << FormatSeedsTable(rows)
             << fmt::format("the best, seed {}, is {}/gains.yaml; every seed's final cost and metrics: {}/seeds.csv\n",

@@ -65,6 +65,7 @@ twbmr_test(identify_residuals_test twbmr::identify identify/identify_residuals_t
 target_link_libraries(identify_residuals_test PRIVATE Ceres::ceres)
 twbmr_test(spectrum_test twbmr::report report/spectrum_test.cc)
 twbmr_test(figures_test twbmr::report report/figures_test.cc)
+twbmr_test(gnuplot_test twbmr::report report/gnuplot_test.cc)
 twbmr_test(study_test twbmr::study study/study_test.cc)
 twbmr_test(statistics_test twbmr::base base/statistics_test.cc)
 twbmr_test(two_samples_test twbmr::base base/two_samples_test.cc)

@@ -42,8 +42,8 @@ inline std::uint64_t NoiseSeed(std::uint64_t sensors_seed, Stream stream, int j)
 }
 
 // The tuner's: the random start point of (stage, start), the seed of a
-// start in a halving round, where a fork
-// of a round begins, and the seed of the i-th optimizer of a start.
+// start in a halving round, where a fork of a round begins, and the seed of
+// the i-th optimizer of a start.
 inline std::uint64_t StartPointSeed(std::uint64_t tuning_seed, int stage, int start) {
   return tuning_seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + static_cast<std::uint64_t>(start);
 }

@@ -115,7 +115,7 @@ std::string RunGnuplot(const std::string& dir, const std::string& preamble, cons
   // Figure i is drawn by process i mod k, from the preamble and its own
   // figures: each figure sets and unsets what it uses, so its bytes do not
   // depend on which figures came before it in the same process.
-  const std::size_t k = std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(std::max(processes, 1)), figures.size()));
+  const std::size_t k = std::clamp<std::size_t>(figures.size(), 1, static_cast<std::size_t>(std::max(processes, 1)));
   std::vector<std::string> scripts(1, "figures.gp"), logs(1, drawing.path() + "/gnuplot.log");
   if (k > 1) {
     scripts.clear();

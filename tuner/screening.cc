@@ -1,11 +1,9 @@
 #include "tuner/screening.h"
 
 #include <algorithm>
-#include <cmath>
 #include <numeric>
 
 #include <pagmo/utils/discrepancy.hpp>
-
 
 namespace twbmr {
 

@@ -111,10 +111,14 @@ tuning:
       cost:
         scenarios: [compare]
         terms: {settle_e_beta: 1, itae_e_beta: 1, settle_all: 0.5}
+      # Screened and raced with forks like the others: three gains need few
+      # points, and 16 searchers fill both cores' lanes, where two DIRECT
+      # starts asked for one point each at a time (docs/search.md).
       optimizers:
-        - {algorithm: GN_DIRECT_L, max_evals: 200}
-        - {algorithm: LN_SBPLX, max_evals: 100}
-      starts: 2
+        - {algorithm: LN_SBPLX, max_evals: 40}
+      screen: 128
+      starts: 16
+      fork_spread: 0.02
     - name: kinematic
       free:
         kx: {lower: 0.01, upper: 10, scale: log}

@@ -12,10 +12,11 @@ namespace twbmr {
 
 CostBroker::CostBroker(int searchers) : slots_(static_cast<std::size_t>(searchers)) {}
 
-CostBroker::CostBroker(int searchers, int workers, EvaluateBatch evaluate, std::function<bool()> stop)
+CostBroker::CostBroker(int searchers, AsReady as_ready, std::function<bool()> stop)
     : slots_(static_cast<std::size_t>(searchers)),
-      workers_(workers),
-      direct_(std::move(evaluate)),
+      workers_(as_ready.workers),
+      batch_points_(std::max(1, as_ready.batch_points)),
+      direct_(std::move(as_ready.evaluate)),
       stop_(std::move(stop)) {}
 
 std::vector<Evaluation> CostBroker::EvaluateOrStop(const std::vector<CostRequest>& points, bool* stopped,
@@ -59,23 +60,56 @@ std::vector<Evaluation> CostBroker::EvaluateOwn(std::vector<CostRequest> points)
 void CostBroker::Work() {
   std::unique_lock<std::mutex> lock(mu_);
   for (;;) {
-    wake_workers_.wait(lock, [&] { return !queue_.empty() || AllDone(); });
+    wake_workers_.wait(lock, [&] { return BatchReady() || AllDone(); });
     if (queue_.empty()) return;
-    Slot& slot = slots_[queue_.front()];
-    queue_.pop_front();
+    const std::vector<std::size_t> taken = TakeBatch();
     bool stopped = Stopping();
     if (!stopped) {
-      const std::vector<CostRequest> points = std::move(slot.points);
+      std::vector<CostRequest> points;
+      for (std::size_t s : taken) {
+        points.insert(points.end(), slots_[s].points.begin(), slots_[s].points.end());
+      }
       lock.unlock();
       std::exception_ptr error;
       std::vector<Evaluation> costs = EvaluateOrStop(points, &stopped, &error);
       lock.lock();
-      slot.answer = std::move(costs);
-      slot.error = error;
+      std::size_t next = 0;
+      for (std::size_t s : taken) {
+        Slot& slot = slots_[s];
+        slot.error = error;
+        if (!error && !stopped) {
+          slot.answer.assign(costs.begin() + static_cast<std::ptrdiff_t>(next),
+                             costs.begin() + static_cast<std::ptrdiff_t>(next + slot.points.size()));
+        }
+        next += slot.points.size();
+      }
     }
-    slot.stopped = stopped;
-    Answer(slot);
+    for (std::size_t s : taken) {
+      slots_[s].stopped = stopped;
+      Answer(slots_[s]);
+    }
   }
+}
+
+bool CostBroker::BatchReady() const {
+  if (queue_.empty()) return false;
+  if (queued_points_ >= static_cast<std::size_t>(batch_points_)) return true;
+  // Fewer are queued: wait while a searcher may still add its point.
+  return std::none_of(slots_.begin(), slots_.end(),
+                      [](const Slot& s) { return s.state == State::kRunning || s.state == State::kAnswered; });
+}
+
+std::vector<std::size_t> CostBroker::TakeBatch() {
+  std::vector<std::size_t> taken;
+  std::size_t points = 0;
+  while (!queue_.empty() && (taken.empty() || points < static_cast<std::size_t>(batch_points_))) {
+    const std::size_t s = queue_.front();
+    queue_.pop_front();
+    points += slots_[s].points.size();
+    queued_points_ -= slots_[s].points.size();
+    taken.push_back(s);
+  }
+  return taken;
 }
 
 bool CostBroker::AllDone() const {
@@ -91,7 +125,8 @@ std::vector<Evaluation> CostBroker::Ask(int s, std::vector<CostRequest> points) 
   slot.state = State::kWaiting;
   if (direct_) {
     queue_.push_back(static_cast<std::size_t>(s));
-    wake_workers_.notify_one();
+    queued_points_ += slot.points.size();
+    wake_workers_.notify_all();  // a worker waiting for a fuller batch, too
   } else {
     wake_driver_.notify_one();
   }

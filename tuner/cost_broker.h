@@ -7,13 +7,18 @@
 //   has the batch evaluator evaluate all their points at once (what an
 //   evaluator that ships batches elsewhere needs, and what gives the search
 //   benchmark its evaluation order);
-// - as ready: no worker waits for the slowest run of a batch. With no more
-//   searchers than workers, each searcher evaluates its own points on its
-//   own thread. With more, `workers` threads take the searchers' requests in
-//   the order they come, one after another without sleeping between two:
-//   a worker that handed its place to a woken searcher instead would leave
-//   its core idle for the wake-up, about a tenth of a balancing stage's time
-//   on a 2-core virtual machine.
+// - as ready: no worker waits for another's batch. With no more searchers
+//   than workers, each searcher evaluates its own points on its own thread.
+//   With more, `workers` threads take the searchers' requests in the order
+//   they come, each gathering a batch of at least `batch_points` points (a
+//   vector's lanes) or, when fewer are queued, all there are once no
+//   searcher is still computing its next point. Two workers so run two
+//   groups of searchers at their own pace, where lockstep holds both at
+//   every step's slowest run.
+//   With batches of one point a worker takes the next request without
+//   sleeping between two: a worker that handed its place to a woken
+//   searcher instead would leave its core idle for the wake-up, about a
+//   tenth of a balancing stage's time on a 2-core virtual machine.
 #pragma once
 
 #include <condition_variable>
@@ -42,9 +47,16 @@ class CostBroker {
 
   // Lockstep over the searchers.
   explicit CostBroker(int searchers);
-  // As ready: at most `workers` evaluations at once, each by `evaluate`
-  // (it must be safe to call concurrently); stop is asked before each.
-  CostBroker(int searchers, int workers, EvaluateBatch evaluate, std::function<bool()> stop);
+  // As ready: at most `workers` evaluations at once, each of at least
+  // batch_points points where the queue holds them, each by `evaluate` (it
+  // must be safe to call concurrently). No workers: lockstep.
+  struct AsReady {
+    int workers = 0;
+    int batch_points = 1;
+    EvaluateBatch evaluate;
+  };
+  // As ready; stop is asked before each evaluation.
+  CostBroker(int searchers, AsReady as_ready, std::function<bool()> stop);
 
   // From searcher s: the costs of its points, once the batch holding them
   // has been evaluated. Throws SearchStopped when the run stops.
@@ -76,6 +88,11 @@ class CostBroker {
   void Answer(Slot& slot);
   void Work();
   bool AllDone() const;
+  // With mu_ held: whether a worker may take a batch from the queue.
+  bool BatchReady() const;
+  // With mu_ held: the queue's first requests, whole, up to batch_points_
+  // points (at least one request).
+  std::vector<std::size_t> TakeBatch();
   // Evaluates, telling how it ended: an error, a signal's cut (stopped) or
   // costs. Marks the run stopping unless costs came.
   std::vector<Evaluation> EvaluateOrStop(const std::vector<CostRequest>& points, bool* stopped,
@@ -87,7 +104,9 @@ class CostBroker {
   // As ready: the workers, the searchers waiting for one (in the order they
   // asked), the evaluation, and whether the run stops.
   int workers_ = 0;
+  int batch_points_ = 1;
   std::deque<std::size_t> queue_;
+  std::size_t queued_points_ = 0;
   EvaluateBatch direct_;
   std::function<bool()> stop_;
   bool stopping_ = false;

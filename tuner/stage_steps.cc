@@ -43,17 +43,16 @@ void RunStart(const std::vector<OptimizerSpec>& optimizers, unsigned long seed, 
 
 // One round of a stage's search: start ids[i] continues from from[i] with
 // the optimizers, every start on a thread of its own, their costs served by
-// the broker (as ready by direct_workers > 0 workers, else in lockstep).
+// the broker (as ready where as_ready has workers, else in lockstep).
 std::vector<StartResult> SearchRound(const std::vector<std::vector<OptimizerSpec>>& optimizers, int round,
                                      const SearchSpace& space,
                                      std::vector<StartResult> from, const std::vector<int>& ids, unsigned long seed,
                                      int si, const Replay& replay, const CostBroker::EvaluateBatch& evaluate,
-                                     int direct_workers, const CostBroker::EvaluateBatch& direct,
+                                     const CostBroker::AsReady& as_ready,
                                      const std::function<void(const HistoryRow&)>* on_record,
                                      const std::function<bool()>& stopped) {
   const int n = static_cast<int>(from.size());
-  CostBroker broker = direct_workers > 0 ? CostBroker(n, direct_workers, direct, [] { return Interrupted(); })
-                                         : CostBroker(n);
+  CostBroker broker = as_ready.workers > 0 ? CostBroker(n, as_ready, [] { return Interrupted(); }) : CostBroker(n);
   std::vector<std::unique_ptr<Searcher>> searchers;
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
   std::vector<std::thread> threads;
@@ -260,14 +259,14 @@ std::vector<std::vector<double>> StartPoints(const StageSpec& stage, const Searc
 }
 
 // The starts of a stage, one thread each, their costs served by the broker:
-// direct_workers > 0: as ready by that many workers, with `direct`; else in
-// lockstep batches by `evaluate` on this thread. With halving, rounds of
+// as ready where as_ready has workers, else in lockstep batches by
+// `evaluate` on this thread. With halving, rounds of
 // successive halving follow the first (docs/search.md).
 std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& space,
                                     const std::vector<std::vector<double>>& z0, unsigned long seed, int si,
                                     const Replay& replay,
-                                    const CostBroker::EvaluateBatch& evaluate, int direct_workers,
-                                    const CostBroker::EvaluateBatch& direct,
+                                    const CostBroker::EvaluateBatch& evaluate,
+                                    const CostBroker::AsReady& as_ready,
                                     const std::function<void(const HistoryRow&)>* on_record,
                                     const std::function<bool()>& stopped) {
   const std::size_t n = z0.size();
@@ -282,7 +281,7 @@ std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& s
     std::vector<StartResult> from;
     for (int i : ids) from.push_back(std::move(results[static_cast<std::size_t>(i)]));
     std::vector<StartResult> done = SearchRound(optimizers, round, space, std::move(from), ids, seed, si, replay,
-                                                evaluate, direct_workers, direct, on_record, stopped);
+                                                evaluate, as_ready, on_record, stopped);
     for (std::size_t k = 0; k < ids.size(); ++k) results[static_cast<std::size_t>(ids[k])] = std::move(done[k]);
   };
   // The first round spends half the starts' budget; every later one the

@@ -34,12 +34,12 @@ std::vector<std::vector<double>> StartPoints(const StageSpec& stage, const Searc
                                              const std::vector<double>& screened);
 
 // The starts of a stage, one thread each, their costs served by the broker:
-// direct_workers > 0: as ready by that many workers, with `direct`; else in
-// lockstep batches by `evaluate` on this thread.
+// as ready where as_ready has workers, else in lockstep batches by
+// `evaluate` on this thread.
 std::vector<StartResult> SearchFrom(const StageSpec& stage, const SearchSpace& space,
                                     const std::vector<std::vector<double>>& z0, unsigned long seed, int si,
-                                    const Replay& replay, const CostBroker::EvaluateBatch& evaluate, int direct_workers,
-                                    const CostBroker::EvaluateBatch& direct,
+                                    const Replay& replay, const CostBroker::EvaluateBatch& evaluate,
+                                    const CostBroker::AsReady& as_ready,
                                     const std::function<void(const HistoryRow&)>* on_record,
                                     const std::function<bool()>& stopped);
 

@@ -136,17 +136,20 @@ class TuneRun {
       return costs;
     };
     // In this process (one thread or more), searchers are served as soon as
-    // a worker is free; the benchmark's convergence curves need the lockstep
-    // order instead.
+    // a worker is free, each worker's batch a vector's lanes of candidates
+    // (over plant samples one candidate fills them); the benchmark's
+    // convergence curves and a run over ranks need the lockstep order.
     const SerialEvaluator serial;
-    const CostBroker::EvaluateBatch direct = [&](const std::vector<CostRequest>& batch) {
-      std::vector<Evaluation> costs = EvaluateCosts(serial, objective, batch);
-      Count(costs, &progress);
-      return costs;
-    };
-    // With lanes, the searchers' points go in lockstep batches, each batch's
-    // points run side by side in the lanes; with one lane, as ready.
-    const bool as_ready = !shared_ && !options_.on_batch && !options_.lockstep && Lanes() == 1;
+    CostBroker::AsReady as_ready;
+    if (!shared_ && !options_.on_batch && !options_.lockstep) {
+      as_ready.workers = evaluator_->workers();
+      as_ready.batch_points = objective.OverSamples() ? 1 : Lanes();
+      as_ready.evaluate = [&](const std::vector<CostRequest>& batch) {
+        std::vector<Evaluation> costs = EvaluateCosts(serial, objective, batch);
+        Count(costs, &progress);
+        return costs;
+      };
+    }
     const std::function<bool()> stopped = [this] { return Stopped(); };
 
     const std::vector<std::vector<double>> design =
@@ -158,7 +161,7 @@ class TuneRun {
     const bool screened_all = screened.size() == design.size() && !Stopped();
     if (screened_all) {
       starts = SearchFrom(stage, space, StartPoints(stage, space, current_, options_.seed, si, design, screened),
-                          options_.seed, si, replay_, evaluate, as_ready ? evaluator_->workers() : 0, direct,
+                          options_.seed, si, replay_, evaluate, as_ready,
                           &options_.on_record, stopped);
     }
     progress.Finish();

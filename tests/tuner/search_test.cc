@@ -81,18 +81,26 @@ TEST_P(PagmoMethod, SpendsItsBudgetExactlyImprovesAndIgnoresTheWorkers) {
 }
 
 // Served in lockstep batches or as workers come free, the searchers ask for
-// the same points and get the same costs.
+// the same points and get the same costs: with a searcher per worker, and
+// with more searchers than workers, whose points a worker gathers into lane
+// batches of several searchers as they come.
 TEST(Tuner, LockstepBatchesAndAsReadyServingGiveTheSameSearch) {
   Job job = WithMethod("LN_SBPLX", 50, 60);
   job.tuning->stages[0].optimizers.insert(job.tuning->stages[0].optimizers.begin(), WithMethod("cmaes", 40).tuning->stages[0].optimizers[0]);
-  const TuneResult ready = TuneWith(job, 3);
-  const TuneResult lockstep = TuneWith(job, 3, 0, {}, true);
-  ASSERT_EQ(ready.history.size(), lockstep.history.size());
-  for (std::size_t i = 0; i < ready.history.size(); ++i) {
-    ASSERT_EQ(ready.history[i].z, lockstep.history[i].z) << i;
-    ASSERT_EQ(ready.history[i].cost, lockstep.history[i].cost) << i;
+  Job many = WithMethod("LN_SBPLX", 30, 60);
+  many.tuning->stages[0].starts = 12;
+  many.tuning->stages[0].halving = true;
+  many.tuning->stages[0].fork_spread = 0.02;
+  for (const auto& [tried, threads] : {std::pair{&job, 3}, std::pair{&many, 2}, std::pair{&many, 1}}) {
+    const TuneResult ready = TuneWith(*tried, threads);
+    const TuneResult lockstep = TuneWith(*tried, threads, 0, {}, true);
+    ASSERT_EQ(ready.history.size(), lockstep.history.size()) << threads;
+    for (std::size_t i = 0; i < ready.history.size(); ++i) {
+      ASSERT_EQ(ready.history[i].z, lockstep.history[i].z) << threads << " " << i;
+      ASSERT_EQ(ready.history[i].cost, lockstep.history[i].cost) << threads << " " << i;
+    }
   }
-  EXPECT_EQ(ready.evaluations, 60 + 3 * 90);
+  EXPECT_EQ(TuneWith(job, 3).evaluations, 60 + 3 * 90);
 }
 
 INSTANTIATE_TEST_SUITE_P(Tuner, PagmoMethod, testing::Values("cmaes", "xnes", "sade", "de1220", "pso_gen"));

@@ -15,25 +15,25 @@ records:
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [balance, track, robust_dist, robust_payload], terms: {settle_all: 1, overshoot_alpha: 2, itae_alpha: 0.5}}
     recorded:
-      cost: 16.303110185188867
+      cost: 16.49439695298353
       metrics:
-        balance.settle_all: 2.95
-        balance.overshoot_alpha: 0.6141635823399016
-        balance.peak_torque: 3048.172530535231
-        track.settle_all: 2.949
-        robust_payload.settle_all: 2.942
+        balance.settle_all: 2.9370000000000003
+        balance.overshoot_alpha: 0.6084336115726628
+        balance.peak_torque: 3086.258354693268
+        track.settle_all: 2.939
+        robust_payload.settle_all: 2.919
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: tuned_hsmc_compare
     job: paper.yaml
     gains: ../reports/paper/gains.yaml
     cost: {scenarios: [compare, compare_hsmc, compare_dist, compare_dist_hsmc], terms: {settle_alpha: 1, settle_e_beta: 1, overshoot_alpha: 1}}
     recorded:
-      cost: 18.840534503859228
+      cost: 20.220892326463158
       metrics:
-        compare.settle_alpha: 3.082
-        compare_hsmc.settle_alpha: 2.662
-        compare.overshoot_alpha: 0.5432248495047354
-        compare_hsmc.overshoot_alpha: 0.5805234388750045
+        compare.settle_alpha: 3.048
+        compare_hsmc.settle_alpha: 3.37
+        compare.overshoot_alpha: 0.5380687232825216
+        compare_hsmc.overshoot_alpha: 0.584895436944397
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}
   - name: robot_set_robust
     job: robot.yaml

@@ -4,22 +4,22 @@ controllers: [ftsmc, hsmc]
 seeds: [1, 2, 3, 4, 5, 6, 7, 8]
 metrics:
   cost:
-    ftsmc: {median: 55.17475898375789, low_95: 53.98828202884797, high_95: 57.291887812594084}
-    hsmc: {median: 56.02923149349857, low_95: 54.913444796543914, high_95: 61.795429039382725}
-    mann_whitney_u: 23.0
-    p: 0.3822843822843823
+    ftsmc: {median: 54.68123675155903, low_95: 53.77934212401584, high_95: 55.53519059325643}
+    hsmc: {median: 60.19759782066408, low_95: 56.529592866837, high_95: 61.65758310437355}
+    mann_whitney_u: 1.0
+    p: 0.0003108003108003108
     exact: true
   compare.settle_alpha:
-    ftsmc: {median: 3.0645, low_95: 3.047, high_95: 3.091}
-    hsmc: {median: 3.0595, low_95: 3.044, high_95: 3.072}
-    mann_whitney_u: 36.0
-    p: 0.7209013209013209
+    ftsmc: {median: 3.064, low_95: 3.048, high_95: 3.089}
+    hsmc: {median: 3.0585, low_95: 3.031, high_95: 3.103}
+    mann_whitney_u: 35.0
+    p: 0.7984459984459984
     exact: true
   compare.overshoot_alpha:
-    ftsmc: {median: 0.5574580779847387, low_95: 0.5387570545177001, high_95: 0.5792633555679967}
-    hsmc: {median: 0.5593476855144222, low_95: 0.5430999954295578, high_95: 0.5816725315040149}
-    mann_whitney_u: 31.0
-    p: 0.9591297591297592
+    ftsmc: {median: 0.5535422279271955, low_95: 0.5423256351476409, high_95: 0.56071311821958}
+    hsmc: {median: 0.5955146054057088, low_95: 0.5615932915648776, high_95: 0.6074725146596117}
+    mann_whitney_u: 6.0
+    p: 0.004662004662004662
     exact: true
   compare.settle_all:
     ftsmc: {median: .inf, low_95: .inf, high_95: .inf}
@@ -28,16 +28,16 @@ metrics:
     p: 1.0
     exact: false
   compare_dist.settle_alpha:
-    ftsmc: {median: 3.065, low_95: 3.047, high_95: 3.093}
-    hsmc: {median: 3.0585000000000004, low_95: 3.048, high_95: 3.077}
-    mann_whitney_u: 34.0
-    p: 0.8747345961020657
-    exact: false
+    ftsmc: {median: 3.0645000000000002, low_95: 3.047, high_95: 3.091}
+    hsmc: {median: 3.0605, low_95: 3.0300000000000002, high_95: 3.107}
+    mann_whitney_u: 35.0
+    p: 0.7984459984459984
+    exact: true
   compare_dist.overshoot_alpha:
-    ftsmc: {median: 0.5574509448173167, low_95: 0.538793928312775, high_95: 0.5792438584740968}
-    hsmc: {median: 0.5593161483280706, low_95: 0.5425058917530792, high_95: 0.5806112957860363}
-    mann_whitney_u: 31.0
-    p: 0.9591297591297592
+    ftsmc: {median: 0.5535623856908812, low_95: 0.5423319153439812, high_95: 0.5606415304488773}
+    hsmc: {median: 0.5949968065607697, low_95: 0.5616432782782854, high_95: 0.6078366332006818}
+    mann_whitney_u: 6.0
+    p: 0.004662004662004662
     exact: true
   compare_dist.settle_all:
     ftsmc: {median: .inf, low_95: .inf, high_95: .inf}

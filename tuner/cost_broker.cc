@@ -64,27 +64,16 @@ void CostBroker::Work() {
     if (queue_.empty()) return;
     const std::vector<std::size_t> taken = TakeBatch();
     bool stopped = Stopping();
+    std::exception_ptr error;
     if (!stopped) {
-      std::vector<CostRequest> points;
-      for (std::size_t s : taken) {
-        points.insert(points.end(), slots_[s].points.begin(), slots_[s].points.end());
-      }
+      const std::vector<CostRequest> points = PointsOf(taken);
       lock.unlock();
-      std::exception_ptr error;
       std::vector<Evaluation> costs = EvaluateOrStop(points, &stopped, &error);
       lock.lock();
-      std::size_t next = 0;
-      for (std::size_t s : taken) {
-        Slot& slot = slots_[s];
-        slot.error = error;
-        if (!error && !stopped) {
-          slot.answer.assign(costs.begin() + static_cast<std::ptrdiff_t>(next),
-                             costs.begin() + static_cast<std::ptrdiff_t>(next + slot.points.size()));
-        }
-        next += slot.points.size();
-      }
+      if (!error && !stopped) ShareOut(taken, costs);
     }
     for (std::size_t s : taken) {
+      slots_[s].error = error;
       slots_[s].stopped = stopped;
       Answer(slots_[s]);
     }
@@ -94,9 +83,28 @@ void CostBroker::Work() {
 bool CostBroker::BatchReady() const {
   if (queue_.empty()) return false;
   if (queued_points_ >= static_cast<std::size_t>(batch_points_)) return true;
-  // Fewer are queued: wait while a searcher may still add its point.
-  return std::none_of(slots_.begin(), slots_.end(),
-                      [](const Slot& s) { return s.state == State::kRunning || s.state == State::kAnswered; });
+  return !AnyComputing();  // fewer are queued, and no searcher will add to them
+}
+
+bool CostBroker::AnyComputing() const {
+  return std::any_of(slots_.begin(), slots_.end(),
+                     [](const Slot& s) { return s.state == State::kRunning || s.state == State::kAnswered; });
+}
+
+std::vector<CostRequest> CostBroker::PointsOf(const std::vector<std::size_t>& slots) const {
+  std::vector<CostRequest> points;
+  for (std::size_t s : slots) points.insert(points.end(), slots_[s].points.begin(), slots_[s].points.end());
+  return points;
+}
+
+void CostBroker::ShareOut(const std::vector<std::size_t>& slots, const std::vector<Evaluation>& costs) {
+  std::size_t next = 0;
+  for (std::size_t s : slots) {
+    Slot& slot = slots_[s];
+    slot.answer.assign(costs.begin() + static_cast<std::ptrdiff_t>(next),
+                       costs.begin() + static_cast<std::ptrdiff_t>(next + slot.points.size()));
+    next += slot.points.size();
+  }
 }
 
 std::vector<std::size_t> CostBroker::TakeBatch() {
@@ -126,7 +134,9 @@ std::vector<Evaluation> CostBroker::Ask(int s, std::vector<CostRequest> points) 
   if (direct_) {
     queue_.push_back(static_cast<std::size_t>(s));
     queued_points_ += slot.points.size();
-    wake_workers_.notify_all();  // a worker waiting for a fuller batch, too
+    // Only once a batch can be taken: a worker woken for less would take
+    // the core from the searchers still computing theirs.
+    if (BatchReady()) wake_workers_.notify_all();
   } else {
     wake_driver_.notify_one();
   }
@@ -170,26 +180,19 @@ void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()
     {
       std::unique_lock<std::mutex> lock(mu_);
       // Until no searcher is still computing its next point.
-      wake_driver_.wait(lock, [&] {
-        for (const Slot& s : slots_) {
-          if (s.state == State::kRunning || s.state == State::kAnswered) return false;
-        }
-        return true;
-      });
+      wake_driver_.wait(lock, [&] { return !AnyComputing(); });
       for (std::size_t i = 0; i < slots_.size(); ++i) {
         if (slots_[i].state == State::kWaiting) asking.push_back(i);
       }
       if (asking.empty()) break;  // every searcher is done
-      const bool stopping = error || stop();
-      for (std::size_t i : asking) {
-        if (stopping) {
+      if (error || stop()) {
+        for (std::size_t i : asking) {
           slots_[i].stopped = true;
           Answer(slots_[i]);
-        } else {
-          batch.insert(batch.end(), slots_[i].points.begin(), slots_[i].points.end());
         }
+        continue;
       }
-      if (stopping) continue;
+      batch = PointsOf(asking);
     }
     std::vector<Evaluation> costs;
     bool cut = false;  // by a signal: the batch is lost, the searchers stop
@@ -201,17 +204,10 @@ void CostBroker::Serve(const EvaluateBatch& evaluate, const std::function<bool()
       error = std::current_exception();
     }
     std::lock_guard<std::mutex> lock(mu_);
-    std::size_t next = 0;
+    if (!error && !cut) ShareOut(asking, costs);
     for (std::size_t i : asking) {
-      Slot& slot = slots_[i];
-      if (error || cut) {
-        slot.stopped = true;
-      } else {
-        slot.answer.assign(costs.begin() + static_cast<std::ptrdiff_t>(next),
-                           costs.begin() + static_cast<std::ptrdiff_t>(next + slot.points.size()));
-        next += slot.points.size();
-      }
-      Answer(slot);
+      slots_[i].stopped = error || cut;
+      Answer(slots_[i]);
     }
   }
   if (error) std::rethrow_exception(error);

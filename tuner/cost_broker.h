@@ -90,6 +90,13 @@ class CostBroker {
   bool AllDone() const;
   // With mu_ held: whether a worker may take a batch from the queue.
   bool BatchReady() const;
+  // With mu_ held: whether a searcher is computing its next point (it may
+  // still ask).
+  bool AnyComputing() const;
+  // With mu_ held: the slots' points, in order; and each slot's share of
+  // their costs as its answer.
+  std::vector<CostRequest> PointsOf(const std::vector<std::size_t>& slots) const;
+  void ShareOut(const std::vector<std::size_t>& slots, const std::vector<Evaluation>& costs);
   // With mu_ held: the queue's first requests, whole, up to batch_points_
   // points (at least one request).
   std::vector<std::size_t> TakeBatch();

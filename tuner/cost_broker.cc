@@ -134,9 +134,10 @@ std::vector<Evaluation> CostBroker::Ask(int s, std::vector<CostRequest> points) 
   if (direct_) {
     queue_.push_back(static_cast<std::size_t>(s));
     queued_points_ += slot.points.size();
-    // Only once a batch can be taken: a worker woken for less would take
-    // the core from the searchers still computing theirs.
-    if (BatchReady()) wake_workers_.notify_all();
+    // Every ask, not only the one that fills a batch: woken at each, a
+    // waiting worker keeps its core awake, where one woken only for a full
+    // batch waited about five times as long in the polish (docs/speed.md).
+    wake_workers_.notify_all();
   } else {
     wake_driver_.notify_one();
   }

@@ -130,11 +130,15 @@ class TuneRun {
     ProgressLine progress(options_.progress && IsRootProcess(),
                           fmt::format("stage {}/{} {}", si + 1, spec_.stages.size(), stage.name), "evaluations",
                           StageBudget(stage));
-    const CostBroker::EvaluateBatch evaluate = [&](const std::vector<CostRequest>& batch) {
-      std::vector<Evaluation> costs = EvaluateCosts(*evaluator_, objective, batch);
-      Count(costs, &progress);
-      return costs;
+    // A batch's costs by `by`, counted on the progress line.
+    const auto counted = [&](const BatchEvaluator& by) -> CostBroker::EvaluateBatch {
+      return [&, by = &by](const std::vector<CostRequest>& batch) {
+        std::vector<Evaluation> costs = EvaluateCosts(*by, objective, batch);
+        Count(costs, &progress);
+        return costs;
+      };
     };
+    const CostBroker::EvaluateBatch evaluate = counted(*evaluator_);
     // In this process (one thread or more), searchers are served as soon as
     // a worker is free, each worker's batch a vector's lanes of candidates
     // (over plant samples one candidate fills them); the benchmark's
@@ -144,11 +148,7 @@ class TuneRun {
     if (!shared_ && !options_.on_batch && !options_.lockstep) {
       as_ready.workers = evaluator_->workers();
       as_ready.batch_points = objective.OverSamples() ? 1 : Lanes();
-      as_ready.evaluate = [&](const std::vector<CostRequest>& batch) {
-        std::vector<Evaluation> costs = EvaluateCosts(serial, objective, batch);
-        Count(costs, &progress);
-        return costs;
-      };
+      as_ready.evaluate = counted(serial);
     }
     const std::function<bool()> stopped = [this] { return Stopped(); };
 

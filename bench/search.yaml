@@ -23,7 +23,21 @@ problems:
 # (reports/search/linear/).
 sweep_strategy: screen_sbplx_linear
 strategies:
-  # The shipped jobs' search: CRS2 then a subplex polish.
+  # The paper job's own search (configs/paper.yaml's stages): a screening
+  # design of 12000 of the balancing stage's 18400 evaluations, then 16
+  # subplex starts raced by successive halving with forks.
+  - name: screen_sbplx_raced
+    screen: 0.6522
+    starts: 16
+    halving: true
+    fork_spread: 0.02
+    optimizers: [{algorithm: LN_SBPLX}]
+  # The robot job's own search (configs/robot.yaml's robust stage): subplex
+  # with a short first step from the job's set and two more starts.
+  - name: sbplx_local
+    starts: 3
+    optimizers: [{algorithm: LN_SBPLX, initial_step: 0.05}]
+  # Global then local: CRS2 then a subplex polish, from 8 starts.
   - name: crs2_sbplx
     starts: 8
     optimizers: [{algorithm: GN_CRS2_LM, share: 0.758}, {algorithm: LN_SBPLX, share: 0.242}]

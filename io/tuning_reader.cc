@@ -46,6 +46,19 @@ GainBound ReadGainBound(MapReader r, int gain) {
   return b;
 }
 
+// The free coordinate of a name: a gain, boundary_layer, eps or
+// lowpass.<channel>; -1 for none.
+int FreeIndex(const std::string& name) {
+  if (name == "boundary_layer") return kFreeBoundaryLayer;
+  if (name == "eps") return kFreeEps;
+  for (int i = 0; i < kStateSize; ++i) {
+    if (name == std::string("lowpass.") + kStateNames[i]) return kFreeLowpass + i;
+  }
+  return GainIndex(name);
+}
+
+}  // namespace
+
 OptimizerSpec ReadOptimizer(MapReader r) {
   OptimizerSpec o;
   if (!r.Read("algorithm", &o.algorithm)) r.FailMissing("algorithm");
@@ -63,19 +76,6 @@ OptimizerSpec ReadOptimizer(MapReader r) {
   r.Finish();
   return o;
 }
-
-// The free coordinate of a name: a gain, boundary_layer, eps or
-// lowpass.<channel>; -1 for none.
-int FreeIndex(const std::string& name) {
-  if (name == "boundary_layer") return kFreeBoundaryLayer;
-  if (name == "eps") return kFreeEps;
-  for (int i = 0; i < kStateSize; ++i) {
-    if (name == std::string("lowpass.") + kStateNames[i]) return kFreeLowpass + i;
-  }
-  return GainIndex(name);
-}
-
-}  // namespace
 
 std::vector<GainBound> ReadFree(MapReader free, double Ts) {
   std::vector<GainBound> bounds;

@@ -16,6 +16,9 @@ TuningSpec ReadTuning(MapReader r, const Job& job);
 // A stage's `free:` mapping: gain (or boundary_layer, eps, lowpass.<channel>)
 // -> {lower, upper, scale}; a cutoff's bounds below the Nyquist rate of Ts.
 std::vector<GainBound> ReadFree(MapReader free, double Ts);
+// An optimizer: `algorithm` and its settings (max_evals, max_time, xtol_rel,
+// population, sigma, initial_step).
+OptimizerSpec ReadOptimizer(MapReader r);
 // A stage's (or a strategy's) `hold:`: gains and the values they are set to.
 std::vector<GainHold> ReadHold(MapReader hold);
 

@@ -13,6 +13,9 @@ Strategy ReadStrategy(MapReader r) {
   if (r.Read("screen", &s.screen) && !(s.screen >= 0 && s.screen < 1)) r.Fail("screen", "must be a fraction in [0, 1)");
   if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", "must be >= 1");
   r.Read("halving", &s.halving);
+  if (r.Read("fork_spread", &s.fork_spread) && !(s.fork_spread >= 0 && s.fork_spread <= 1)) {
+    r.Fail("fork_spread", fmt::format("must be in [0, 1], got {}", s.fork_spread));
+  }
   // A strategy serves any job: cutoffs are held below the default Ts's Nyquist rate.
   if (r.Has("free")) s.free = ReadFree(r.Map("free"), ControllerOptions{}.Ts);
   if (r.Has("hold")) s.hold = ReadHold(r.Map("hold"));
@@ -22,13 +25,10 @@ Strategy ReadStrategy(MapReader r) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     MapReader o(list[i], r.KeyPath(fmt::format("optimizers[{}]", i)), r.file());
     StrategyOptimizer so;
-    if (!o.Read("algorithm", &so.spec.algorithm)) o.FailMissing("algorithm");
-    so.spec.where = o.Locate("algorithm");
     o.Read("share", &so.share);
     if (!(so.share > 0)) o.Fail("share", "must be > 0");
-    o.Read("population", &so.spec.population);
-    o.Read("sigma", &so.spec.sigma);
-    o.Finish();
+    if (o.Has("max_evals")) o.Fail("max_evals", "a strategy's optimizer spends its `share` of the problem's budget");
+    so.spec = ReadOptimizer(o);  // the job's optimizer keys, as a stage reads them
     total += so.share;
     s.optimizers.push_back(so);
   }
@@ -66,6 +66,7 @@ StageSpec Posed(const StageSpec& stage, const Strategy& s, long budget) {
   }
   posed.starts = s.starts;
   posed.halving = s.halving;
+  posed.fork_spread = s.fork_spread;  // the strategy's, not the stage's: strategies compare searches
   const long screen = static_cast<long>(s.screen * budget);
   const long per_start = (budget - screen) / s.starts;
   posed.screen = s.screen > 0 ? static_cast<int>(budget - per_start * s.starts) : 0;

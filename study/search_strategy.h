@@ -24,6 +24,7 @@ struct Strategy {
   std::vector<GainBound> free;  // bounds replacing or adding to the stage's (empty: the stage's box)
   std::vector<GainHold> hold;   // gains set and kept out of the search (removed from the box)
   bool halving = false;  // successive halving of the starts (docs/search.md); off: each start its share
+  double fork_spread = 0;  // with halving, > 0: forks keep every start running (docs/search.md); 0: none
 };
 
 Strategy ReadStrategy(MapReader r);

@@ -69,6 +69,28 @@ TEST(SearchStrategy, APosedStageSpendsExactlyItsBudget) {
   EXPECT_EQ(StageBudget(shared), 1000);
 }
 
+// A strategy races and forks its starts as it says, whatever the stage it
+// poses does: the stage's forks are not carried into a strategy without them.
+TEST(SearchStrategy, APosedStageRacesAndForksAsTheStrategySays) {
+  StageSpec stage;
+  stage.name = "s";
+  stage.halving = true;
+  stage.fork_spread = 0.05;
+  Strategy s;
+  s.name = "plain";
+  OptimizerSpec sbplx;
+  sbplx.algorithm = "LN_SBPLX";
+  s.optimizers = {{sbplx, 1.0}};
+  const StageSpec plain = Posed(stage, s, 1000);
+  EXPECT_FALSE(plain.halving);
+  EXPECT_EQ(plain.fork_spread, 0);
+  s.halving = true;
+  s.fork_spread = 0.02;
+  const StageSpec raced = Posed(stage, s, 1000);
+  EXPECT_TRUE(raced.halving);
+  EXPECT_EQ(raced.fork_spread, 0.02);
+}
+
 // A sweep searches a stage that one of a strategies file's bounded problems
 // poses (the same job, the same stage, with a bound) with the file's
 // sweep_strategy, and any other stage, an unbounded problem's stage, another

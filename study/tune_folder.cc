@@ -1,8 +1,11 @@
 #include "study/tune_folder.h"
 
 #include <algorithm>
+#include <functional>
+#include <future>
 #include <iostream>
 #include <memory>
+#include <system_error>
 #include <thread>
 
 #include <fmt/format.h>
@@ -38,6 +41,25 @@ void WarnNeverSettled(const CostSpec& cost, const std::vector<std::string>& name
                                names[i], metrics[i].t_end);
     }
   }
+}
+
+// `work` on a thread of its own where the tuning has more than one thread
+// and one can be had, else at once. An exception comes out of Await; a
+// future left unawaited still waits for the work to end.
+std::future<void> Beside(int threads, const std::function<void()>& work) {
+  if (threads != 1) {
+    try {
+      return std::async(std::launch::async, work);
+    } catch (const std::system_error&) {
+      // No thread to be had: the work is done here.
+    }
+  }
+  work();
+  return {};
+}
+
+void Await(std::future<void>& work) {
+  if (work.valid()) work.get();
 }
 
 }  // namespace
@@ -86,10 +108,15 @@ int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFol
   const int status = r.interrupted ? InterruptExitStatus() : 0;
   if (!writes) return status;
   log->Close();
-  // Always: an interrupted run resumes from it, a finished one documents itself.
-  WriteFileAtomically(checkpoint, FormatCheckpointCsv(r, job_hash, options.seed));
+  // Always: an interrupted run resumes from it, a finished one documents
+  // itself. Its rows are formatted beside the tuned set's nominal runs
+  // below, where the tuning has more than one thread: the two are the
+  // serial end of a tuning.
+  std::future<void> checkpoint_written =
+      Beside(o.threads, [&] { WriteFileAtomically(checkpoint, FormatCheckpointCsv(r, job_hash, options.seed)); });
 
   if (!r.stabilising && !r.interrupted) {
+    Await(checkpoint_written);
     std::cerr << "twbmr: no stabilising gain set was found within the bounds of stage '" << r.stages.back().name
               << "': every evaluated set failed (fell, non-finite or singular); widen the bounds or change the start\n";
     return 1;
@@ -108,6 +135,7 @@ int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFol
       names.push_back(sc.name);
     }
   }
+  Await(checkpoint_written);
   const Provenance p{o.job, job_hash, options.seed, o.threads};
   WriteFileAtomically(out + "/gains.yaml", FormatGainsYaml(r, p, tuned, metrics));
   WriteFileAtomically(out + "/history.csv", FormatHistoryCsv(r));

@@ -197,7 +197,9 @@ std::vector<double> Screen(const std::vector<std::vector<double>>& design, const
                            const std::vector<HistoryRow>* replay, const CostBroker::EvaluateBatch& evaluate,
                            const std::function<void(const HistoryRow&)>& on_record,
                            const std::function<bool()>& stopped, TuneResult* out) {
-  constexpr std::size_t kChunk = 256;
+  // The workers wait at each chunk's end for its last lane batch: large
+  // chunks keep them busy, and a signal still cuts one at once.
+  constexpr std::size_t kChunk = 1024;
   std::vector<double> costs;
   for (std::size_t begin = 0; begin < design.size() && !stopped(); begin += kChunk) {
     const std::size_t end = std::min(design.size(), begin + kChunk);

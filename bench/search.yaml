@@ -19,8 +19,8 @@ problems:
   # The same at the stage's own budget (3600), for the two that lead at half of it.
   - {name: robot_robust_full, job: ../configs/robot.yaml, identified: ../configs/robot_identified.yaml, stage: robust}
 # What `twbmr sweep` searches a stage of a bounded problem above with when
-# no --strategy is given: the strategy that won those problems
-# (reports/search/linear/).
+# no --strategy is given: the strategy that reaches the lowest cost on those
+# problems (reports/search/paper/).
 sweep_strategy: screen_sbplx_linear
 strategies:
   # The paper job's own search (configs/paper.yaml's stages): a screening

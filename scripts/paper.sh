@@ -20,10 +20,10 @@ logs="${out:-configs/logs}"
 budget() { if [ -n "$out" ]; then awk "BEGIN { print $1 / 50 }"; else echo "$1"; fi; }
 pole_step=0.5
 [ -n "$out" ] && pole_step=2
-# The fronts are searched with screen_sbplx_linear, which won the bounded
-# problems (overshoot 0.40 and 0.60 rad) of `twbmr bench --search
-# bench/search.yaml` (reports/search/linear/); the tuning below keeps the
-# stage's own CRS2 + subplex, which won the stage's own problem.
+# The fronts are searched with screen_sbplx_linear, which reaches the lowest
+# cost on the bounded problems (overshoot 0.40 and 0.60 rad) of
+# `bash scripts/search_study.sh` (reports/search/paper/); the tuning keeps
+# the stage's own raced search, which leads on the stage's own problem.
 front=(--stage balancing --requirement overshoot_alpha --strategy screen_sbplx_linear)
 build/twbmr sweep configs/paper.yaml "${front[@]}" \
   --values 0.3,0.35,0.4,0.45,0.5,0.55,0.6,0.8,1,1.2 --budget "$(budget 1)" --quiet --out "$reports/pareto"

@@ -92,8 +92,7 @@ tuning:
         requirements:
           settle_all: {max: 2.95, weight: 1000}
           overshoot_alpha: {max: 0.4, weight: 20}
-      # The strategy that won this stage in `twbmr bench --search
-      # bench/search.yaml` (reports/search/, problem paper_balancing).
+      # CRS2 then subplex from 8 starts (bench/search.yaml's crs2_sbplx).
       optimizers:
         - {algorithm: GN_CRS2_LM, max_evals: 400}
         - {algorithm: LN_SBPLX, max_evals: 150}

@@ -12,11 +12,11 @@ problems:
   # The same stage with the overshoot bound hard, as `twbmr sweep` poses each point of the front.
   - {name: overshoot_0.40, job: ../configs/paper.yaml, stage: balancing, bound: {overshoot_alpha: 0.40}}
   - {name: overshoot_0.60, job: ../configs/paper.yaml, stage: balancing, bound: {overshoot_alpha: 0.60}}
-  # Half the robot stage's own budget (3600): each evaluation is 24 runs
-  # (3 scenarios x 8 plants), and the benchmark runs 12 of them.
+  # A quarter of the robot stage's own budget (7500): each evaluation is
+  # 24 runs (3 scenarios x 8 plants).
   - {name: robot_robust, job: ../configs/robot.yaml, identified: ../configs/robot_identified.yaml, stage: robust,
      budget: 1800}
-  # The same at the stage's own budget (3600), for the two that lead at half of it.
+  # The same at the stage's own budget (7500).
   - {name: robot_robust_full, job: ../configs/robot.yaml, identified: ../configs/robot_identified.yaml, stage: robust}
 # What `twbmr sweep` searches a stage of a bounded problem above with when
 # no --strategy is given: the strategy that reaches the lowest cost on those

@@ -3,7 +3,7 @@
 # strategy of bench/search.yaml that the shipped jobs' stages are compared
 # with, on the paper job's balancing stage (its own problem and the two
 # overshoot bounds of the fronts) and on the robot job's robust stage, three
-# seeds each, with equal budgets. About half an hour on two cores.
+# seeds each, with equal budgets. About ten minutes on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "base/input_error.h"
+#include "io/yaml_reader.h"
 #include "study/search_strategy.h"
 #include "study/sweep.h"
 #include "tuner/tuner.h"
@@ -89,6 +91,34 @@ TEST(SearchStrategy, APosedStageRacesAndForksAsTheStrategySays) {
   const StageSpec raced = Posed(stage, s, 1000);
   EXPECT_TRUE(raced.halving);
   EXPECT_EQ(raced.fork_spread, 0.02);
+}
+
+// A strategy's optimizer takes a stage optimizer's keys with their checks,
+// its evaluations from its share: max_evals is refused by name and line.
+TEST(SearchStrategy, AStrategysOptimizerReadsAStagesKeysButNotItsBudget) {
+  const Strategy s = ReadStrategy(MapReader(YAML::Load("name: local\n"
+                                                       "starts: 3\n"
+                                                       "optimizers: [{algorithm: LN_SBPLX, initial_step: 0.05}]\n"),
+                                            "strategies[0]", "search.yaml"));
+  ASSERT_EQ(s.optimizers.size(), 1u);
+  EXPECT_EQ(s.optimizers[0].spec.algorithm, "LN_SBPLX");
+  EXPECT_EQ(s.optimizers[0].spec.initial_step, 0.05);
+  EXPECT_EQ(s.optimizers[0].share, 1.0);
+  const auto message = [](const std::string& optimizer) {
+    try {
+      ReadStrategy(MapReader(YAML::Load("name: x\noptimizers:\n  - " + optimizer + "\n"), "strategies[0]",
+                             "search.yaml"));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string budget = message("{algorithm: LN_SBPLX, max_evals: 100}");
+  EXPECT_NE(budget.find("search.yaml:3:"), std::string::npos) << budget;
+  EXPECT_NE(budget.find("strategies[0].optimizers[0].max_evals"), std::string::npos) << budget;
+  const std::string step = message("{algorithm: LN_SBPLX, initial_step: 2}");
+  EXPECT_NE(step.find("initial_step"), std::string::npos) << step;
+  EXPECT_NE(step.find("must be in (0, 1]"), std::string::npos) << step;
 }
 
 // A sweep searches a stage that one of a strategies file's bounded problems

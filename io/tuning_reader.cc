@@ -77,6 +77,12 @@ OptimizerSpec ReadOptimizer(MapReader r) {
   return o;
 }
 
+void ReadForkSpread(MapReader& r, double* fork_spread) {
+  if (r.Read("fork_spread", fork_spread) && !(*fork_spread >= 0 && *fork_spread <= 1)) {
+    r.Fail("fork_spread", fmt::format("must be in [0, 1], got {}", *fork_spread));
+  }
+}
+
 std::vector<GainBound> ReadFree(MapReader free, double Ts) {
   std::vector<GainBound> bounds;
   for (const std::string& name : free.Keys()) {
@@ -137,9 +143,7 @@ StageSpec ReadStage(MapReader r, const Job& job) {
   }
   if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", fmt::format("must be >= 1, got {}", s.starts));
   r.Read("halving", &s.halving);
-  if (r.Read("fork_spread", &s.fork_spread) && !(s.fork_spread >= 0 && s.fork_spread <= 1)) {
-    r.Fail("fork_spread", fmt::format("must be in [0, 1], got {}", s.fork_spread));
-  }
+  ReadForkSpread(r, &s.fork_spread);
   if (r.Read("start_spread", &s.start_spread) && !(s.start_spread > 0 && s.start_spread <= 1)) {
     r.Fail("start_spread", fmt::format("must be in (0, 1], got {}", s.start_spread));
   }

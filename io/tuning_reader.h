@@ -19,6 +19,8 @@ std::vector<GainBound> ReadFree(MapReader free, double Ts);
 // An optimizer: `algorithm` and its settings (max_evals, max_time, xtol_rel,
 // population, sigma, initial_step).
 OptimizerSpec ReadOptimizer(MapReader r);
+// A stage's (or a strategy's) `fork_spread`, a fraction in [0, 1].
+void ReadForkSpread(MapReader& r, double* fork_spread);
 // A stage's (or a strategy's) `hold:`: gains and the values they are set to.
 std::vector<GainHold> ReadHold(MapReader hold);
 

@@ -13,9 +13,7 @@ Strategy ReadStrategy(MapReader r) {
   if (r.Read("screen", &s.screen) && !(s.screen >= 0 && s.screen < 1)) r.Fail("screen", "must be a fraction in [0, 1)");
   if (r.Read("starts", &s.starts) && s.starts < 1) r.Fail("starts", "must be >= 1");
   r.Read("halving", &s.halving);
-  if (r.Read("fork_spread", &s.fork_spread) && !(s.fork_spread >= 0 && s.fork_spread <= 1)) {
-    r.Fail("fork_spread", fmt::format("must be in [0, 1], got {}", s.fork_spread));
-  }
+  ReadForkSpread(r, &s.fork_spread);
   // A strategy serves any job: cutoffs are held below the default Ts's Nyquist rate.
   if (r.Has("free")) s.free = ReadFree(r.Map("free"), ControllerOptions{}.Ts);
   if (r.Has("hold")) s.hold = ReadHold(r.Map("hold"));

@@ -17,6 +17,9 @@ namespace twbmr {
 // The widest vector of doubles any instruction set here has (AVX-512).
 inline constexpr int kMaxLanes = 8;
 
+// How often a run looks for SIGINT/SIGTERM, in samples.
+inline constexpr int kInterruptCheckSamples = 256;
+
 // What differs between the runs of one batch.
 struct LaneRunInputs {
   double plant[kNumPlantParams];  // the true plant, in kPlantParamNames order
@@ -32,6 +35,11 @@ struct LaneRunInputs {
   std::uint64_t seed;             // the sensors' noise stream
   int delay;                      // the sensors' delay, samples
   double time_constant;           // the actuator's lag; 0: ideal
+  bool motor;                     // a motor on a battery (docs/model.md §13)
+  bool voltage_drive;             // its drive: true a plain duty, false a current loop
+  double stall_torque, no_load_speed;
+  double coulomb, smoothing;      // the gearbox's friction; coulomb 0: none
+  double encoder_counts;          // counts per revolution; 0: no encoders
 };
 
 // A controller outside twbmr run in the loop in place of the lanes' own (an
@@ -58,6 +66,8 @@ struct LaneSharedInputs {
   bool filter = false;              // any lane filters
   bool excited = false;             // known torques are added (identification runs)
   bool jittered = false;            // the sample clock jitters
+  bool wheels = false;              // any lane has a motor or gearbox friction
+  bool encoders = false;            // any lane reads wheel encoders
   int disturbance_channel = 0;      // 0: on u1, 1: on u2
   bool metrics = false;             // accumulate RunMetrics sums
   ExternalController* external = nullptr;  // in place of the lanes' controller (one run)
@@ -87,6 +97,8 @@ struct LaneRows {
   ReferenceSample ref;
   double s[kStateSize][kMaxLanes], seen[kStateSize][kMaxLanes];
   double u1[kMaxLanes], u2[kMaxLanes], T_L[kMaxLanes], T_R[kMaxLanes];
+  double wheel_L[kMaxLanes], wheel_R[kMaxLanes];  // the torques the wheels get at the sample
+  double voltage_limited[kMaxLanes];              // 1: a motor could not give the torque asked
   double e_x[kMaxLanes], e_y[kMaxLanes], e_beta[kMaxLanes];
   double V_r[kMaxLanes], beta_dot_r[kMaxLanes], S[kMaxLanes], S_beta[kMaxLanes];
   double singular[kMaxLanes];  // 1: |zeta g1 + gamma g2| < 1e-12

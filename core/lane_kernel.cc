@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -107,6 +108,10 @@ void RunLanes(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n,
   std::vector<LaneFilter> filter;
   if (shared.filter) filter.emplace_back(lanes, n);
   LaneActuator actuator(shared, lanes, n);
+  const LaneWheels wheels(lanes, n, plant);
+  std::vector<LaneEncoders> encoders;
+  if (shared.encoders) encoders.emplace_back(lanes, n, plant, shared.Ts);
+  LaneEncoders* encoder = encoders.empty() ? nullptr : &encoders.front();
   MetricsObserverT<L, M> observer(shared.duration, shared.Ts, shared.bands, controller.limit(), controller.has_limit());
   const Progress progress(&observer);
   LaneRows rows;
@@ -119,12 +124,13 @@ void RunLanes(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n,
   const double h = Ts / shared.substeps;
   double offset = 0;  // t_k - k Ts
   for (int k = 0; k < shared.samples; ++k) {
-    if (k % 256 == 255) timeline.CheckInterrupt();
+    if (k % kInterruptCheckSamples == kInterruptCheckSamples - 1) timeline.CheckInterrupt();
     const double t = k * Ts + offset;
     const ReferenceSample ref = timeline.Reference(t);
     Control c;
     // What the controller is handed: late and noisy, or the truth.
-    const LaneState& handed = sensors.empty() ? s : sensors.front().Measure(k, s);
+    if (encoder) encoder->Read(k);
+    const LaneState& handed = sensors.empty() ? s : sensors.front().Measure(k, s, encoder);
     const LaneState* seen = sensors.empty() ? nullptr : &handed;
     if (!sensors.empty() || !filter.empty()) {
       c = controller.Step(filter.empty() ? handed : filter.front().Filter(handed), ref);
@@ -149,6 +155,15 @@ void RunLanes(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n,
     const unsigned fell = any_failure ? BitsOf(fell_mask) & active : 0u;
     const unsigned singular = any_failure ? BitsOf(c.singular) & active : 0u;
     const unsigned non_finite_u = any_failure ? BitsOf(NotOf(finite_u)) & active : 0u;
+    // What the wheels get at the sample, and whether their motors can give it.
+    std::pair<L, L> at_wheels = LaneWheels::Asked(c.u1, c.u2);
+    M voltage_limited = MaskOf(0u);
+    if (shared.wheels || actuator.lags()) {
+      const auto [w1, w2] = actuator.At(c.u1, c.u2, 0.0);
+      at_wheels = shared.wheels ? wheels.PerWheel(w1, w2, s) : LaneWheels::Asked(w1, w2);
+      if (shared.wheels) voltage_limited = wheels.AtVoltageLimit(w1, w2, s);
+      if (shared.metrics && shared.wheels) observer.CountVoltageLimit(BothOf(active_mask, voltage_limited));
+    }
     if (shared.metrics) {
       const L z[kNumSignals] = {c.e.e_x, c.e.e_y, c.e.e_beta, s[kAlpha], s[kV] - L(ref.V_d)};
       observer.Observe(t, z, s[kAlpha], c.u1, c.u2, c.T_L, c.T_R, active_mask);
@@ -156,6 +171,9 @@ void RunLanes(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n,
     unsigned stop = 0;
     if (sink && shared.row_stride > 0 && k % shared.row_stride == 0) {
       FillRows(k, t, active, ref, s, seen, c, &rows);
+      StoreTo(at_wheels.first, rows.wheel_L);
+      StoreTo(at_wheels.second, rows.wheel_R);
+      StoreTo(IfElse(voltage_limited, L(1.0), L(0.0)), rows.voltage_limited);
       stop = sink->OnRow(rows, progress) & active;
     }
     const unsigned failed = non_finite_state | fell | singular | non_finite_u;
@@ -177,20 +195,27 @@ void RunLanes(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n,
 
     const double t_k = t;
     const int channel = shared.disturbance_channel;
-    const auto inputs = [&](double tau) {
+    const auto inputs = [&](const LaneState& x, double tau) {
       const L dist(timeline.Disturbance(tau));
-      const auto [w1, w2] = actuator.At(c.u1, c.u2, tau - t_k);
+      auto [w1, w2] = actuator.At(c.u1, c.u2, tau - t_k);
+      if (shared.wheels) std::tie(w1, w2) = wheels.Received(w1, w2, x);
       return std::pair<L, L>{channel == 0 ? w1 + dist : w1, channel == 1 ? w2 + dist : w2};
+    };
+    const auto step = [&](double t0, double hs) {
+      if (!encoder) return Rk4Step(plant, s, t0, hs, inputs);
+      const LaneState next = Rk4Step(plant, s, t0, hs, inputs, [&](const LaneState& x, int m) { encoder->Stage(x, m); });
+      encoder->Step(hs);
+      return next;
     };
     if (shared.jittered) {
       offset = timeline.NextOffset();
       const double period = (k + 1) * Ts + offset - t;
       const double hj = period / shared.substeps;
-      for (int j = 0; j < shared.substeps; ++j) s = Rk4Step(plant, s, t + j * hj, hj, inputs);
+      for (int j = 0; j < shared.substeps; ++j) s = step(t + j * hj, hj);
       actuator.AdvanceOver(c.u1, c.u2, period);
       continue;
     }
-    for (int j = 0; j < shared.substeps; ++j) s = Rk4Step(plant, s, t + j * h, h, inputs);
+    for (int j = 0; j < shared.substeps; ++j) s = step(t + j * h, h);
     actuator.Advance(c.u1, c.u2);
   }
   if (shared.metrics) {

@@ -146,7 +146,7 @@ LaneState operator*(const L& c, const LaneState& a) {
 L Sign(const L& e) { return IfElse(e > L(0.0), L(1.0), IfElse(e < L(0.0), L(-1.0), L(0.0))); }
 // std::clamp(v, lo, hi).
 L Clamp(const L& v, const L& lo, const L& hi) { return IfElse(v < lo, lo, IfElse(hi < v, hi, v)); }
-// The terminal terms of e (docs/model.md §3, §13): sig(e, r) = sign(e) |e|^r,
+// The terminal terms of e (docs/model.md §3, §14): sig(e, r) = sign(e) |e|^r,
 // |e|^r = exp(r ln |e|), and its slope r |e|^(r-1), which is r |e|^r / |e|
 // where |e| >= eps and the lane's constant r eps^(r-1) below.
 struct Terminal {

@@ -95,6 +95,14 @@ LaneRunInputs InputsOf(const LaneRun& run) {
   in.seed = sc.sensors.seed;
   in.delay = sc.sensors.delay;
   in.time_constant = sc.actuator.time_constant;
+  const MotorModel& motor = sc.actuator.motor;
+  in.motor = motor.present;
+  in.voltage_drive = motor.drive == MotorDrive::kVoltage;
+  in.stall_torque = motor.present ? motor.stall_torque : 1.0;
+  in.no_load_speed = motor.present ? motor.no_load_speed : 1.0;
+  in.coulomb = sc.actuator.friction.coulomb;
+  in.smoothing = sc.actuator.friction.smoothing;
+  in.encoder_counts = sc.sensors.present ? sc.sensors.encoder_counts : 0;
   return in;
 }
 
@@ -109,6 +117,11 @@ LaneSharedInputs SharedOf(const PlantParams& nominal, const Scenario& sc, const 
   s.sensors = sc.sensors.present;
   for (const LaneRun& r : runs) s.delay = std::max(s.delay, r.scenario->sensors.delay);
   for (const LaneRun& r : runs) s.filter = s.filter || AnyLowpass(r.scenario->controller.lowpass);
+  for (const LaneRun& r : runs) {
+    const ActuatorModel& a = r.scenario->actuator;
+    s.wheels = s.wheels || a.motor.present || a.friction.coulomb > 0;
+    s.encoders = s.encoders || (r.scenario->sensors.present && r.scenario->sensors.encoder_counts > 0);
+  }
   s.excited = sc.excitation.active();
   s.jittered = sc.clock.jitter > 0;
   s.disturbance_channel = sc.disturbance.channel == Channel::kU1 ? 0 : 1;

@@ -1,5 +1,5 @@
 // Runs in lockstep, one per lane of the processor's widest vector of
-// doubles (docs/model.md §13). The runs of a batch share their scenario's
+// doubles (docs/model.md §14). The runs of a batch share their scenario's
 // time line (duration, sample period, reference, disturbance, sensor delay)
 // and may differ in everything a plant sample or a candidate changes: the
 // true plant, the initial state, the gains and controller options, the

@@ -45,7 +45,8 @@ enum class MetricFinish {
   X(chatter_u2_late, "N m/s", kPerHalfDuration, true)     /* the same for u2 */                                \
   X(chatter_TL_late, "N m/s", kPerHalfDuration, true)     /* each wheel's own */                               \
   X(chatter_TR_late, "N m/s", kPerHalfDuration, true)     /* each wheel's own */                               \
-  X(saturation, "", kPerRow, true)                        /* rows with a wheel at torque_limit */
+  X(saturation, "", kPerRow, true)                        /* rows with a wheel at torque_limit */              \
+  X(voltage_limit, "", kPerRow, true)                     /* rows with a motor short of the torque asked */
 
 #define TWBMR_COUNT_METRIC(name, unit, finish, quoted) +1
 inline constexpr int kNumSignalMetrics = 0 TWBMR_SIGNAL_METRICS(TWBMR_COUNT_METRIC);

@@ -159,6 +159,10 @@ class MetricsObserverT {
     have_prev_ = true;
   }
 
+  // A row's lanes whose motors could not give the torque asked (counted
+  // before the row's Observe).
+  void CountVoltageLimit(const M& lanes) { Add(lanes, &s_.voltage_limit, T(1.0)); }
+
   const MetricSumsT<T>& sums() const { return s_; }
   double duration() const { return duration_; }
 

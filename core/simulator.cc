@@ -22,6 +22,9 @@ Sample SampleOf(const LaneRows& rows, int i, bool with_sensors) {
     row.s[c] = rows.s[c][i];
     row.seen[c] = with_sensors ? rows.seen[c][i] : 0.0;
   }
+  row.wheel_L = rows.wheel_L[i];
+  row.wheel_R = rows.wheel_R[i];
+  row.voltage_limited = rows.voltage_limited[i] != 0;
   ControlOutput& u = row.control;
   u.u1 = rows.u1[i];
   u.u2 = rows.u2[i];

@@ -26,6 +26,8 @@ struct Sample {
   State seen;  // what the sensors handed the controller (before its filter); set only where the scenario has sensors
   ControlOutput control;
   ReferenceSample ref;
+  double wheel_L = 0, wheel_R = 0;  // the torques the wheels get at t_k (docs/model.md §12, §13)
+  bool voltage_limited = false;     // a motor could not give its wheel the torque asked
 };
 
 
@@ -34,8 +36,6 @@ struct Sample {
 // about 600 B) or keep a stop waiting.
 inline constexpr double kMaxSamplesPerRun = 1e6;    // round(duration / Ts) + 1
 inline constexpr double kMaxRk4StepsPerRun = 1e8;   // samples x substeps
-// How often a run looks for SIGINT/SIGTERM, in samples.
-inline constexpr int kInterruptCheckSamples = 256;
 
 // Number of samples of a run of the given duration: round(T / Ts) + 1.
 inline int SampleCount(double duration, double Ts) { return static_cast<int>(std::lround(duration / Ts)) + 1; }

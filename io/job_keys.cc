@@ -64,8 +64,18 @@ void AddController(std::vector<JobKey>* t) {
 }
 
 void AddActuator(std::vector<JobKey>* t) {
-  t->push_back({"actuator", "time_constant", "number >= 0", "s", Num(ActuatorModel{}.time_constant),
-                "first-order lag of the torque the wheels receive behind the commanded one; 0: ideal"});
+  const FrictionModel f;
+  t->insert(t->end(), {
+      {"actuator", "time_constant", "number >= 0", "s", Num(ActuatorModel{}.time_constant),
+       "first-order lag of the torque the wheels receive behind the commanded one; 0: ideal"},
+      {"actuator", "motor", "mapping", "", "none", "a DC motor on a battery at each wheel: its torque falls with its speed"},
+      {"actuator", "friction", "mapping", "", "none", "Coulomb friction of each gearbox"},
+      {"actuator.motor", "stall_torque", "number > 0", "N m", "required", "torque at the wheel at zero speed and the battery's full voltage"},
+      {"actuator.motor", "no_load_speed", "number > 0", "rad/s", "required", "speed of the wheel relative to the body with no load at full voltage"},
+      {"actuator.motor", "drive", "current | voltage", "", "current", "a current loop that compensates the back-EMF while the voltage lasts, or a duty proportional to the torque"},
+      {"actuator.friction", "coulomb", "number >= 0", "N m", "required", "Coulomb friction torque per wheel"},
+      {"actuator.friction", "smoothing", "number > 0", "rad/s", Num(f.smoothing), "speed of the tanh that smooths the friction's sign"},
+  });
 }
 
 void AddGains(std::vector<JobKey>* t) {
@@ -96,6 +106,8 @@ void AddSensors(std::vector<JobKey>* t) {
       {"sensors", "bias", "mapping", "", "{}", "constant offset of each measured channel"},
       {"sensors", "delay", "integer >= 0", "samples", Num(s.delay), "the controller sees the measurement of this many samples ago"},
       {"sensors", "seed", "whole number", "", Num(static_cast<double>(s.seed)), "seed of the noise stream"},
+      {"sensors", "encoder", "mapping", "", "none", "wheel encoders: v and beta_dot from their counts instead of their own sensors"},
+      {"sensors.encoder", "counts_per_rev", "integer > 0", "counts", "required", "counts per wheel revolution relative to the body"},
   });
   AddChannels(t, "sensors.noise", "noise standard deviation", nullptr);
   AddChannels(t, "sensors.bias", "bias", nullptr);
@@ -114,7 +126,7 @@ void AddScenarios(std::vector<JobKey>* t) {
       {"scenarios[]", "controller", "mapping", "", "the job's", "overrides of the job's controller: keys as in controller"},
       {"scenarios[]", "plant", "mapping", "", "the job's", "the true plant of this run, overrides of the nominal one: keys as in plant"},
       {"scenarios[]", "sensors", "mapping", "", "the job's", "this run's sensors: keys as in sensors"},
-      {"scenarios[]", "actuator", "mapping", "", "the job's", "this run's motor lag: keys as in actuator"},
+      {"scenarios[]", "actuator", "mapping", "", "the job's", "this run's motor lag, motor and friction: keys as in actuator"},
   });
   AddChannels(t, "scenarios[].initial", "initial value", nullptr);
   t->insert(t->end(), {
@@ -284,7 +296,7 @@ std::vector<JobKey> BuildTable() {
       {"", "controller", "mapping", "", "docs/model.md", "the sampled controller"},
       {"", "gains", "mapping", "", "--gains FILE", "the 13 gains (tune starts from them)"},
       {"", "sensors", "mapping", "", "ideal", "the sensors of every scenario without its own"},
-      {"", "actuator", "mapping", "", "ideal", "the motor lag of every scenario without its own"},
+      {"", "actuator", "mapping", "", "ideal", "the motor lag, motor and friction of every scenario without its own"},
       {"", "scenarios", "list", "", "required (but for identify)", "the runs"},
       {"", "tuning", "mapping", "", "none", "what twbmr tune searches"},
       {"", "robustness", "mapping", "", "none", "what twbmr robustness checks: the keys of a stage's cost, without terms"},
@@ -319,6 +331,9 @@ const std::vector<PlaceAlias>& PlaceAliases() {
       {"scenarios[].sensors", "sensors"},
       {"scenarios[].actuator", "actuator"},
       {"scenarios[].controller.lowpass", "controller.lowpass"},
+      {"scenarios[].actuator.motor", "actuator.motor"},
+      {"scenarios[].actuator.friction", "actuator.friction"},
+      {"scenarios[].sensors.encoder", "sensors.encoder"},
       {"robustness", "tuning.stages[].cost"},
   };
   return aliases;

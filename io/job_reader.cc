@@ -137,6 +137,12 @@ SensorModel ReadSensors(MapReader r) {
   if (r.Has("bias")) m.bias = ReadChannels(r.Map("bias"), false);
   if (r.Read("delay", &m.delay) && m.delay < 0) r.Fail("delay", fmt::format("must be >= 0 samples, got {}", m.delay));
   r.Read("seed", &m.seed);
+  if (r.Has("encoder")) {
+    MapReader encoder = r.Map("encoder");
+    if (!encoder.Read("counts_per_rev", &m.encoder_counts)) encoder.FailMissing("counts_per_rev");
+    if (m.encoder_counts <= 0) encoder.Fail("counts_per_rev", fmt::format("must be > 0 counts, got {}", m.encoder_counts));
+    encoder.Finish();
+  }
   r.Finish();
   return m;
 }
@@ -201,9 +207,40 @@ void RequireBelowNyquist(MapReader& r, const ControllerOptions& c) {
   r.Fail(r.Has("Ts") ? "Ts" : "lowpass", problem);
 }
 
+namespace {
+
+MotorModel ReadMotor(MapReader r) {
+  MotorModel m;
+  m.present = true;
+  for (const auto& [name, field] : {std::pair{"stall_torque", &m.stall_torque}, std::pair{"no_load_speed", &m.no_load_speed}}) {
+    if (!r.Read(name, field)) r.FailMissing(name);
+    RequirePositive(r, name, *field);
+  }
+  std::string drive = "current";
+  if (r.Read("drive", &drive) && drive != "current" && drive != "voltage") {
+    r.Fail("drive", "expected current or voltage, got '" + drive + "'");
+  }
+  m.drive = drive == "voltage" ? MotorDrive::kVoltage : MotorDrive::kCurrent;
+  r.Finish();
+  return m;
+}
+
+FrictionModel ReadFriction(MapReader r) {
+  FrictionModel f;
+  if (!r.Read("coulomb", &f.coulomb)) r.FailMissing("coulomb");
+  RequireNonNegative(r, "coulomb", f.coulomb);
+  if (r.Read("smoothing", &f.smoothing)) RequirePositive(r, "smoothing", f.smoothing);
+  r.Finish();
+  return f;
+}
+
+}  // namespace
+
 ActuatorModel ReadActuator(MapReader r) {
   ActuatorModel a;
   if (r.Read("time_constant", &a.time_constant)) RequireNonNegative(r, "time_constant", a.time_constant);
+  if (r.Has("motor")) a.motor = ReadMotor(r.Map("motor"));
+  if (r.Has("friction")) a.friction = ReadFriction(r.Map("friction"));
   r.Finish();
   return a;
 }

@@ -10,10 +10,12 @@
 
 namespace twbmr {
 
-inline constexpr int kRunCsvColumns = 18;
+// T_L and T_R are the commanded wheel torques; wheel_L and wheel_R what the
+// wheels get at the sample, through the lag, the motor and the friction.
+inline constexpr int kRunCsvColumns = 20;
 inline constexpr const char* kRunCsvNames[kRunCsvColumns] = {
-    "t",  "x",  "y",   "beta", "alpha", "v",   "alpha_dot", "beta_dot", "u1",
-    "u2", "T_L", "T_R", "e_x",  "e_y",   "e_beta", "x_d",     "y_d",      "beta_d"};
+    "t",  "x",  "y",   "beta", "alpha", "v",   "alpha_dot", "beta_dot", "u1",     "u2",
+    "T_L", "T_R", "e_x", "e_y", "e_beta", "x_d", "y_d",       "beta_d",   "wheel_L", "wheel_R"};
 
 // The position of the column of that name in kRunCsvNames, -1 for none.
 inline int RunCsvColumn(std::string_view name) {

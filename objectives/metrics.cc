@@ -91,6 +91,7 @@ MetricsAccumulator::MetricsAccumulator(const Scenario& sc, const Bands& bands)
 void MetricsAccumulator::Observe(const Sample& row) {
   const ControlOutput& c = row.control;
   const double z[kNumSignals] = {c.e_x, c.e_y, c.e_beta, row.s[kAlpha], row.s[kV] - row.ref.V_d};
+  observer_.CountVoltageLimit(row.voltage_limited);
   observer_.Observe(row.t, z, row.s[kAlpha], c.u1, c.u2, c.T_L, c.T_R, true);
 }
 

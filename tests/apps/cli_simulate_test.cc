@@ -37,7 +37,7 @@ TEST(Cli, SimulateWritesTheCsvAndPrintsMetrics) {
   std::ifstream in(out);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "t,x,y,beta,alpha,v,alpha_dot,beta_dot,u1,u2,T_L,T_R,e_x,e_y,e_beta,x_d,y_d,beta_d");
+  EXPECT_EQ(header, "t,x,y,beta,alpha,v,alpha_dot,beta_dot,u1,u2,T_L,T_R,e_x,e_y,e_beta,x_d,y_d,beta_d,wheel_L,wheel_R");
   int lines = 1;
   for (std::string l; std::getline(in, l);) ++lines;
   EXPECT_EQ(lines, 10002);

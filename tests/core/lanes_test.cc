@@ -48,6 +48,10 @@ std::vector<Scenario> Variants(int n) {
     sc.controller.boundary_layer = i % 2 ? 0.0 : 0.1 + 0.01 * i;       // sgn() beside a boundary layer
     sc.controller.lowpass[kV] = i % 2 ? 0.0 : 30;
     sc.controller.torque_limit = i == 1 ? std::optional<double>() : std::optional<double>(40 + i);
+    // Motors of both drives beside none, friction beside none, encoders beside direct v and beta_dot.
+    sc.actuator.motor = MotorModel{i % 4 != 2, 300.0 + i, i % 4 == 1 ? 400.0 : 80.0 + i, i % 4 == 1 ? MotorDrive::kVoltage : MotorDrive::kCurrent};
+    sc.actuator.friction.coulomb = i % 2 ? 0.2 + 0.05 * i : 0.0;
+    sc.sensors.encoder_counts = i % 3 == 0 ? 1024 * (i + 1) : 0;
     runs.push_back(sc);
   }
   // A lane that falls: far too little switching gain for a 1.2 rad tilt.

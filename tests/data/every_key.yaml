@@ -4,13 +4,14 @@
 plant: {D: 0.6, L: 0.5, R: 0.15, m_p: 27, m_w: 2, J: 0.0225, K: 0.015, I_A: 0.005, I_B: 0.005, I_C: 0.002, g: 9.81, c: 0.7}
 controller: {type: ftsmc, Ts: 0.001, substeps: 1, q1: 5, p1: 7, q2: 5, p2: 7, eps: 0.001, boundary_layer: 0, torque_limit: null,
              lowpass: {x: 100, y: 100, beta: 100, alpha: 100, v: 100, alpha_dot: 100, beta_dot: 100}}
-actuator: {time_constant: 0.002}
+actuator: {time_constant: 0.002, motor: {stall_torque: 60, no_load_speed: 25, drive: current}, friction: {coulomb: 0.5, smoothing: 0.05}}
 gains: {kx: 0.72, kbeta: 3.3, c1: 0.0125, c2: 0.012, c3: 3.4, c4: 0.0157, c5: 2.07, k1: 11.8, k2: 1.04, k3: 1.28, k4: 14.6, gamma: 0.138, zeta: 0.14}
 sensors:
   noise: {x: 0, y: 0, beta: 0, alpha: 0.001, v: 0, alpha_dot: 0.01, beta_dot: 0}
   bias: {x: 0, y: 0, beta: 0, alpha: 0.002, v: 0, alpha_dot: 0, beta_dot: 0}
   delay: 1
   seed: 7
+  encoder: {counts_per_rev: 2048}
 scenarios:
   - name: balance
     duration: 2

@@ -31,6 +31,9 @@ Scenario LimitedTrack() {
   sc.reference.type = ReferenceType::kLine;
   sc.reference.v = 1;
   sc.controller.torque_limit = 20;
+  // A motor that runs out of voltage at speed (current drive, no lag: each
+  // wheel is asked its commanded torque).
+  sc.actuator.motor = MotorModel{true, 60, 25, MotorDrive::kCurrent};
   return sc;
 }
 
@@ -66,9 +69,19 @@ std::map<std::string, double> ByDefinition(const std::vector<Sample>& rows, doub
   m["settle_all"] = settle_all;
   const double sign0 = rows.front().s[kAlpha] >= 0 ? 1 : -1;
   double over = 0, max_alpha = 0, effort = 0, peak = 0, c1 = 0, c2 = 0, l1 = 0, l2 = 0, lL = 0, lR = 0;
-  int at_limit = 0;
+  int at_limit = 0, short_of_voltage = 0;
+  const PlantParams p;
+  const MotorModel motor = LimitedTrack().actuator.motor;
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const ControlOutput& c = rows[k].control;
+    const State& s = rows[k].s;
+    const double omega_L = (s[kV] - p.D / 2 * s[kBetaDot]) / p.R - s[kAlphaDot];
+    const double omega_R = (s[kV] + p.D / 2 * s[kBetaDot]) / p.R - s[kAlphaDot];
+    const double k_emf = motor.stall_torque / motor.no_load_speed;
+    const auto beyond = [&](double T, double omega) {
+      return T > motor.stall_torque - k_emf * omega || T < -motor.stall_torque - k_emf * omega;
+    };
+    if (beyond(c.T_L, omega_L) || beyond(c.T_R, omega_R)) ++short_of_voltage;
     over = std::max(over, -sign0 * rows[k].s[kAlpha]);
     max_alpha = std::max(max_alpha, std::abs(rows[k].s[kAlpha]));
     peak = std::max({peak, std::abs(c.T_L), std::abs(c.T_R)});
@@ -97,6 +110,7 @@ std::map<std::string, double> ByDefinition(const std::vector<Sample>& rows, doub
   m["chatter_TL_late"] = lL / (T / 2);
   m["chatter_TR_late"] = lR / (T / 2);
   m["saturation"] = static_cast<double>(at_limit) / static_cast<double>(rows.size());
+  m["voltage_limit"] = static_cast<double>(short_of_voltage) / static_cast<double>(rows.size());
   return m;
 }
 
@@ -106,6 +120,8 @@ TEST(Metrics, EveryMetricIsItsDefinitionOverTheRecordedRows) {
   const std::vector<Sample> rows = RecordRun(PlantParams{}, Start(), sc, &summary);
   ASSERT_FALSE(Failed(summary.outcome));
   const std::map<std::string, double> expected = ByDefinition(rows, sc.duration, *sc.controller.torque_limit);
+  ASSERT_GT(expected.at("voltage_limit"), 0.0) << "the test needs a motor that runs out of voltage";
+  ASSERT_GT(expected.at("saturation"), 0.0) << "the test needs a start that rides the limit";
   const RunMetrics lanes = EvaluateScenario(PlantParams{}, Start(), sc);
   const std::vector<std::string> names = MetricNames();
   ASSERT_EQ(names.size(), expected.size()) << "a metric without its definition here, or a definition without its metric";

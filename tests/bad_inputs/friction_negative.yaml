@@ -1,0 +1,5 @@
+gains: {kx: 0.72, kbeta: 3.3, c1: 0.0125, c2: 0.012, c3: 3.4, c4: 0.0157, c5: 2.07, k1: 11.8, k2: 1.04, k3: 1.28, k4: 14.6, gamma: 0.138, zeta: 0.14}
+scenarios:
+  - name: balance
+    duration: 1
+    actuator: {friction: {coulomb: -0.5}}

@@ -1,0 +1,4 @@
+gains: {kx: 0.72, kbeta: 3.3, c1: 0.0125, c2: 0.012, c3: 3.4, c4: 0.0157, c5: 2.07, k1: 11.8, k2: 1.04, k3: 1.28, k4: 14.6, gamma: 0.138, zeta: 0.14}
+actuator: {motor: {stall_torque: 40, no_load_speed: 0}}
+scenarios:
+  - {name: balance, duration: 1, initial: {alpha: 0.3}}

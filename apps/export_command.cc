@@ -16,6 +16,9 @@ std::function<int()> AddExportCommand(CLI::App& app) {
   sub->add_option("--job", o->job, "Job whose controller options to export; default: the one the gain file names");
   sub->add_option("--plant", o->plant,
                   "Nominal plant from this file's plant: mapping; default: the plant the set was tuned on");
+  sub->add_option("--identified", o->identified,
+                  "The identification to export against (NAME_TUNED_*, --check's runs); default: the one the set was tuned "
+                  "against (the gain file's tuned_for:)");
   sub->add_option("--node", o->node, "ROS 2 node name, also the header's namespace (default twbmr_controller)");
   sub->add_option("--out", o->out, "Write here (default, and -: standard output); for --format c, the folder");
   sub->add_option("--precision", o->precision, "--format c: double (default) or float");

@@ -4,6 +4,7 @@
 
 #include "apps/command.h"
 #include "apps/job_gains.h"
+#include "io/deployed_controller.h"
 #include "io/claims_file.h"
 #include "io/figures_file.h"
 #include "io/job_reader.h"
@@ -13,11 +14,12 @@ namespace twbmr {
 namespace {
 
 struct ReportCommandOptions {
-  std::string job, gains, out, history, claims, figures;
+  std::string job, gains, out, history, claims, figures, identified;
 };
 
 int RunReport(const ReportCommandOptions& o) {
-  Job job = LoadJob(o.job);
+  Job job = LoadJobForGainFile(o.job, "", o.identified, o.gains);
+  PrintJobWarnings(job);
   RequireScenarios(job);
   const Gains gains = ResolveGains(&job, o.gains);
   ReportOptions options{o.out, o.gains, o.history, std::nullopt, std::nullopt};
@@ -35,6 +37,7 @@ std::function<int()> AddReportCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("report", "Write report.md, its figures and a metrics table for a gain set");
   sub->add_option("JOB", o->job, "Job file (YAML)")->required();
   sub->add_option("--gains", o->gains, "Gain set file; default: the job's gains");
+  AddIdentifiedOption(sub, &o->identified);
   sub->add_option("--out", o->out, "Report directory")->required();
   sub->add_option("--history", o->history, "Tuning history.csv, for the convergence figure");
   sub->add_option("--claims", o->claims, "Claims file (configs/paper_claims.yaml: the paper's) to hold the runs against");

@@ -8,6 +8,7 @@
 #include "apps/job_gains.h"
 #include "report/metrics_table.h"
 #include "io/atomic_file.h"
+#include "io/deployed_controller.h"
 #include "io/job_reader.h"
 #include "io/run_csv.h"
 #include "objectives/metrics.h"
@@ -18,6 +19,7 @@ namespace {
 struct SimulateOptions {
   std::string job;
   std::string plant;
+  std::string identified;
   std::string gains;
   std::string scenario;
   std::string out;
@@ -38,7 +40,8 @@ std::string OutcomeLine(const RunSummary& s) {
 constexpr std::size_t kCsvChunk = 1 << 20;
 
 int RunSimulate(const SimulateOptions& o) {
-  Job job = LoadJob(o.job, o.plant);
+  Job job = LoadJobForGainFile(o.job, o.plant, o.identified, o.gains);
+  PrintJobWarnings(job);
   const Gains gains = ResolveGains(&job, o.gains);
   const Scenario& sc = SelectScenario(job, o.scenario);
   std::unique_ptr<AtomicFile> csv;
@@ -77,6 +80,7 @@ std::function<int()> AddSimulateCommand(CLI::App& app) {
   sub->add_option("JOB", o->job, "Job file (YAML)")->required();
   sub->add_option("--plant", o->plant, "Nominal plant from this file's plant: mapping (e.g. twbmr identify's result)");
   sub->add_option("--gains", o->gains, "Gain set file (YAML with a gains: mapping); default: the job's gains");
+  AddIdentifiedOption(sub, &o->identified);
   sub->add_option("--scenario", o->scenario, "Scenario name; default: the job's first");
   sub->add_option("--out", o->out, "Write the run's CSV here");
   return [o] { return RunSimulate(*o); };

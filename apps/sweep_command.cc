@@ -4,6 +4,7 @@
 #include <string>
 
 #include "apps/command.h"
+#include "apps/job_gains.h"
 #include "study/sweep.h"
 
 namespace twbmr {
@@ -12,6 +13,7 @@ std::function<int()> AddSweepCommand(CLI::App& app) {
   auto o = std::make_shared<SweepSpec>();
   CLI::App* sub = app.add_subcommand("sweep", "Re-tune one stage per value: a Pareto front or a torque-limit search");
   sub->add_option("JOB", o->job, "Job file (YAML) with a tuning: section")->required();
+  AddIdentifiedOption(sub, &o->identified);
   sub->add_option("--stage", o->stage, "Tuning stage to re-run")->required();
   sub->add_option("--requirement", o->requirement, "Metric whose requirement bound is swept (e.g. overshoot_alpha)");
   sub->add_option("--values", o->values, "Bounds to sweep, comma separated")->delimiter(',');

@@ -1,4 +1,6 @@
-# The robot of the identification example (configs/identify.yaml): its plant
+# A robot job to copy for one's own robot (docs/identification.md marks the
+# keys to change). As shipped, the robot of the identification example
+# (configs/identify.yaml): its plant
 # identified from configs/logs/excited.csv (configs/robot_identified.yaml,
 # written by `twbmr identify configs/identify.yaml --out configs/robot_identified.yaml`),
 # its sensors, 2 samples of delay, a pitch bias it cannot know (drawn),
@@ -19,9 +21,10 @@ controller: {type: ftsmc, Ts: 0.001, boundary_layer: 0.1, torque_limit: 50,
              lowpass: {x: 20, y: 20, beta: 20, alpha_dot: 50, beta_dot: 50, v: 50}}
 # The motor with its current loop: the torque follows the command with this lag.
 actuator: {time_constant: 0.005}
-# The set tuned for this robot with an ideal actuator (configs/sets/robot_ideal_actuator.yaml):
-# it settles, so the search starts where the robot stays up and smooths its torques.
-gains: {kx: 1.0643166602268495, kbeta: 5.4423303957416485, c1: 1.0e-05, c2: 1.0e-05, c3: 3.3465353133137277, c4: 0.0011696160398231052, c5: 2.07, k1: 8.743153644735443, k2: 1.1532742074628015, k3: 1.28, k4: 14.6, gamma: 0.0605004065436476, zeta: 0.050220316611529675}
+# Where the stages start before they screen: the paper's published set, one
+# start among the screened ones, not the search's answer. The stages find a
+# set for the identified robot from its plant alone (docs/robot.md).
+gains: {kx: 0.72, kbeta: 3.3, c1: 0.0125, c2: 0.012, c3: 3.4, c4: 0.0157, c5: 2.07, k1: 11.8, k2: 1.04, k3: 1.28, k4: 14.6, gamma: 0.138, zeta: 0.14}
 sensors:
   noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
   delay: 2
@@ -70,9 +73,77 @@ uncertainty:
     sensors.bias.alpha: {uniform: {lower: -0.012, upper: 0.012}}
     sensors.delay: {offsets: [-1, 0, 1], probabilities: [0.25, 0.5, 0.25]}
     actuator.time_constant: {relative: {std: 0.3}}
+# Hierarchically, as the paper's Section 3.3 tunes: the balancing loop on
+# the identified robot (its sensors, latency, bias and lag), then the
+# heading and the kinematic loop, then everything over drawn plants, biases,
+# latencies and lags. The first two are screened and raced because nothing
+# is known of where a set for this robot lies; the robust stage starts
+# close around what they found.
 tuning:
   seed: 1
   stages:
+    - name: balancing
+      free:
+        kx:    {lower: 0.05, upper: 5, scale: log}
+        c1:    {lower: 1.0e-05, upper: 5, scale: log}
+        c2:    {lower: 1.0e-05, upper: 5, scale: log}
+        c3:    {lower: 0.1, upper: 50, scale: log}
+        c4:    {lower: 0.001, upper: 20, scale: log}
+        k1:    {lower: 0.001, upper: 50, scale: log}
+        k2:    {lower: 0.01, upper: 500, scale: log}
+        gamma: {lower: 0.01, upper: 5, scale: log}
+        zeta:  {lower: 0.01, upper: 5, scale: log}
+        boundary_layer:    {lower: 0.01, upper: 5, scale: log}
+        lowpass.alpha_dot: {lower: 2, upper: 200, scale: log}
+        lowpass.v:         {lower: 2, upper: 200, scale: log}
+      cost:
+        scenarios: [balance]
+        terms: {settle_all: 1, itae_alpha: 0.5, overshoot_alpha: 1}
+        requirements:
+          settle_all: {max: 2.5, weight: 1000}
+          chatter_u1_late: {max: 3000, weight: 2}
+          saturation: {max: 0.05, weight: 20}
+      optimizers:
+        - {algorithm: LN_SBPLX, max_evals: 300}
+      screen: 6000
+      starts: 16
+      fork_spread: 0.02
+    - name: nominal
+      # Every gain together on the identified robot, balancing and
+      # tracking: screened close around the balancing stage's set, then
+      # raced as the balancing stage is.
+      free:
+        kx:    {lower: 0.05, upper: 5, scale: log}
+        c1:    {lower: 1.0e-05, upper: 5, scale: log}
+        c2:    {lower: 1.0e-05, upper: 5, scale: log}
+        c3:    {lower: 0.1, upper: 50, scale: log}
+        c4:    {lower: 0.001, upper: 20, scale: log}
+        k1:    {lower: 0.001, upper: 50, scale: log}
+        k2:    {lower: 0.01, upper: 500, scale: log}
+        kbeta: {lower: 0.1, upper: 20, scale: log}
+        gamma: {lower: 0.01, upper: 5, scale: log}
+        zeta:  {lower: 0.01, upper: 5, scale: log}
+        c5:    {lower: 0.1, upper: 20, scale: log}
+        k3:    {lower: 0.001, upper: 50, scale: log}
+        k4:    {lower: 0.01, upper: 100, scale: log}
+        lowpass.x:         {lower: 1, upper: 200, scale: log}
+        lowpass.y:         {lower: 1, upper: 200, scale: log}
+        lowpass.beta:      {lower: 1, upper: 200, scale: log}
+        lowpass.beta_dot:  {lower: 2, upper: 200, scale: log}
+      cost:
+        scenarios: [balance, track]
+        terms: {settle_all: 1, itae_alpha: 0.5, itae_e_x: 0.5, itae_e_y: 0.5, overshoot_alpha: 1}
+        requirements:
+          settle_all: {max: 2.7, weight: 1000}
+          chatter_u1_late: {max: 3000, weight: 2}
+          chatter_u2_late: {max: 3000, weight: 2}
+          saturation: {max: 0.04, weight: 20}
+      optimizers:
+        - {algorithm: LN_SBPLX, max_evals: 300}
+      screen: 3000
+      start_spread: 0.4
+      starts: 16
+      fork_spread: 0.02
     - name: robust
       free:
         kx:    {lower: 0.05, upper: 5, scale: log}
@@ -97,20 +168,23 @@ tuning:
         lowpass.beta:      {lower: 1, upper: 200, scale: log}
       cost:
         scenarios: [balance, track, disturbed]
-        samples: 8
+        # Tuning holds a requirement asked with probability 0.95 in every one
+        # of 64 samples (fewer than 73 cannot show 0.95, objectives/cost.h):
+        # a set that meets it so meets 0.95 on fresh samples with 96 %
+        # confidence (1 - 0.95^64).
+        samples: 64
         aggregate: mean
         terms: {settle_all: 1, itae_alpha: 0.5, overshoot_alpha: 1}
         requirements:
-          settle_all: {max: 2.8, weight: 20, probability: 0.95}
+          settle_all: {max: 2.8, weight: 100, probability: 0.95}
           chatter_u1_late: {max: 3500, weight: 2, probability: 0.95}
-          chatter_u2_late: {max: 5000, weight: 2, probability: 0.95}
-          saturation: {max: 0.05, weight: 2, probability: 0.95}
+          chatter_u2_late: {max: 3500, weight: 2, probability: 0.95}
+          saturation: {max: 0.05, weight: 20, probability: 0.95}
       optimizers:
-        # Local searches from the ideal-actuator set: a global one over 20
-        # coordinates spends its budget on sets that fall under the lag.
-        - {algorithm: LN_SBPLX, max_evals: 2500, initial_step: 0.05}
+        - {algorithm: LN_SBPLX, max_evals: 800, initial_step: 0.05}
+      # Close around the set the first two stages found.
       starts: 3
-      # Three local runs from the ideal-actuator set: nothing to race.
+      start_spread: 0.05
       halving: false
 # No sample falls (a fall meets no requirement; alpha stays under 1.5 rad in
 # every sample), settling by 3 s, a steady torque rate under 7 kN m/s and at

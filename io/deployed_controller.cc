@@ -6,9 +6,11 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "base/input_error.h"
 #include "io/file_hash.h"
+#include "io/identify_reader.h"
 #include "io/job_reader.h"
 #include "io/yaml_writer.h"
 
@@ -47,7 +49,49 @@ std::string RecordedJob(const std::string& gains, const GainFile& set) {
                    "' found neither from here nor from the gain file's folder or those above it; pass --job JOB");
 }
 
+// The robot a set records, in words.
+std::string RobotText(const IdentifiedRobot& r) {
+  std::vector<std::string> parts;
+  if (r.delay) parts.push_back(fmt::format("latency {} samples", *r.delay));
+  for (int b = 0; b < kNumBiases; ++b) {
+    if (r.bias[b]) parts.push_back(fmt::format("{} bias {}", kBiasChannelNames[b], YamlFloatText(*r.bias[b])));
+  }
+  if (r.time_constant) parts.push_back(fmt::format("lag {} s", YamlFloatText(*r.time_constant)));
+  return parts.empty() ? "nothing" : fmt::format("{}", fmt::join(parts, ", "));
+}
+
 }  // namespace
+
+std::string IdentifiedFor(const std::string& gain_file, const GainFile& set, const std::string& given,
+                          std::vector<std::string>* notes) {
+  if (set.identified.empty()) return given;
+  const std::string tuned = fmt::format("{} was tuned for the robot of {} ({})", gain_file, set.identified,
+                                        set.tuned_for ? RobotText(*set.tuned_for) : "no robot recorded");
+  if (!given.empty()) {
+    if (HashFile(given) != set.identified_hash) {
+      notes->push_back(tuned + "; this run uses " + given + " instead, and so does anything exported from it");
+    }
+    return given;
+  }
+  for (const std::string& candidate : JobCandidates(gain_file, set.identified)) {
+    if (fs::is_regular_file(candidate) && HashFile(candidate) == set.identified_hash) return candidate;
+  }
+  notes->push_back(tuned + ", which is not found unchanged from here or the gain file's folders: its recorded robot is "
+                   "applied to the job's plant; pass --identified FILE for the plant too");
+  return "";
+}
+
+Job LoadJobForGainFile(const std::string& job_file, const std::string& plant_file, const std::string& identified,
+                       const std::string& gain_file) {
+  if (gain_file.empty()) return LoadJob(job_file, plant_file, identified);
+  const GainFile set = ReadGainFile(gain_file);
+  std::vector<std::string> notes;
+  const std::string file = IdentifiedFor(gain_file, set, identified, &notes);
+  Job job = LoadJob(job_file, plant_file, file);
+  if (file.empty() && set.tuned_for) ApplyRobot(*set.tuned_for, gain_file + " tuned_for", &job);
+  job.warnings.insert(job.warnings.end(), notes.begin(), notes.end());
+  return job;
+}
 
 std::string ExportProvenance(const DeployedController& c) {
   return fmt::format("gains {} (cost {}); job {} ({}{}); twbmr {}", c.set.path, c.set.cost.empty() ? "not recorded" : c.set.cost,
@@ -95,11 +139,11 @@ TunedAgainst TunedAgainstOf(const Job& job) {
 }
 
 DeployedController DeployGainFile(const std::string& gain_file, const std::string& job_file,
-                                  const std::string& plant_file, Job* job) {
+                                  const std::string& plant_file, const std::string& identified, Job* job) {
   DeployedController c;
   c.set = ReadGainFile(gain_file);
   c.job_file = job_file.empty() ? RecordedJob(gain_file, c.set) : job_file;
-  *job = LoadJob(c.job_file, plant_file);
+  *job = LoadJobForGainFile(c.job_file, plant_file, identified, gain_file);
   ApplyGainFileOptions(c.set, job);
   c.controller = job->controller;
   c.tuned = TunedAgainstOf(*job);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "core/controller.h"
 #include "core/plant_params.h"
@@ -40,12 +41,30 @@ struct DeployedController {
 // Where the gain file and the job came from, in one line (a comment of every export).
 std::string ExportProvenance(const DeployedController& c);
 
+// The identification a command runs a gain set against: `given`
+// (--identified) when given, else the one the set was tuned against
+// (`tuned_for:`), looked for as the job is and accepted where it still
+// hashes as recorded; "" where the set records none. What the set was tuned
+// for and what the command runs differ aloud: each difference is a line of
+// `notes` (a given file that is not the recorded one, a recorded one that
+// cannot be found or has changed).
+std::string IdentifiedFor(const std::string& gain_file, const GainFile& set, const std::string& given,
+                          std::vector<std::string>* notes);
+
+// The job of a command that runs a gain set: LoadJob with the
+// identification IdentifiedFor gives; where the set's recorded one cannot
+// be read, the robot it recorded (its latency, biases and lag) is applied
+// to every scenario instead. Notes go to the job's warnings.
+Job LoadJobForGainFile(const std::string& job_file, const std::string& plant_file, const std::string& identified,
+                       const std::string& gain_file);
+
 // The set of the gain file with its job: job_file when given, else the one
 // the gain file names, looked for as written, then from the gain file's
 // folder and each folder above it, and accepted only where it still hashes
 // to the recorded job_hash. plant_file, when given, replaces the nominal
-// model. The job read, with the set's options applied, goes to job.
+// model; the identification is IdentifiedFor's. The job read, with the set's
+// options applied, goes to job.
 DeployedController DeployGainFile(const std::string& gain_file, const std::string& job_file,
-                                  const std::string& plant_file, Job* job);
+                                  const std::string& plant_file, const std::string& identified, Job* job);
 
 }  // namespace twbmr

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "base/input_error.h"
+#include "io/identification_file.h"
 #include "io/job_reader.h"
 #include "io/yaml_reader.h"
 #include "io/yaml_writer.h"
@@ -87,6 +88,13 @@ GainFile ReadGainFile(const std::string& path) {
   }
   file.gains = ReadGains(root.Map("gains"));
   if (root.Has("plant")) file.plant = ReadPlant(root.Map("plant"), PlantParams{});
+  if (root.Has("tuned_for")) {
+    MapReader t = root.Map("tuned_for");
+    t.Read("identified", &file.identified);
+    t.Read("identified_hash", &file.identified_hash);
+    file.tuned_for = ReadRobotBlocks(t);
+    t.Finish();
+  }
   file.job = ScalarText(node, "job");
   file.job_hash = ScalarText(node, "job_hash");
   file.cost = ScalarText(node, "cost");

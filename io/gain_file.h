@@ -26,6 +26,10 @@ struct GainFile {
   std::optional<PlantParams> plant;  // the nominal model it was tuned on (`plant:`)
   // Provenance as written by `twbmr tune` (empty where the file has none).
   std::string job, job_hash, cost;
+  // The identification it was tuned against (`tune --identified`): its file
+  // and hash, and the robot around the plant it applied (`tuned_for:`).
+  std::string identified, identified_hash;
+  std::optional<IdentifiedRobot> tuned_for;
 
   bool HasOptions() const { return type || boundary_layer || eps || lowpass; }
 };

@@ -13,6 +13,28 @@
 #include "objectives/identify_spec.h"
 
 namespace twbmr {
+void EmitIdentifiedRobot(YAML::Emitter& out, const IdentifiedRobot& r) {
+  bool any_bias = false;
+  for (const std::optional<double>& b : r.bias) any_bias = any_bias || b.has_value();
+  if (r.delay || any_bias) {
+    out << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+    if (r.delay) out << YAML::Key << "delay" << YAML::Value << *r.delay;
+    if (any_bias) {
+      out << YAML::Key << "bias" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      for (int b = 0; b < kNumBiases; ++b) {
+        if (r.bias[b]) EmitKeyFloat(out, kBiasChannelNames[b], *r.bias[b]);
+      }
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
+  if (r.time_constant) {
+    out << YAML::Key << "actuator" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    EmitKeyFloat(out, "time_constant", *r.time_constant);
+    out << YAML::EndMap;
+  }
+}
+
 namespace {
 
 void EmitEstimates(YAML::Emitter& out, const IdentificationFile& f) {
@@ -82,25 +104,7 @@ void EmitFit(YAML::Emitter& out, const IdentificationFile::Fit& fit) {
 
 // The robot around the plant, in the keys a job gives it.
 void EmitRobot(YAML::Emitter& out, const IdentificationFile& f) {
-  bool any_bias = false;
-  for (const std::optional<double>& b : f.bias) any_bias = any_bias || b.has_value();
-  if (f.delay || any_bias) {
-    out << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
-    if (f.delay) out << YAML::Key << "delay" << YAML::Value << *f.delay;
-    if (any_bias) {
-      out << YAML::Key << "bias" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      for (int b = 0; b < kNumBiases; ++b) {
-        if (f.bias[b]) EmitKeyFloat(out, kBiasChannelNames[b], *f.bias[b]);
-      }
-      out << YAML::EndMap;
-    }
-    out << YAML::EndMap;
-  }
-  if (f.time_constant) {
-    out << YAML::Key << "actuator" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    EmitKeyFloat(out, "time_constant", *f.time_constant);
-    out << YAML::EndMap;
-  }
+  EmitIdentifiedRobot(out, IdentifiedRobot{f.delay, f.bias, f.time_constant});
 }
 
 // How far a correlation read from a file may be from symmetric and from a
@@ -198,6 +202,10 @@ std::string FormatIdentificationFile(const IdentificationFile& f) {
 
 IdentifiedRobot ReadIdentifiedRobot(const std::string& path) {
   MapReader root(LoadYamlFile(path), "", path);
+  return ReadRobotBlocks(root);
+}
+
+IdentifiedRobot ReadRobotBlocks(MapReader& root) {
   IdentifiedRobot robot;
   if (root.Has("sensors")) {
     MapReader sensors = root.Map("sensors");

@@ -13,10 +13,13 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <yaml-cpp/emitter.h>
 
 #include "core/plant_params.h"
 #include "core/robot_parameters.h"
 #include "core/uncertainty.h"
+#include "io/yaml_reader.h"
+#include "job/job.h"
 
 namespace twbmr {
 
@@ -63,12 +66,11 @@ std::string FormatIdentificationFile(const IdentificationFile& f);
 
 // The robot around the plant, as a result file gives it: what --identified
 // applies to every scenario. InputError naming the file, line and key.
-struct IdentifiedRobot {
-  std::optional<int> delay;
-  std::array<std::optional<double>, kNumBiases> bias{};
-  std::optional<double> time_constant;
-};
 IdentifiedRobot ReadIdentifiedRobot(const std::string& path);
+// The same from the `sensors:` and `actuator:` keys of a mapping (a gain
+// file's tuned_for:), and written back as those keys.
+IdentifiedRobot ReadRobotBlocks(MapReader& map);
+void EmitIdentifiedRobot(YAML::Emitter& out, const IdentifiedRobot& robot);
 
 // The multivariate normal of a result (docs/model.md §11): its parameters in
 // file order (plant parameters, sensor biases, the actuator's lag; the

@@ -245,8 +245,10 @@ void Override(Job* job, const std::string& key, T identified, const std::string&
 
 }  // namespace
 
-void ApplyIdentifiedRobot(const std::string& path, Job* job) {
-  const IdentifiedRobot robot = ReadIdentifiedRobot(path);
+void ApplyIdentifiedRobot(const std::string& path, Job* job) { ApplyRobot(ReadIdentifiedRobot(path), path, job); }
+
+void ApplyRobot(const IdentifiedRobot& robot, const std::string& path, Job* job) {
+  job->identified_robot = robot;
   if (robot.delay) {
     Override(job, "sensors.delay", *robot.delay, path, [](Scenario& sc) -> int& { return sc.sensors.delay; });
     job->sensors.delay = *robot.delay;

@@ -20,5 +20,8 @@ LogSpec ReadLogSpec(MapReader r);
 // every scenario's, and the job-level defaults, with a warning in
 // job->warnings for each key where the job said otherwise.
 void ApplyIdentifiedRobot(const std::string& path, Job* job);
+// The same for a robot given as it is (a gain file's tuned_for:); path names
+// it in the warnings.
+void ApplyRobot(const IdentifiedRobot& robot, const std::string& path, Job* job);
 
 }  // namespace twbmr

@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include "core/simulator.h"
+#include "io/file_hash.h"
 #include "io/identification_file.h"
 #include "io/identify_reader.h"
 #include "io/uncertainty_reader.h"
@@ -326,7 +327,11 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
   }
   // The robot the log showed: its latency, biases and lag replace the job's
   // guesses before the tuning reads its scenarios.
-  if (!identified_file.empty()) ApplyIdentifiedRobot(identified_file, &job);
+  if (!identified_file.empty()) {
+    ApplyIdentifiedRobot(identified_file, &job);
+    job.identified_file = identified_file;
+    job.identified_hash = HashFile(identified_file);
+  }
   if (root.Has("tuning")) job.tuning = ReadTuning(root.Map("tuning"), job);
   if (root.Has("robustness")) {
     MapReader checked = root.Map("robustness");

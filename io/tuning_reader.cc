@@ -26,6 +26,7 @@ Requirement ReadRequirement(MapReader r, const std::string& metric) {
   if (r.Read("probability", &q.probability) && !(q.probability > 0 && q.probability <= 1)) {
     r.Fail("probability", fmt::format("must be in (0, 1], got {}", q.probability));
   }
+  r.Read("goal", &q.goal);
   r.Finish();
   return q;
 }

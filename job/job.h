@@ -2,6 +2,7 @@
 // and the identifier, what to search. Plain aggregates with defaults.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,12 +10,22 @@
 #include "core/controller.h"
 #include "core/gains.h"
 #include "core/plant_params.h"
+#include "core/robot_parameters.h"
 #include "core/scenario.h"
 #include "core/uncertainty.h"
 #include "objectives/identify_spec.h"
 #include "job/tuning_spec.h"
 
 namespace twbmr {
+
+// The robot around an identified plant (its latency, sensor biases and
+// motor lag), as an identification result gives it and --identified applies
+// to every scenario; absent entries were not identified.
+struct IdentifiedRobot {
+  std::optional<int> delay;
+  std::array<std::optional<double>, kNumBiases> bias{};
+  std::optional<double> time_constant;
+};
 
 struct Job {
   std::string file;                 // where it was read from (messages, relative paths)
@@ -29,6 +40,10 @@ struct Job {
   std::optional<LogSpec> log;            // the `log:` section (synthetic logs)
   std::optional<Uncertainty> uncertainty;  // the `uncertainty:` section (docs/model.md §11)
   std::optional<CostSpec> robustness;      // what `twbmr robustness` checks (scenarios, requirements)
+  // The identification read with --identified: its file, hashed when read,
+  // and the robot around its plant that every scenario now has.
+  std::string identified_file, identified_hash;
+  std::optional<IdentifiedRobot> identified_robot;
   // What reading it found doubtful but not wrong: an identification result
   // overriding the job's values, say. The commands print them.
   std::vector<std::string> warnings;

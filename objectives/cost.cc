@@ -1,5 +1,7 @@
 #include "objectives/cost.h"
 
+#include "base/statistics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -35,6 +37,13 @@ double AggregateCosts(const CostSpec& spec, std::vector<double> costs) {
   return sum / static_cast<double>(count);
 }
 
+int SamplesToMeet(double probability, int n) {
+  for (int k = 1; k <= n; ++k) {
+    if (WilsonInterval(k, n).first >= probability) return k;
+  }
+  return n;
+}
+
 double ProbabilisticPenalty(const CostSpec& spec, const std::vector<RunMetrics>& samples) {
   double penalty = 0;
   for (const Requirement& q : spec.requirements) {
@@ -44,8 +53,8 @@ double ProbabilisticPenalty(const CostSpec& spec, const std::vector<RunMetrics>&
       ratios.push_back(Failed(m.outcome) ? kFallenRequirementRatio : MetricByName(m, q.metric) / q.max);
     }
     std::sort(ratios.begin(), ratios.end());
-    const std::size_t k = static_cast<std::size_t>(std::ceil(q.probability * static_cast<double>(ratios.size())));
-    penalty += q.weight * std::max(0.0, ratios[std::max<std::size_t>(k, 1) - 1] - 1.0);
+    const int k = SamplesToMeet(q.probability, static_cast<int>(ratios.size()));
+    penalty += q.weight * std::max(0.0, ratios[static_cast<std::size_t>(std::max(k, 1) - 1)] - 1.0);
   }
   return penalty;
 }

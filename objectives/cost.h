@@ -27,6 +27,10 @@ struct Requirement {
   // Over uncertain plants (docs/model.md §11): met when at least this fraction of the
   // samples meet it; a run that falls meets no requirement.
   double probability = 1;
+  // A goal is priced like any requirement but its miss is not a failure of
+  // the tuning (tune's exit status stays 0): a target no set may reach
+  // together with the others.
+  bool goal = false;
 };
 
 enum class Combine { kSum, kWorst };
@@ -61,9 +65,17 @@ inline constexpr double kFallenRequirementRatio = 10;
 // The costs of one scenario's samples as one: mean, worst or CVaR.
 double AggregateCosts(const CostSpec& spec, std::vector<double> costs);
 
+// How many of n samples must meet a requirement for the fraction met to
+// show a probability p with 95 % confidence: the smallest k whose Wilson
+// interval's lower bound is at least p, or all n where none is (fewer than
+// about 3.8 p / (1 - p) samples: then every sample must meet it).
+int SamplesToMeet(double probability, int n);
+
 // The penalty of the requirements with a probability p < 1 over one
-// scenario's samples: weight * (q_p - 1) where q_p, the ratio that at least
-// the fraction p of the samples meet, exceeds 1.
+// scenario's samples: weight * (q - 1) where q, the ratio that
+// SamplesToMeet(p, n) of the samples meet, exceeds 1. Tuning so holds a
+// requirement with the margin its sample count supports, and a set it
+// finds met is met when verified on many fresh samples.
 double ProbabilisticPenalty(const CostSpec& spec, const std::vector<RunMetrics>& samples);
 
 // Cost of one scenario's metrics (a partial run's metrics give a lower bound).

@@ -98,7 +98,7 @@ int RunBatchBench(const BenchSpec& o) {
 // in strict C99, timed over repeated replays of every scenario of its job.
 int RunExportBench(const BenchSpec& o) {
   Job job;
-  const DeployedController c = DeployGainFile(o.export_gains, "", "", &job);
+  const DeployedController c = DeployGainFile(o.export_gains, "", "", "", &job);
   constexpr int kRepeats = 20;
   for (const CPrecision precision : {CPrecision::kDouble, CPrecision::kFloat}) {
     const ExportCheck check = CheckCController(c, job, "bench_node", precision, StrictC99(o.cc), kRepeats);

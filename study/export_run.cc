@@ -67,7 +67,8 @@ int RunCExport(const ExportSpec& o) {
   }
   if (o.out.empty() || o.out == "-") throw InputError("--out: --format c writes two files: name their folder");
   Job job;
-  const DeployedController c = DeployGainFile(o.gains, o.job, o.plant, &job);
+  const DeployedController c = DeployGainFile(o.gains, o.job, o.plant, o.identified, &job);
+  for (const std::string& w : job.warnings) std::cerr << "twbmr: warning: " << w << "\n";
   const CController code = FormatCController(c, o.node, precision);
   MakeDirectories(o.out, "output");
   const std::string header = o.out + "/" + o.node + ".h", source = o.out + "/" + o.node + ".c";
@@ -94,7 +95,9 @@ int ExportGainSet(const ExportSpec& o) {
     throw InputError("--format: expected ros2, json, cpp or c, got '" + o.format + "'");
   }
   Job job;
-  const std::string text = FormatExport(DeployGainFile(o.gains, o.job, o.plant, &job), format, o.node);
+  const DeployedController c = DeployGainFile(o.gains, o.job, o.plant, o.identified, &job);
+  for (const std::string& w : job.warnings) std::cerr << "twbmr: warning: " << w << "\n";
+  const std::string text = FormatExport(c, format, o.node);
   if (o.out.empty() || o.out == "-") {
     std::cout << text;
   } else {

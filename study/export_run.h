@@ -14,6 +14,7 @@ struct ExportSpec {
   std::string format;
   std::string job;
   std::string plant;
+  std::string identified;
   std::string node = "twbmr_controller";
   std::string out;
   std::string precision = "double";

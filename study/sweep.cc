@@ -169,7 +169,7 @@ int RunSweep(const SweepSpec& o) {
   if (!torque && o.requirement.empty()) throw InputError("sweep: --values needs --requirement METRIC");
   if (torque && o.torque_limit > 0) throw InputError("sweep: --torque-limit goes with --requirement; --torque-limits sweeps the limit");
   if (!torque && !IsMetricName(o.requirement)) throw InputError("sweep: --requirement: unknown metric '" + o.requirement + "'");
-  const Job base = LoadJob(o.job);
+  const Job base = LoadJob(o.job, "", o.identified);
   if (!base.gains) throw InputError(o.job + ": gains: missing; the sweep starts from the job's gains");
   const StageSpec& stage = SelectStage(base, o.stage);
   const std::optional<Strategy> strategy = SweepStrategy(o);  // before any output

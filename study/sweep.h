@@ -17,6 +17,7 @@ namespace twbmr {
 
 struct SweepSpec {
   std::string job, stage, requirement, out = "sweep_out";
+  std::string identified;  // --identified: the robot whose plant and loop the sweep tunes for
   std::vector<double> values, torque_limits;
   double settle = 3.0;  // s, the settling bound the torque-limit search asks for
   double budget = 1.0;  // fraction of the stage's evaluations

@@ -32,13 +32,22 @@ namespace {
 
 // A set that stays up but never settles in a scenario its last stage's cost
 // runs is a result a user should not miss in a table.
+// The advice fits the job: a cost that does not require settling is told to,
+// one that does was not met by any set the search found.
 void WarnNeverSettled(const CostSpec& cost, const std::vector<std::string>& names, const std::vector<RunMetrics>& metrics) {
+  const bool required = std::any_of(cost.requirements.begin(), cost.requirements.end(),
+                                    [](const Requirement& q) { return q.metric == "settle_all"; });
+  const std::string advice =
+      required ? "its stage requires settle_all, and the search found no set that meets it: raise the stage's budget or "
+                 "screen, widen the bounds that the set ends at, or check that the robot is within the job's envelope "
+                 "(docs/robot.md)"
+               : "require settle_all in the last stage's cost";
   for (std::size_t i = 0; i < metrics.size(); ++i) {
     const bool costed = std::find(cost.scenarios.begin(), cost.scenarios.end(), names[i]) != cost.scenarios.end();
     if (costed && !Failed(metrics[i].outcome) && NeverSettled(metrics[i], metrics[i].settle_all)) {
       std::cerr << fmt::format("twbmr: warning: the tuned set never settles in scenario '{}' (a signal is still outside "
-                               "its band at {} s): require settle_all in the last stage's cost\n",
-                               names[i], metrics[i].t_end);
+                               "its band at {} s): {}\n",
+                               names[i], metrics[i].t_end, advice);
     }
   }
 }
@@ -105,8 +114,7 @@ int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFol
   }
   InstallInterruptHandlers();
   const TuneResult r = Tune(job, *job.tuning, options);
-  const int status = r.interrupted ? InterruptExitStatus() : 0;
-  if (!writes) return status;
+  if (!writes) return r.interrupted ? InterruptExitStatus() : 0;
   log->Close();
   // Always: an interrupted run resumes from it, a finished one documents
   // itself. Its rows are formatted beside the tuned set's nominal runs
@@ -149,11 +157,18 @@ int TuneJobIntoFolder(const Job& job, const std::string& job_hash, const TuneFol
                            r.evaluations, r.replayed, r.final_cost, r.interrupted ? " (interrupted)" : "", out, out);
   if (!o.quiet && !metrics.empty()) std::cout << FormatMetricsTable(names, metrics);
   WarnNeverSettled(job.tuning->stages.back().cost, names, metrics);
+  int status = r.interrupted ? InterruptExitStatus() : 0;
   if (!r.interrupted) {
     const std::vector<RequirementCheck> requirements = CheckRequirements(job.tuning->stages.back().cost, names, metrics);
     const std::vector<BoundCheck> bounds = ParametersAtBounds(*job.tuning, r.best_set);
     if (!o.quiet) std::cout << FormatTuneChecks(requirements, bounds);
     for (const std::string& w : TuneCheckWarnings(requirements, bounds)) std::cerr << "twbmr: warning: " << w << "\n";
+    if (MissesARequirement(requirements)) {
+      std::cerr << fmt::format("twbmr: the tuned set misses a requirement of stage '{}' on the nominal plant "
+                               "(exit {}): tuned, but not good enough\n",
+                               job.tuning->stages.back().name, kExitRequirementMissed);
+      status = kExitRequirementMissed;
+    }
   }
   if (!o.quiet && ProcessCount() > 1) std::cerr << FormatTraffic(CollectiveTrafficSoFar()) << "\n";
   if (outcome) *outcome = {status, r, names, metrics, tuned};

@@ -144,7 +144,11 @@ int TuneSeeds(const Job& job, const std::string& job_hash, const TuneFolderSpec&
   std::cout << FormatSeedsTable(rows)
             << fmt::format("the best, seed {}, is {}/gains.yaml; every seed's final cost and metrics: {}/seeds.csv\n",
                            rows[best].seed, out, out);
-  return b.status != 0 ? b.status : rows.back().outcome.status;
+  // A stop ends the study wherever it came; else the kept set's own status.
+  for (const SeedRow& row : rows) {
+    if (row.outcome.result.interrupted) return row.outcome.status;
+  }
+  return b.status;
 }
 
 }  // namespace twbmr

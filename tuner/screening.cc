@@ -7,12 +7,13 @@
 
 namespace twbmr {
 
-std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n) {
+std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n,
+                                                 double spread) {
   std::vector<std::vector<double>> points;
   if (n <= 0) return points;
   points.push_back(current);
   pagmo::halton halton(static_cast<unsigned>(space.dimension()), 1u);
-  for (int i = 1; i < n; ++i) points.push_back(space.FromUnit(halton()));
+  for (int i = 1; i < n; ++i) points.push_back(spread >= 1 ? space.FromUnit(halton()) : space.Around(current, halton(), spread));
   return points;
 }
 

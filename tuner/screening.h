@@ -13,11 +13,15 @@
 namespace twbmr {
 
 // The current point first, then the first n - 1 points of the Halton
-// sequence (its origin skipped). The design is the same for every tuning
-// seed: a space-filling design needs no randomness, and a random rotation of
-// it was what most set the seeds' results apart (docs/search.md). The seed
-// enters the searches that start from its best points.
-std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n);
+// sequence (its origin skipped), over the whole box, or with spread < 1 over
+// the box of that fraction of each range around the current point (a stage
+// that refines what an earlier one found). The design is the same for every
+// tuning seed: a space-filling design needs no randomness, and a random
+// rotation of it was what most set the seeds' results apart
+// (docs/search.md). The seed enters the searches that start from its best
+// points.
+std::vector<std::vector<double>> ScreeningDesign(const SearchSpace& space, const std::vector<double>& current, int n,
+                                                 double spread = 1);
 
 // Indices of the k lowest costs, ties going to the lower index.
 std::vector<int> BestIndices(const std::vector<double>& costs, int k);

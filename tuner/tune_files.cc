@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "io/gain_file.h"
+#include "io/identification_file.h"
 #include "io/plant_file.h"
 #include "io/yaml_writer.h"
 
@@ -67,6 +68,15 @@ std::string FormatGainsYaml(const TuneResult& r, const Provenance& p, const Job&
   // e.g. an identified plant): what a deployed controller is built with.
   out << YAML::Key << "plant" << YAML::Value;
   EmitPlant(out, job.plant);
+  // The robot it was tuned for, where an identification said (tune
+  // --identified): the commands that read the set use it again.
+  if (job.identified_robot) {
+    out << YAML::Key << "tuned_for" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "identified" << YAML::Value << YAML::DoubleQuoted << job.identified_file;
+    out << YAML::Key << "identified_hash" << YAML::Value << job.identified_hash;
+    EmitIdentifiedRobot(out, *job.identified_robot);
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "start_gains" << YAML::Value;
   EmitGains(out, r.start);
   EmitKeyFloat(out, "cost", r.final_cost);

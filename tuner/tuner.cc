@@ -153,7 +153,7 @@ class TuneRun {
     const std::function<bool()> stopped = [this] { return Stopped(); };
 
     const std::vector<std::vector<double>> design =
-        ScreeningDesign(space, space.FromGainSet(current_), stage.screen);
+        ScreeningDesign(space, space.FromGainSet(current_), stage.screen, stage.start_spread);
     const std::size_t screen_rows = out_.history.size();
     const std::vector<double> screened =
         Screen(design, space, si, ReplayOf(replay_, si, -1), evaluate, options_.on_record, stopped, &out_);

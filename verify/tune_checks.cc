@@ -24,10 +24,14 @@ std::vector<RequirementCheck> CheckRequirements(const CostSpec& cost, const std:
     const RunMetrics& m = metrics[static_cast<std::size_t>(at - names.begin())];
     for (const Requirement& q : cost.requirements) {
       const double v = ReportedMetric(m, q.metric);
-      out.push_back({sc, q.metric, v, q.max, !Failed(m.outcome) && v <= q.max});
+      out.push_back({sc, q.metric, v, q.max, !Failed(m.outcome) && v <= q.max, q.goal});
     }
   }
   return out;
+}
+
+bool MissesARequirement(const std::vector<RequirementCheck>& requirements) {
+  return std::any_of(requirements.begin(), requirements.end(), [](const RequirementCheck& r) { return !r.met && !r.goal; });
 }
 
 std::vector<BoundCheck> ParametersAtBounds(const TuningSpec& tuning, const GainSet& set) {
@@ -54,7 +58,8 @@ std::string FormatTuneChecks(const std::vector<RequirementCheck>& requirements, 
   if (!requirements.empty()) {
     s += "the last stage's requirements, the tuned set on the nominal plant:\n";
     for (const RequirementCheck& r : requirements) {
-      s += fmt::format("  {:<24} {:<18} {:>12.6g} <= {:<10.6g} {}\n", r.scenario, r.metric, r.value, r.max, r.met ? "met" : "NOT met");
+      s += fmt::format("  {:<24} {:<18} {:>12.6g} <= {:<10.6g} {}\n", r.scenario, r.metric, r.value, r.max,
+                       r.met ? "met" : r.goal ? "NOT met (a goal)" : "NOT met");
     }
   }
   if (!bounds.empty()) {
@@ -71,7 +76,10 @@ std::vector<std::string> TuneCheckWarnings(const std::vector<RequirementCheck>& 
                                            const std::vector<BoundCheck>& bounds) {
   std::vector<std::string> w;
   for (const RequirementCheck& r : requirements) {
-    if (!r.met) w.push_back(fmt::format("the tuned set misses '{} <= {}' in scenario '{}' ({:.6g})", r.metric, r.max, r.scenario, r.value));
+    if (!r.met) {
+      w.push_back(fmt::format("the tuned set misses {}'{} <= {}' in scenario '{}' ({:.6g})", r.goal ? "the goal " : "", r.metric,
+                              r.max, r.scenario, r.value));
+    }
   }
   for (const BoundCheck& b : bounds) {
     w.push_back(fmt::format("{} ended at its {} bound {:.8g} (stage {}): the search pushes against it; widen it if it is not physical",

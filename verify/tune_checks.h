@@ -21,7 +21,15 @@ struct RequirementCheck {
   std::string scenario, metric;
   double value = 0, max = 0;
   bool met = false;  // the run stays up and value <= max
+  bool goal = false;  // the requirement is a goal: a miss is said, but is no failure
 };
+
+// tune's exit status when the tuned set misses a requirement of its last
+// stage on the nominal plant that is not a goal: tuned, but not good enough.
+inline constexpr int kExitRequirementMissed = 4;
+
+// Whether the checks miss a requirement that is not a goal.
+bool MissesARequirement(const std::vector<RequirementCheck>& requirements);
 
 // Every requirement of `cost` in each of its scenarios (names[i]'s run is metrics[i]).
 std::vector<RequirementCheck> CheckRequirements(const CostSpec& cost, const std::vector<std::string>& names,

@@ -264,4 +264,80 @@ TEST(Cli, AGainFileCarriesTheControllerOptionsItWasTunedWith) {
   EXPECT_NE(ReadAll(dir + "/with_set.csv"), ReadAll(dir + "/sgn.csv"));
 }
 
+
+// tune_small.yaml with a requirement of its last stage: 1 m from 1 rad in
+// 4 s is far past what any balancing set settles in, 5 s is not.
+std::string RequiringJob(const std::string& dir, const std::string& requirement) {
+  std::filesystem::create_directories(dir);
+  std::string job = ReadAll(kSource + "/tests/data/tune_small.yaml");
+  const std::string terms = "        terms: {settle_alpha: 1, itae_alpha: 1, overshoot_alpha: 1}\n";
+  job.replace(job.find(terms), terms.size(), terms + "        requirements:\n          " + requirement + "\n");
+  std::ofstream(dir + "/job.yaml") << job;
+  return dir + "/job.yaml";
+}
+
+// A set that misses a requirement of the last stage on the nominal plant is
+// tuned, but not good enough: exit 4, said aloud; a goal it misses is said
+// but leaves the exit status 0, and so does a requirement it meets.
+TEST(Cli, TuneExitsFourWhenTheSetMissesARequirementAndZeroForAGoal) {
+  const std::string root = FreshDir("tune_requirements");
+  const Result missed = RunTwbmr("tune " + RequiringJob(root + "/missed", "overshoot_alpha: {max: 0.001}") +
+                                 " --quiet --no-report --threads 2 --out " + root + "/missed/out");
+  EXPECT_EQ(missed.status, 4) << missed.output;
+  EXPECT_NE(missed.output.find("misses 'overshoot_alpha <= 0.001' in scenario 'balance'"), std::string::npos) << missed.output;
+  EXPECT_NE(missed.output.find("(exit 4): tuned, but not good enough"), std::string::npos) << missed.output;
+  // The set and its files are written all the same.
+  EXPECT_NE(ReadAll(root + "/missed/out/gains.yaml").find("interrupted: false"), std::string::npos);
+  const Result goal = RunTwbmr("tune " + RequiringJob(root + "/goal", "overshoot_alpha: {max: 0.001, goal: true}") +
+                               " --quiet --no-report --threads 2 --out " + root + "/goal/out");
+  EXPECT_EQ(goal.status, 0) << goal.output;
+  EXPECT_NE(goal.output.find("misses the goal 'overshoot_alpha <= 0.001'"), std::string::npos) << goal.output;
+  const Result met = RunTwbmr("tune " + RequiringJob(root + "/met", "overshoot_alpha: {max: 1.0}") +
+                              " --quiet --no-report --threads 2 --out " + root + "/met/out");
+  EXPECT_EQ(met.status, 0) << met.output;
+}
+
+// A set tuned with --identified records the robot it was tuned for, and
+// simulate, export and report run it on that robot again without being
+// told; another identification is said aloud.
+TEST(Cli, ASetTunedForAnIdentifiedRobotCarriesItToSimulateAndExport) {
+  const std::string root = FreshDir("tuned_for");
+  std::filesystem::create_directories(root);
+  // An identification of a robot 4 samples late, with a 4 ms lag and a pitch bias of 0.003 rad.
+  std::ofstream(root + "/robot.yaml") << ReadAll(kSource + "/tests/data/robots/middle_late.yaml");
+  const std::string job = kSource + "/tests/data/tune_small.yaml";
+  const Result tune = RunTwbmr("tune " + job + " --identified " + root + "/robot.yaml --quiet --no-report --out " + root + "/out");
+  ASSERT_EQ(tune.status, 0) << tune.output;
+  const YAML::Node set = YAML::LoadFile(root + "/out/gains.yaml");
+  ASSERT_TRUE(set["tuned_for"]) << ReadAll(root + "/out/gains.yaml");
+  EXPECT_EQ(set["tuned_for"]["identified"].as<std::string>(), root + "/robot.yaml");
+  EXPECT_EQ(set["tuned_for"]["sensors"]["delay"].as<int>(), 4);
+  EXPECT_DOUBLE_EQ(set["tuned_for"]["sensors"]["bias"]["alpha"].as<double>(), 0.003);
+  EXPECT_DOUBLE_EQ(set["tuned_for"]["actuator"]["time_constant"].as<double>(), 0.004);
+  // The exported header is the robot's, with no --job or --identified given.
+  const Result c = RunTwbmr("export " + root + "/out/gains.yaml --format c --node robot --out " + root + "/c");
+  ASSERT_EQ(c.status, 0) << c.output;
+  const std::string header = ReadAll(root + "/c/robot.h");
+  EXPECT_NE(header.find("#define robot_TUNED_DELAY 4 "), std::string::npos) << header;
+  EXPECT_NE(header.find("#define robot_TUNED_LAG 0.004 "), std::string::npos) << header;
+  EXPECT_NE(header.find("#define robot_TUNED_BIAS_ALPHA 0.003 "), std::string::npos) << header;
+  // simulate sees the measurement 4 samples late, as the robot does: the
+  // same run as with --identified given.
+  const Result a = RunTwbmr("simulate " + job + " --gains " + root + "/out/gains.yaml --out " + root + "/a.csv");
+  const Result b = RunTwbmr("simulate " + job + " --gains " + root + "/out/gains.yaml --identified " + root +
+                            "/robot.yaml --out " + root + "/b.csv");
+  ASSERT_EQ(a.status, 0) << a.output;
+  ASSERT_EQ(b.status, 0) << b.output;
+  EXPECT_EQ(ReadAll(root + "/a.csv"), ReadAll(root + "/b.csv"));
+  const Result plain = RunTwbmr("simulate " + job + " --out " + root + "/plain.csv");
+  EXPECT_NE(ReadAll(root + "/a.csv"), ReadAll(root + "/plain.csv"));
+  // Another robot than the one it was tuned for is said aloud.
+  std::ofstream(root + "/other.yaml") << ReadAll(kSource + "/tests/data/robots/light_tall.yaml");
+  const Result other = RunTwbmr("export " + root + "/out/gains.yaml --format c --node robot --identified " + root +
+                                "/other.yaml --out " + root + "/c_other");
+  EXPECT_EQ(other.status, 0) << other.output;
+  EXPECT_NE(other.output.find("was tuned for the robot of " + root + "/robot.yaml"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("this run uses " + root + "/other.yaml instead"), std::string::npos) << other.output;
+}
+
 }  // namespace

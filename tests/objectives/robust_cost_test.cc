@@ -34,21 +34,37 @@ TEST(RobustCost, AggregatesAreTheMeanTheWorstAndTheMeanOfTheWorstTail) {
   EXPECT_DOUBLE_EQ(AggregateCosts(spec, costs), 20.0 / 3);
 }
 
-TEST(RobustCost, AProbabilisticRequirementIsPricedAtTheRatioThatFractionMeets) {
+// The Wilson score interval's lower bound at 95 %, written out here.
+double WilsonLower(double k, double n) {
+  const double z = 1.959963984540054, p = k / n;
+  return (p + z * z / (2 * n) - z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n))) / (1 + z * z / n);
+}
+
+TEST(RobustCost, AProbabilityIsHeldWithTheMarginItsSampleCountSupports) {
+  // 16 samples cannot show 0.95 (16 of 16 give a lower bound of 0.81): all must meet it.
+  EXPECT_EQ(SamplesToMeet(0.95, 16), 16);
+  EXPECT_LT(WilsonLower(16, 16), 0.95);
+  // 400 samples can: the smallest count whose lower bound reaches 0.9.
+  const int k = SamplesToMeet(0.9, 400);
+  EXPECT_GE(WilsonLower(k, 400), 0.9);
+  EXPECT_LT(WilsonLower(k - 1, 400), 0.9);
+  EXPECT_GT(k, 360);  // more than the plain 90 % of the samples
+}
+
+TEST(RobustCost, AProbabilisticRequirementIsPricedAtTheRatioItsMarginAsks) {
   CostSpec spec;
-  spec.samples = 4;
-  spec.requirements = {{"settle_all", 2.0, 10.0, 0.75}};
-  std::vector<RunMetrics> runs(4);
-  const double settle[] = {1.0, 3.0, 1.5, 2.2};  // ratios 0.5, 1.5, 0.75, 1.1
-  for (int j = 0; j < 4; ++j) runs[j].settle_all = settle[j];
-  // 3 of 4 must meet it: the third smallest ratio, 1.1, prices it.
-  EXPECT_NEAR(ProbabilisticPenalty(spec, runs), 10 * 0.1, 1e-12);
-  runs[1].outcome = Outcome::kFell;  // a fall meets nothing
-  EXPECT_NEAR(ProbabilisticPenalty(spec, runs), 10 * 0.1, 1e-12);
-  runs[3].outcome = Outcome::kFell;
-  EXPECT_NEAR(ProbabilisticPenalty(spec, runs), 10 * (kFallenRequirementRatio - 1), 1e-12);
-  spec.requirements[0].probability = 0.5;  // 2 of 4: 0.75 meets
+  spec.samples = 40;
+  spec.requirements = {{"settle_all", 2.0, 10.0, 0.5}};
+  std::vector<RunMetrics> runs(40);
+  for (int j = 0; j < 40; ++j) runs[j].settle_all = 0.05 * (j + 1);  // ratios 0.025 .. 1.0
+  runs[39].settle_all = 3.0;                                            // ratio 1.5
+  // 27 of 40 must meet it (WilsonLower(27, 40) = 0.52): the 27th ratio, 0.675, meets.
+  ASSERT_EQ(SamplesToMeet(0.5, 40), 27);
   EXPECT_EQ(ProbabilisticPenalty(spec, runs), 0);
+  spec.requirements[0].max = 1.0;  // ratios doubled: the 27th is 1.35
+  EXPECT_NEAR(ProbabilisticPenalty(spec, runs), 10 * 0.35, 1e-12);
+  for (int j = 0; j < 14; ++j) runs[j].outcome = Outcome::kFell;  // a fall meets nothing: 26 stand
+  EXPECT_NEAR(ProbabilisticPenalty(spec, runs), 10 * (kFallenRequirementRatio - 1), 1e-12);
 }
 
 TEST(RobustCost, ASampledCostIsTheAggregateOfEachSampleCostedAlone) {

@@ -70,7 +70,7 @@ TEST(ExportedC, EveryShippedSetMatchesTheSimulator) {
   };
   for (const Shipped& s : sets) {
     Job job;
-    const DeployedController c = DeployGainFile(s.gains, s.job, "", &job);
+    const DeployedController c = DeployGainFile(s.gains, s.job, "", "", &job);
     ExpectMatchesSimulator(c, job, s.gains);
   }
 }
@@ -93,7 +93,7 @@ TEST(ExportedC, EveryOptionOfTheControllerMatchesTheSimulator) {
   };
   for (const auto& [what, change] : variants) {
     Job job;
-    DeployedController c = DeployGainFile(kGains, kJob, "", &job);
+    DeployedController c = DeployGainFile(kGains, kJob, "", "", &job);
     change(&c.controller);
     ExpectMatchesSimulator(c, job, what);
   }
@@ -102,7 +102,7 @@ TEST(ExportedC, EveryOptionOfTheControllerMatchesTheSimulator) {
 // Single precision: the same law, so torques agree to float's rounding.
 TEST(ExportedC, FloatCompilesAndStaysWithinSinglePrecisionOfTheSimulator) {
   Job job;
-  const DeployedController c = DeployGainFile(kGains, kJob, "", &job);
+  const DeployedController c = DeployGainFile(kGains, kJob, "", "", &job);
   const ExportCheck check = CheckCController(c, job, "hid", CPrecision::kFloat, StrictC99("cc"));
   ASSERT_TRUE(check.compiled) << check.problem;
   // float carries 24 bits (6e-8 relative); the backward differences over Ts
@@ -128,7 +128,7 @@ TEST(ExportedC, HostileTextInTheGainFileStaysInsideComments) {
   text += "cost: \"1 */ int injected_b; /*\\n\\\" ?\?/\"\n";
   WriteFileAtomically(name, text);
   Job job;
-  const DeployedController c = DeployGainFile(name, kJob, "", &job);
+  const DeployedController c = DeployGainFile(name, kJob, "", "", &job);
   const CController code = FormatCController(c, "hid", CPrecision::kDouble);
   for (const std::string& file : {code.header, code.source}) {
     const std::size_t comment_end = file.find("*/");
@@ -147,7 +147,7 @@ TEST(ExportedC, HostileTextInTheGainFileStaysInsideComments) {
 // definition before C++17).
 TEST(ExportedCppHeader, LinksUnderEveryStandardFromCpp11) {
   Job job;
-  const DeployedController c = DeployGainFile(kGains, kJob, "", &job);
+  const DeployedController c = DeployGainFile(kGains, kJob, "", "", &job);
   const PrivateFolder dir("/tmp", "twbmr-header");
   WriteFileAtomically(dir.path() + "/robot_gains.h", FormatExport(c, ExportFormat::kCpp, "robot_gains"));
   WriteFileAtomically(dir.path() + "/a.cc", "#include <algorithm>\n#include \"robot_gains.h\"\n"

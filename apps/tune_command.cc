@@ -21,6 +21,8 @@ std::function<int()> AddTuneCommand(CLI::App& app) {
   sub->add_option("--resume", o->resume, "Continue the interrupted run in DIR from DIR/checkpoint.csv (writes into DIR)");
   sub->add_option("--seeds", o->seeds, "Independent tunings from seeds S, S+1, ...: keeps the best, tabulates all in DIR/seeds.csv")
       ->check(CLI::Range(1, 1000));
+  sub->add_option("--budget", o->budget, "Scale every stage's screen and evaluations by this fraction (a quick check)")
+      ->check(CLI::Range(1e-3, 1.0));
   sub->add_option("--stop-after", o->stop_after, "Stop as if interrupted after N evaluations (exit 130)")
       ->check(CLI::PositiveNumber);
   auto lanes = std::make_shared<int>(0);

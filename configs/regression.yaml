@@ -40,8 +40,8 @@ records:
     gains: ../reports/robot/gains.yaml
     cost: {scenarios: [balance, track, disturbed], samples: 8, aggregate: mean, terms: {settle_all: 1, itae_alpha: 0.5, overshoot_alpha: 1}, requirements: {settle_all: {max: 2.8, weight: 20, probability: 0.95}, chatter_u1_late: {max: 3500, weight: 2, probability: 0.95}, saturation: {max: 0.05, weight: 2, probability: 0.95}}}
     recorded:
-      cost: 24.15016976210363
+      cost: 25.438341431381158
       metrics:
-        balance.settle_all: 2.166
-        track.settle_all: 2.603
+        balance.settle_all: 2.084
+        track.settle_all: 2.6
     tolerance: {rel: 1.0e-09, abs: 1.0e-12}

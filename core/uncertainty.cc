@@ -57,10 +57,18 @@ void DrawDrift(const Drift& drift, SplitMix64* rng, PlantDraw* out) {
     while (i + 1 < drift.delay_offsets.size() && u >= drift.delay_probabilities[i]) u -= drift.delay_probabilities[i++];
     out->delay_offset = drift.delay_offsets[i];
   }
-  if (drift.lag_std > 0) {
+  const auto factor = [rng](double std_dev) {
+    double f = 1;
     do {
-      out->lag_factor = 1 + drift.lag_std * rng->Normal();
-    } while (out->lag_factor <= 0);
+      f = 1 + std_dev * rng->Normal();
+    } while (f <= 0);
+    return f;
+  };
+  if (drift.lag_std > 0) out->lag_factor = factor(drift.lag_std);
+  if (drift.stall_std > 0) out->stall_factor = factor(drift.stall_std);
+  if (drift.no_load_std > 0) out->no_load_factor = factor(drift.no_load_std);
+  if (drift.friction_drawn) {
+    out->coulomb = drift.friction_lower + (drift.friction_upper - drift.friction_lower) * rng->Uniform();
   }
 }
 
@@ -108,6 +116,9 @@ Scenario SampleScenario(const Scenario& sc, const PlantDraw& draw, int j, Stream
   for (int i = 0; i < kNumBiases; ++i) s.sensors.bias[kBiasStateIndex[i]] += draw.bias_offset[static_cast<std::size_t>(i)];
   s.sensors.delay = std::max(0, s.sensors.delay + draw.delay_offset);
   s.actuator.time_constant *= draw.lag_factor;
+  s.actuator.motor.stall_torque *= draw.stall_factor;
+  s.actuator.motor.no_load_speed *= draw.no_load_factor;
+  if (draw.coulomb >= 0) s.actuator.friction.coulomb = draw.coulomb;
   s.sensors.seed = NoiseSeed(sc.sensors.seed, stream, j);
   return s;
 }

@@ -45,8 +45,15 @@ struct Drift {
   std::vector<int> delay_offsets;           // sensors.delay: whole samples added (the sum at least 0) ...
   std::vector<double> delay_probabilities;  // ... each with its probability (summing to 1)
   double lag_std = 0;                       // actuator.time_constant: times 1 + lag_std z, redrawn until positive
+  // A batch of motors and a gearbox's temperature (docs/model.md §13):
+  double stall_std = 0;       // actuator.motor.stall_torque: times 1 + stall_std z, redrawn until positive
+  double no_load_std = 0;     // actuator.motor.no_load_speed: the same
+  bool friction_drawn = false;       // actuator.friction.coulomb: uniform in [lower, upper], replacing the scenario's
+  double friction_lower = 0, friction_upper = 0;
 
-  bool Any() const { return !bias.empty() || !delay_offsets.empty() || lag_std > 0; }
+  bool Any() const {
+    return !bias.empty() || !delay_offsets.empty() || lag_std > 0 || stall_std > 0 || no_load_std > 0 || friction_drawn;
+  }
 };
 
 struct Uncertainty {
@@ -63,6 +70,8 @@ struct PlantDraw {
   std::array<double, kNumBiases> bias_offset{};  // added to the scenario's bias, by kBiasAlpha + i
   int delay_offset = 0;                          // samples added to the scenario's delay
   double lag_factor = 1;                         // times the scenario's motor time constant
+  double stall_factor = 1, no_load_factor = 1;   // times the scenario's motor's
+  double coulomb = -1;                           // the gearbox friction drawn; < 0: the scenario's
 };
 
 // How many times a sample may be drawn again for an impossible plant.

@@ -244,6 +244,16 @@ void AddUncertainty(std::vector<JobKey>* t) {
       {"uncertainty.drift", "actuator.time_constant", "mapping", "", "none", "{relative: {std}}: the motor's lag times 1 + std z"},
       {"uncertainty.drift.actuator.time_constant", "relative", "mapping", "", "required", "{std}"},
       {"uncertainty.drift.actuator.time_constant.relative", "std", "number > 0", "", "required", "standard deviation of the factor (drawn again until positive)"},
+      {"uncertainty.drift", "actuator.motor.stall_torque", "mapping", "", "none", "{relative: {std}}: a batch of motors: the stall torque times 1 + std z"},
+      {"uncertainty.drift.actuator.motor.stall_torque", "relative", "mapping", "", "required", "{std}"},
+      {"uncertainty.drift.actuator.motor.stall_torque.relative", "std", "number > 0", "", "required", "standard deviation of the factor (drawn again until positive)"},
+      {"uncertainty.drift", "actuator.motor.no_load_speed", "mapping", "", "none", "{relative: {std}}: the no-load speed times 1 + std z"},
+      {"uncertainty.drift.actuator.motor.no_load_speed", "relative", "mapping", "", "required", "{std}"},
+      {"uncertainty.drift.actuator.motor.no_load_speed.relative", "std", "number > 0", "", "required", "standard deviation of the factor (drawn again until positive)"},
+      {"uncertainty.drift", "actuator.friction.coulomb", "mapping", "", "none", "{uniform: {lower, upper}}: the gearbox friction (N m per wheel) drawn in place of the scenario's"},
+      {"uncertainty.drift.actuator.friction.coulomb", "uniform", "mapping", "", "required", "{lower, upper}"},
+      {"uncertainty.drift.actuator.friction.coulomb.uniform", "lower", "number >= 0", "N m", "required", "lowest friction drawn"},
+      {"uncertainty.drift.actuator.friction.coulomb.uniform", "upper", "number >= lower", "N m", "required", "highest friction drawn"},
   });
 }
 

@@ -91,11 +91,15 @@ void EmitTuning(YAML::Emitter& out) {
       << YamlFloat{0.5} << YAML::EndMap;
   out << YAML::Key << "requirements" << YAML::Comment(Note(st + ".cost", "requirements")) << YAML::Value << YAML::Flow
       << YAML::BeginMap;
-  const struct { const char* metric; double max, weight; } required[] = {
-      {"settle_all", 6, 100}, {"overshoot_alpha", 0.5, 10}, {"chatter_u1", 300, 10}};
+  // The overshoot is a goal: a set may settle well and still swing past it,
+  // which tune says without failing.
+  const struct { const char* metric; double max, weight; bool goal; } required[] = {
+      {"settle_all", 6, 100, false}, {"overshoot_alpha", 0.5, 10, true}, {"chatter_u1", 300, 10, false}};
   for (const auto& q : required) {
     out << YAML::Key << q.metric << YAML::Value << YAML::BeginMap << YAML::Key << "max" << YAML::Value
-        << YamlFloat{q.max} << YAML::Key << "weight" << YAML::Value << YamlFloat{q.weight} << YAML::EndMap;
+        << YamlFloat{q.max} << YAML::Key << "weight" << YAML::Value << YamlFloat{q.weight};
+    if (q.goal) out << YAML::Key << "goal" << YAML::Value << true;
+    out << YAML::EndMap;
   }
   out << YAML::EndMap;
   out << YAML::EndMap;

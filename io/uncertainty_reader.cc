@@ -87,6 +87,17 @@ void ReadDelayDrift(MapReader r, Drift* drift) {
   r.Finish();
 }
 
+// {relative: {std}}: a factor 1 + std z.
+double ReadRelativeStd(MapReader d) {
+  MapReader rel = d.Map("relative");
+  double std_dev = 0;
+  if (!rel.Read("std", &std_dev)) rel.FailMissing("std");
+  RequirePositive(rel, "std", std_dev);
+  rel.Finish();
+  d.Finish();
+  return std_dev;
+}
+
 // uncertainty.drift: what a log cannot know, as offsets from each
 // scenario's own value (docs/model.md §11).
 Drift ReadDrift(MapReader r) {
@@ -96,16 +107,28 @@ Drift ReadDrift(MapReader r) {
     if (name == "sensors.delay") {
       ReadDelayDrift(r.Map(name), &drift);
     } else if (name == "actuator.time_constant") {
+      drift.lag_std = ReadRelativeStd(r.Map(name));
+    } else if (name == "actuator.motor.stall_torque") {
+      drift.stall_std = ReadRelativeStd(r.Map(name));
+    } else if (name == "actuator.motor.no_load_speed") {
+      drift.no_load_std = ReadRelativeStd(r.Map(name));
+    } else if (name == "actuator.friction.coulomb") {
       MapReader d = r.Map(name);
-      MapReader rel = d.Map("relative");
-      if (!rel.Read("std", &drift.lag_std)) rel.FailMissing("std");
-      RequirePositive(rel, "std", drift.lag_std);
-      rel.Finish();
+      MapReader u = d.Map("uniform");
+      if (!u.Read("lower", &drift.friction_lower)) u.FailMissing("lower");
+      if (!u.Read("upper", &drift.friction_upper)) u.FailMissing("upper");
+      RequireNonNegative(u, "lower", drift.friction_lower);
+      if (!(drift.friction_upper >= drift.friction_lower)) {
+        u.Fail("upper", fmt::format("must be at least lower ({}), got {}", drift.friction_lower, drift.friction_upper));
+      }
+      drift.friction_drawn = true;
+      u.Finish();
       d.Finish();
     } else if (param >= kBiasAlpha && param < kActuatorTau) {
       drift.bias.push_back(ReadDistribution(r.Map(name), param, false));
     } else {
-      r.Fail(name, "drifts are sensors.bias.<alpha|v|alpha_dot|beta_dot>, sensors.delay and actuator.time_constant");
+      r.Fail(name, "drifts are sensors.bias.<alpha|v|alpha_dot|beta_dot>, sensors.delay, actuator.time_constant, "
+                   "actuator.motor.stall_torque, actuator.motor.no_load_speed and actuator.friction.coulomb");
     }
   }
   r.Finish();

@@ -14,6 +14,7 @@
 #include "base/input_error.h"
 #include "identify/identifier.h"
 #include "io/atomic_file.h"
+#include "io/deployed_controller.h"
 #include "io/job_reader.h"
 #include "io/job_selection.h"
 #include "io/log_csv.h"
@@ -217,10 +218,11 @@ PYBIND11_MODULE(twbmr, m) {
   BindGainSet(m);
   BindRun(m);
   BindJob(m);
-  m.def("load_job", [](const std::string& path, const std::string& plant, const std::string& identified) {
-    return LoadJob(path, plant, identified);
-  }, py::arg("path"), py::arg("plant") = "", py::arg("identified") = "",
-        "Read a job file; plant= and identified= as the CLI's --plant and --identified");
+  m.def("load_job", [](const std::string& path, const std::string& plant, const std::string& identified,
+                       const std::string& gains) { return LoadJobForGainFile(path, plant, identified, gains); },
+        py::arg("path"), py::arg("plant") = "", py::arg("identified") = "", py::arg("gains") = "",
+        "Read a job file; plant= and identified= as the CLI's --plant and --identified; gains= a gain file whose "
+        "robot (tuned_for:) the job takes where identified= is not given, as the CLI's --gains");
   m.def("load_gains", [](const std::string& path) { return ReadGainFile(path); }, py::arg("path"),
         "Read a gain file (its gains and controller options)");
   m.def("save_gains", &SaveGains, py::arg("path"), py::arg("gains"),

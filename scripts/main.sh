@@ -16,6 +16,9 @@ build/twbmr tune configs/paper.yaml --seeds 8 --out reports/paper --no-report "$
 # then the sets verified on 1000 fresh plants of it (the paper's, the robot's
 # set tuned for an ideal actuator, and the new one); the paper report compares them.
 build/twbmr identify configs/identify.yaml --out configs/robot_identified.yaml >/dev/null
+# tune exits 4 when the set misses a requirement of its last stage (README,
+# "Exit status"): the main job stops there rather than verify a set that is
+# not good enough.
 build/twbmr tune configs/robot.yaml --identified configs/robot_identified.yaml --out reports/robot "$@"
 robot=(configs/robot.yaml --identified configs/robot_identified.yaml --samples 1000 --quiet)
 build/twbmr robustness "${robot[@]}" --gains reports/robot/gains.yaml --out reports/robot/robustness

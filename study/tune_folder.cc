@@ -25,6 +25,7 @@
 #include "tuner/tune_files.h"
 #include "verify/tune_checks.h"
 #include "study/tune_seeds.h"
+#include "tuner/stage_variants.h"
 #include "tuner/tuner.h"
 
 namespace twbmr {
@@ -78,7 +79,10 @@ int ReportProcesses(const TuneFolderSpec& o) {
 }
 
 int TuneIntoFolder(const TuneFolderSpec& o) {
-  const Job job = LoadJob(o.job, o.plant, o.identified);
+  Job job = LoadJob(o.job, o.plant, o.identified);
+  if (job.tuning && o.budget != 1) {
+    for (StageSpec& stage : job.tuning->stages) stage = WithBudgetScaled(stage, o.budget);
+  }
   for (const std::string& w : job.warnings) std::cerr << "twbmr: warning: " << w << "\n";
   if (o.seeds > 1) return TuneSeeds(job, HashFile(o.job), o);
   return TuneJobIntoFolder(job, HashFile(o.job), o, nullptr);

@@ -25,6 +25,7 @@ struct TuneFolderSpec {
   std::string resume;   // DIR of an interrupted run
   long stop_after = 0;  // evaluations, then stop as if interrupted
   int seeds = 1;        // independent tunings from seeds S, S+1, ...: the best is kept (study/tune_seeds.h)
+  double budget = 1;    // every stage's screen and evaluations scaled by this fraction (quick checks)
 };
 
 // The tuned set's report draws its figures with as many gnuplot processes

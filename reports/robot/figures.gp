@@ -13,7 +13,11 @@ set xlabel 'evaluation'
 set ylabel 'best cost so far'
 set title 'Tuning convergence, stage by stage'
 set arrow from 0, graph 0 to 0, graph 1 nohead dt 2 lc rgb 'gray40'
-set label 'robust' at 0, graph 0.96 offset 0.5, 0 font ',9'
+set label 'balancing' at 0, graph 0.96 offset 0.5, 0 font ',9'
+set arrow from 10800, graph 0 to 10800, graph 1 nohead dt 2 lc rgb 'gray40'
+set label 'nominal' at 10800, graph 0.8999999999999999 offset 0.5, 0 font ',9'
+set arrow from 18600, graph 0 to 18600, graph 1 nohead dt 2 lc rgb 'gray40'
+set label 'robust' at 18600, graph 0.84 offset 0.5, 0 font ',9'
 plot 'history.csv' using 1:5 every ::1 with lines lw 2 title 'best so far (resets at each stage)'
 unset logscale y
 unset arrow

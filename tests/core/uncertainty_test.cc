@@ -147,5 +147,53 @@ TEST(Uncertainty, TheDriftMovesTheScenariosOwnBiasDelayAndLag) {
   EXPECT_DOUBLE_EQ(s.actuator.time_constant, 0.006);
 }
 
+// A batch of motors and a gearbox's friction (docs/model.md §13): the
+// factors have mean 1 and the asked std, the friction is uniform in its
+// range, and drawing them leaves the draws before them as they were.
+TEST(Uncertainty, MotorsAndFrictionDriftAfterTheOtherDraws) {
+  Uncertainty u;
+  u.seed = 9;
+  u.drift.lag_std = 0.3;
+  const PlantParams nominal;
+  std::vector<double> lag_before;
+  for (int j = 0; j < 2000; ++j) lag_before.push_back(DrawParameters(u, nominal, j, Stream::kTuning).lag_factor);
+  u.drift.stall_std = 0.05;
+  u.drift.no_load_std = 0.1;
+  u.drift.friction_drawn = true;
+  u.drift.friction_lower = 0.2;
+  u.drift.friction_upper = 1.0;
+  double stall = 0, stall2 = 0, speed = 0, friction = 0, lowest = 1e9, highest = -1e9;
+  const int n = 2000;
+  for (int j = 0; j < n; ++j) {
+    const PlantDraw d = DrawParameters(u, nominal, j, Stream::kTuning);
+    ASSERT_EQ(d.lag_factor, lag_before[static_cast<std::size_t>(j)]) << "sample " << j;
+    stall += d.stall_factor;
+    stall2 += d.stall_factor * d.stall_factor;
+    speed += d.no_load_factor;
+    friction += d.coulomb;
+    lowest = std::min(lowest, d.coulomb);
+    highest = std::max(highest, d.coulomb);
+  }
+  stall /= n;
+  EXPECT_NEAR(stall, 1.0, 4 * 0.05 / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(stall2 / n - stall * stall), 0.05, 0.005);
+  EXPECT_NEAR(speed / n, 1.0, 4 * 0.1 / std::sqrt(n));
+  // Uniform on [0.2, 1]: mean 0.6, std 0.8 / sqrt(12).
+  EXPECT_NEAR(friction / n, 0.6, 4 * 0.8 / std::sqrt(12.0 * n));
+  EXPECT_GE(lowest, 0.2);
+  EXPECT_LE(highest, 1.0);
+  // Applied to a scenario's motor and gearbox.
+  Scenario sc;
+  sc.actuator.motor = MotorModel{true, 60, 25, MotorDrive::kCurrent};
+  PlantDraw draw;
+  draw.stall_factor = 0.9;
+  draw.no_load_factor = 1.1;
+  draw.coulomb = 0.7;
+  const Scenario s = SampleScenario(sc, draw, 0, Stream::kTuning);
+  EXPECT_DOUBLE_EQ(s.actuator.motor.stall_torque, 54);
+  EXPECT_DOUBLE_EQ(s.actuator.motor.no_load_speed, 27.5);
+  EXPECT_DOUBLE_EQ(s.actuator.friction.coulomb, 0.7);
+}
+
 }  // namespace
 }  // namespace twbmr

@@ -45,6 +45,9 @@ uncertainty:
     sensors.bias.v: {normal: {mean: 0, std: 0.001}}
     sensors.delay: {offsets: [0, 1], probabilities: [0.5, 0.5]}
     actuator.time_constant: {relative: {std: 0.2}}
+    actuator.motor.stall_torque: {relative: {std: 0.05}}
+    actuator.motor.no_load_speed: {relative: {std: 0.05}}
+    actuator.friction.coulomb: {uniform: {lower: 0.2, upper: 1.0}}
 tuning:
   seed: 3
   stages:

@@ -21,8 +21,11 @@ same() {  # same DIR_A DIR_B FILE...
 echo "tune: 1 process x 2 threads, then 2 ranks x 1 thread"
 # In folders of their own, under one name: the report quotes its --out.
 mkdir a b
-(cd a && "$twbmr" tune "$job" --quiet --threads 2 --out tuned >/dev/null)
-(cd b && "${mpi[@]}" "$twbmr" tune "$job" --quiet --threads 1 --out tuned >/dev/null)
+# Its short budget misses a requirement (exit 4): one process and two ranks alike.
+tuned() { local status=0; "$@" >/dev/null 2>&1 || status=$?; [ "$status" -eq 0 ] || [ "$status" -eq 4 ] || fail "$* exited $status"; echo "$status"; }
+one_status=$(cd a && tuned "$twbmr" tune "$job" --quiet --threads 2 --out tuned)
+two_status=$(cd b && tuned "${mpi[@]}" "$twbmr" tune "$job" --quiet --threads 1 --out tuned)
+[ "$one_status" = "$two_status" ] || fail "the tune exited $one_status in one process and $two_status on 2 ranks"
 diff -r a/tuned b/tuned >/dev/null || fail "the 2-rank tune wrote other files: $(diff -rq a/tuned b/tuned)"
 ln -s a/tuned one
 
@@ -57,7 +60,7 @@ grep -q "rank 1" killed.txt || fail "the launcher did not name the dead rank: $(
 [ ! -f killed/gains.yaml ] || fail "a killed run wrote gains.yaml"
 kept=$(($(wc -l <killed/checkpoint.csv) - 2))
 [ "$kept" -gt 0 ] || fail "the killed run's checkpoint kept no evaluation"
-"$twbmr" tune "$job" --quiet --threads 2 --resume killed >resumed.txt
+"$twbmr" tune "$job" --quiet --threads 2 --resume killed >resumed.txt || [ $? -eq 4 ]
 grep -q "replayed from the checkpoint" resumed.txt || fail "no evaluation was replayed"
 same one killed gains.yaml history.csv checkpoint.csv
 echo "  $kept evaluations kept and replayed"
@@ -66,7 +69,7 @@ echo "stopped in one process, resumed on 2 ranks"
 status=0
 "$twbmr" tune "$job" --quiet --threads 1 --stop-after 1500 --out cut >/dev/null || status=$?
 [ "$status" -eq 130 ] || fail "--stop-after exited $status, not 130"
-"${mpi[@]}" "$twbmr" tune "$job" --quiet --threads 1 --resume cut >/dev/null
+"${mpi[@]}" "$twbmr" tune "$job" --quiet --threads 1 --resume cut >/dev/null || [ $? -eq 4 ]
 same one cut gains.yaml history.csv checkpoint.csv
 
 echo "a command that does not use ranks is refused"

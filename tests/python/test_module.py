@@ -24,8 +24,8 @@ def test_simulate_equals_the_cli_csv_bit_for_bit(source, cli, tmp_path, job, gai
     args = ["simulate", job, "--scenario", scenario, "--out", out] + (["--gains", gains] if gains else [])
     cli(*args)
     expected = read_csv_columns(out)
-    r = twbmr.simulate(twbmr.load_job(str(source / job)), gains=str(source / gains) if gains else None,
-                       scenario=scenario)
+    gain_file = str(source / gains) if gains else ""
+    r = twbmr.simulate(twbmr.load_job(str(source / job), gains=gain_file), gains=gain_file or None, scenario=scenario)
     assert r.columns == list(expected)
     for name, column in expected.items():
         assert same_bits(r[name], column), name

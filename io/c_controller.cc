@@ -78,6 +78,19 @@ std::string FormatHeader(const DeployedController& c, const std::string& name, c
                            YamlFloatText(t.bias_alpha_drift), t.delay_drift, YamlFloatText(t.lag_drift),
                            YamlFloatText(t.bias_alpha_drift), t.delay_drift, YamlFloatText(t.lag_drift)),
                name, r);
+  if (t.motor.present || t.coulomb > 0 || t.encoder_counts > 0) {
+    code += Fill("/* The motors, gearboxes and encoders it was tuned with (0: none). */\n", name, r);
+    code += Fill(fmt::format("#define $N_TUNED_MOTOR_STALL_TORQUE {} /* N m at the wheel, zero speed, full voltage */\n"
+                             "#define $N_TUNED_MOTOR_NO_LOAD_SPEED {} /* rad/s of the wheel relative to the body */\n"
+                             "#define $N_TUNED_MOTOR_VOLTAGE_DRIVE {} /* 1: a duty proportional to the torque, 0: a current loop */\n"
+                             "#define $N_TUNED_FRICTION_COULOMB {} /* N m per wheel */\n"
+                             "#define $N_TUNED_ENCODER_COUNTS {} /* per wheel revolution */\n\n",
+                             YamlFloatText(t.motor.present ? t.motor.stall_torque : 0.0),
+                             YamlFloatText(t.motor.present ? t.motor.no_load_speed : 0.0),
+                             t.motor.present && t.motor.drive == MotorDrive::kVoltage ? 1 : 0, YamlFloatText(t.coulomb),
+                             t.encoder_counts),
+                 name, r);
+  }
   code += Fill(R"(#ifdef __cplusplus
 extern "C" {
 #endif

@@ -106,6 +106,9 @@ TunedAgainst TunedAgainstOf(const Job& job) {
   TunedAgainst t;
   std::array<std::vector<double>, kStateSize> biases;
   for (const Scenario& sc : job.scenarios) {
+    if (!t.motor.present && sc.actuator.motor.present) t.motor = sc.actuator.motor;
+    if (t.coulomb == 0) t.coulomb = sc.actuator.friction.coulomb;
+    if (t.encoder_counts == 0 && sc.sensors.present) t.encoder_counts = sc.sensors.encoder_counts;
     t.lag = std::max(t.lag, sc.actuator.time_constant);
     if (!sc.sensors.present) continue;
     t.delay = std::max(t.delay, sc.sensors.delay);

@@ -26,6 +26,11 @@ struct TunedAgainst {
   double bias_alpha_drift = 0;  // rad, the largest offset drawn (uniform), or |mean| + 3 std (normal)
   int delay_drift = 0;          // samples, the largest offset either way
   double lag_drift = 0;         // the relative std of the lag
+  // The motor and the gearbox of the job's first scenario that has them
+  // (docs/model.md §13); absent: an ideal torque source.
+  MotorModel motor;
+  double coulomb = 0;    // N m per wheel
+  int encoder_counts = 0;  // counts per revolution; 0: v and beta_dot measured directly
 };
 TunedAgainst TunedAgainstOf(const Job& job);
 

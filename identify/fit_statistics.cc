@@ -67,6 +67,23 @@ bool AtBound(const FreeParameter& f, double value) {
   return value <= f.lower + 1e-9 * (f.upper - f.lower) || value >= f.upper - 1e-9 * (f.upper - f.lower);
 }
 
+// std_dev, its two parts and the correlation from the two covariances.
+void SetStdAndCorrelation(IdentifyResult* res) {
+  const Eigen::MatrixXd c = res->noise_covariance + res->consider_covariance;
+  const Eigen::Index n = c.rows();
+  res->correlation.resize(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    ParameterEstimate& e = res->estimates[static_cast<std::size_t>(i)];
+    e.std_dev = std::sqrt(std::max(0.0, c(i, i)));
+    e.std_noise = std::sqrt(std::max(0.0, res->noise_covariance(i, i)));
+    e.std_consider = std::sqrt(std::max(0.0, res->consider_covariance(i, i)));
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double d = std::sqrt(c(i, i) * c(j, j));
+      res->correlation(i, j) = d > 0 ? c(i, j) / d : (i == j ? 1.0 : 0.0);
+    }
+  }
+}
+
 }  // namespace
 
 // J'J of the whitened problem over all parameter blocks (tangent space,
@@ -179,14 +196,93 @@ void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Infor
   } else {
     c *= res->std_scale * res->std_scale;
   }
-  res->correlation.resize(n, n);
-  for (int i = 0; i < n; ++i) {
-    res->estimates[i].std_dev = std::sqrt(std::max(0.0, c(i, i)));
-    for (int j = 0; j < n; ++j) {
-      const double d = std::sqrt(c(i, i) * c(j, j));
-      res->correlation(i, j) = d > 0 ? c(i, j) / d : (i == j ? 1.0 : 0.0);
+  res->noise_covariance = c;
+  res->consider_covariance = Eigen::MatrixXd::Zero(n, n);
+  SetStdAndCorrelation(res);
+}
+
+Eigen::MatrixXd FixedSensitivity(IdentifyProblem* b, const IdentifySpec& spec, const std::vector<int>& fixed) {
+  const int n_free = static_cast<int>(spec.free.size());
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks.assign(b->blocks.begin(), b->blocks.end());
+  eo.residual_blocks = b->residual_blocks;
+  eo.num_threads = 1;
+  ceres::CRSMatrix J;
+  double cost = 0;
+  std::vector<double> r;
+  b->problem->Evaluate(eo, &cost, &r, nullptr, &J);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(J.num_cols, J.num_cols);
+  for (int row = 0; row < J.num_rows; ++row) {
+    for (int i = J.rows[row]; i < J.rows[row + 1]; ++i) {
+      for (int j = J.rows[row]; j < J.rows[row + 1]; ++j) H(J.cols[i], J.cols[j]) += J.values[i] * J.values[j];
     }
   }
+  // J'B, column by column: B's column is the residuals' central difference
+  // in the fixed parameter, which the residual blocks read from the layout.
+  Eigen::MatrixXd JtB = Eigen::MatrixXd::Zero(J.num_cols, static_cast<Eigen::Index>(fixed.size()));
+  for (std::size_t c = 0; c < fixed.size(); ++c) {
+    double& value = b->layout.fixed[fixed[c]];
+    const double saved = value, step = 1e-4 * std::max(std::abs(saved), 1e-6);
+    std::vector<double> up, down;
+    value = saved + step;
+    b->problem->Evaluate(eo, &cost, &up, nullptr, nullptr);
+    value = saved - step;
+    b->problem->Evaluate(eo, &cost, &down, nullptr, nullptr);
+    value = saved;
+    for (int row = 0; row < J.num_rows; ++row) {
+      const double dr = (up[row] - down[row]) / (2 * step);
+      for (int i = J.rows[row]; i < J.rows[row + 1]; ++i) JtB(J.cols[i], static_cast<Eigen::Index>(c)) += J.values[i] * dr;
+    }
+  }
+  const Eigen::MatrixXd S = -H.ldlt().solve(JtB);
+  return S.topRows(n_free);
+}
+
+void ConsiderFixedParameters(IdentifyProblem* b, const IdentifySpec& spec, IdentifyResult* res) {
+  const int n = static_cast<int>(spec.free.size());
+  if (!spec.consider.empty()) {
+    std::vector<int> fixed;
+    Eigen::VectorXd variance(static_cast<Eigen::Index>(spec.consider.size()));
+    for (std::size_t c = 0; c < spec.consider.size(); ++c) {
+      fixed.push_back(spec.consider[c].param);
+      variance[static_cast<Eigen::Index>(c)] = spec.consider[c].std_dev * spec.consider[c].std_dev;
+    }
+    res->considered = spec.consider;
+    res->sensitivity = FixedSensitivity(b, spec, fixed);
+    res->consider_covariance = res->sensitivity * variance.asDiagonal() * res->sensitivity.transpose();
+    SetStdAndCorrelation(res);
+    return;
+  }
+  // Which value from CAD would the estimates most want measured better? The
+  // inertias: masses and lengths are weighed and measured.
+  std::vector<int> candidates;
+  for (const char* name : {"I_A", "I_B", "I_C", "J", "K"}) {
+    const int index = PlantParamIndex(name);
+    const bool free = std::any_of(spec.free.begin(), spec.free.end(), [&](const FreeParameter& f) { return f.param == index; });
+    if (!free && b->layout.fixed[index] != 0) candidates.push_back(index);
+  }
+  if (candidates.empty() || n == 0) return;
+  const Eigen::MatrixXd S = FixedSensitivity(b, spec, candidates);
+  double worst = 0;
+  int worst_fixed = -1, worst_free = -1;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    for (int i = 0; i < n; ++i) {
+      const double std_dev = res->estimates[static_cast<std::size_t>(i)].std_dev;
+      if (!(std_dev > 0)) continue;
+      const double moved = std::abs(S(i, static_cast<Eigen::Index>(c))) * 0.1 * std::abs(b->layout.fixed[candidates[c]]) / std_dev;
+      if (moved > worst) {
+        worst = moved;
+        worst_fixed = candidates[c];
+        worst_free = i;
+      }
+    }
+  }
+  if (worst_fixed < 0 || worst < 1) return;
+  res->warnings.push_back(fmt::format(
+      "the estimates depend most on the fixed {}: a 10 % error in it moves {} by {:.3g} of its std; if it is a CAD "
+      "value, give identify.consider: {{{}: {{relative: {{std: ...}}}}}} so that the stds carry it",
+      kPlantParamNames[worst_fixed], RobotParamName(spec.free[static_cast<std::size_t>(worst_free)].param), worst,
+      kPlantParamNames[worst_fixed]));
 }
 
 void LimitsAtBounds(IdentifyProblem* b, const IdentifySpec& spec, IdentifyResult* res) {

@@ -30,6 +30,19 @@ double CheckIdentifiable(const IdentifySpec& spec, const Eigen::MatrixXd& H, con
 
 void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Information& info, IdentifyResult* res);
 
+// How the free estimates move with parameters the fit holds fixed, to first
+// order at the solution: S = -(J'J)^-1 J'B, the free parameters' rows, where
+// J is the residuals' Jacobian in every parameter the fit moves (segment
+// states included) and B their derivatives in the fixed ones, by central
+// differences of the residuals. fixed: plant parameter indices.
+Eigen::MatrixXd FixedSensitivity(IdentifyProblem* b, const IdentifySpec& spec, const std::vector<int>& fixed);
+
+// Adds the considered parameters' part S P S' to the estimates' covariance
+// (spec.consider), and, without any, a warning naming the fixed inertia
+// (a CAD value) whose 10 % error moves the estimates most in units of their
+// std, where it moves one by more than its std.
+void ConsiderFixedParameters(IdentifyProblem* b, const IdentifySpec& spec, IdentifyResult* res);
+
 // The RMS residual per channel, and warnings for estimates at a bound or
 // poorly determined.
 // For each free parameter at a bound: at_bound, which bound, and the

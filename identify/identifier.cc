@@ -269,6 +269,7 @@ IdentifyResult FitAtDelay(const PlantParams& nominal, const IdentifySpec& spec, 
                                   kShootSize * static_cast<int>(b.segment_states.size()));
   res.std_scale = std::sqrt(std::max(1.0, 2 * res.final_cost / dof));
   ComputeCovariance(&b, spec, info, &res);
+  ConsiderFixedParameters(&b, spec, &res);
   LimitsAtBounds(&b, spec, &res);
   Summarise(b, info.residuals, &res);
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

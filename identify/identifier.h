@@ -31,6 +31,9 @@ struct ParameterEstimate {
   // bound and it), with the other estimates held at theirs.
   bool at_lower = false;
   double limit_95 = NAN;
+  // The std's two parts (docs/identification.md): the log's noise alone, and
+  // the considered parameters' uncertainty alone; std_dev^2 is their sum.
+  double std_noise = NAN, std_consider = 0;
 
   // "0.25 %", or "> 100 %" once the std exceeds the value (a 0 estimate included).
   std::string RelativeStd() const;
@@ -63,6 +66,13 @@ struct IdentifyResult {
   double condition = 0;           // of the Jacobian in relative units, free parameters only
   std::string covariance;         // sparse_qr or dense_svd
   double std_scale = 1;           // factor applied to ceres' standard deviations (docs/identification.md)
+  // The covariance of the free estimates (their order) in two parts: what
+  // the log's noise leaves, and what the considered parameters' own
+  // uncertainty adds, S P S' (docs/identification.md, "Consider
+  // parameters"); std_dev and correlation are of their sum.
+  Eigen::MatrixXd noise_covariance, consider_covariance;
+  std::vector<ConsideredParameter> considered;  // identify.consider
+  Eigen::MatrixXd sensitivity;  // d estimate_i / d considered_j, free estimates by considered parameters
   bool interrupted = false;
   double seconds = 0;
   std::vector<std::string> warnings;

@@ -39,6 +39,21 @@ IdentificationFile ToIdentificationFile(const IdentifyResult& r, const IdentifyP
     f.estimates.push_back(out);
   }
   f.correlation = r.correlation;
+  if (!r.considered.empty()) {
+    IdentificationFile::Consider c;
+    for (const ConsideredParameter& q : r.considered) {
+      c.names.push_back(kPlantParamNames[q.param]);
+      c.std_dev.push_back(q.std_dev);
+    }
+    for (const ParameterEstimate& e : r.estimates) {
+      if (e.param == kDelayParam) continue;
+      c.estimates.push_back(EstimateName(e.param));
+      c.std_noise.push_back(e.std_noise);
+      c.std_consider.push_back(e.std_consider);
+    }
+    c.sensitivity = r.sensitivity;
+    f.consider = c;
+  }
   IdentificationFile::Fit& fit = f.fit;
   fit.method = MethodName(r.method);
   fit.residuals = r.residuals;
@@ -70,11 +85,41 @@ IdentificationFile ToIdentificationFile(const IdentifyResult& r, const IdentifyP
   return f;
 }
 
+// The estimates with their std in its two parts, then how each moves per
+// std of each considered parameter: the CAD value worth measuring better is
+// the column with the largest entries.
+static std::string FormatConsideredEstimatesTable(const IdentifyResult& r) {
+  std::string s = "| parameter | initial | estimate | std (total) | from the noise | from the considered | relative std |\n"
+                  "|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const ParameterEstimate& e : r.estimates) {
+    s += fmt::format("| {} | {:.6g} | {:.6g} | {:.3g} | {:.3g} | {:.3g} | {} |\n", EstimateName(e.param), e.initial, e.value,
+                     e.std_dev, e.std_noise, e.std_consider, e.RelativeStd());
+  }
+  s += "\nHow far each estimate moves for one std of each considered parameter (held fixed at the plant's value), "
+       "in units of the estimate's std from the noise:\n\n| estimate |";
+  for (const ConsideredParameter& q : r.considered) s += fmt::format(" {} (std {:.3g}) |", kPlantParamNames[q.param], q.std_dev);
+  s += "\n|---|";
+  for (std::size_t j = 0; j < r.considered.size(); ++j) s += "---:|";
+  s += "\n";
+  for (std::size_t i = 0; i < r.estimates.size(); ++i) {
+    const ParameterEstimate& e = r.estimates[i];
+    if (e.param == kDelayParam || static_cast<Eigen::Index>(i) >= r.sensitivity.rows()) continue;
+    s += fmt::format("| {} |", EstimateName(e.param));
+    for (std::size_t j = 0; j < r.considered.size(); ++j) {
+      const double moved = r.sensitivity(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) * r.considered[j].std_dev;
+      s += fmt::format(" {:+.3g} |", e.std_noise > 0 ? moved / e.std_noise : NAN);
+    }
+    s += "\n";
+  }
+  return s;
+}
+
 std::string FormatIdentifyYaml(const IdentifyResult& r, const IdentifyProvenance& p) {
   return FormatIdentificationFile(ToIdentificationFile(r, p));
 }
 
 std::string FormatEstimatesTable(const IdentifyResult& r) {
+  if (!r.considered.empty()) return FormatConsideredEstimatesTable(r);
   std::string s = "| parameter | initial | estimate | std | relative std |\n|---|---:|---:|---:|---:|\n";
   for (const ParameterEstimate& e : r.estimates) {
     if (std::isfinite(e.limit_95)) {

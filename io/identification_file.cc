@@ -61,6 +61,34 @@ void EmitEstimates(YAML::Emitter& out, const IdentificationFile& f) {
   out << YAML::EndMap;
 }
 
+void EmitConsider(YAML::Emitter& out, const IdentificationFile::Consider& c) {
+  out << YAML::Key << "consider" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "parameters" << YAML::Value << YAML::BeginMap;
+  for (std::size_t j = 0; j < c.names.size(); ++j) {
+    out << YAML::Key << c.names[j] << YAML::Value << YAML::Flow << YAML::BeginMap;
+    EmitKeyFloat(out, "std", c.std_dev[j]);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "std_parts" << YAML::Value << YAML::BeginMap;
+  for (std::size_t i = 0; i < c.estimates.size(); ++i) {
+    out << YAML::Key << c.estimates[i] << YAML::Value << YAML::Flow << YAML::BeginMap;
+    EmitKeyFloat(out, "noise", c.std_noise[i]);
+    EmitKeyFloat(out, "consider", c.std_consider[i]);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "sensitivity" << YAML::Value << YAML::BeginMap;
+  for (std::size_t i = 0; i < c.estimates.size(); ++i) {
+    out << YAML::Key << c.estimates[i] << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (std::size_t j = 0; j < c.names.size(); ++j) {
+      EmitKeyFloat(out, c.names[j].c_str(), c.sensitivity(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)));
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap << YAML::EndMap;
+}
+
 void EmitCorrelation(YAML::Emitter& out, const IdentificationFile& f) {
   out << YAML::Key << "correlation" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "names" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -181,6 +209,7 @@ std::string FormatIdentificationFile(const IdentificationFile& f) {
   out << YAML::BeginMap;
   EmitEstimates(out, f);
   EmitCorrelation(out, f);
+  if (f.consider) EmitConsider(out, *f.consider);
   EmitFit(out, f.fit);
   out << YAML::Key << "interrupted" << YAML::Value << f.interrupted;
   out << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;

@@ -36,6 +36,17 @@ struct IdentificationFile {
   };
   std::vector<Estimate> estimates;
   Eigen::MatrixXd correlation;  // of the estimates, in their order
+  // Parameters held fixed whose uncertainty the stds carry (identify.consider):
+  // their names and stds, each estimate's std in its two parts, and the
+  // sensitivity d estimate / d considered (estimates by considered).
+  struct Consider {
+    std::vector<std::string> names;
+    std::vector<double> std_dev;
+    std::vector<std::string> estimates;
+    std::vector<double> std_noise, std_consider;
+    Eigen::MatrixXd sensitivity;
+  };
+  std::optional<Consider> consider;
   struct LatencyRow {
     int delay = 0;
     double cost = 0, time_constant = 0;

@@ -138,6 +138,41 @@ void ReadLoss(MapReader r, IdentifySpec* spec) {
 
 }  // namespace
 
+namespace {
+
+// identify.consider: {NAME: {std: S}} or {NAME: {relative: {std: S}}} for
+// plant parameters the fit holds fixed.
+std::vector<ConsideredParameter> ReadConsider(MapReader r, const PlantParams& nominal, const std::vector<FreeParameter>& free) {
+  std::vector<ConsideredParameter> out;
+  for (const std::string& name : r.Keys()) {
+    const int index = PlantParamIndex(name);
+    if (index < 0) r.Fail(name, "expected a plant parameter held fixed (I_A, I_C, K, ...)");
+    if (std::any_of(free.begin(), free.end(), [&](const FreeParameter& f) { return f.param == index; })) {
+      r.Fail(name, "is free: a considered parameter is one the fit holds fixed");
+    }
+    MapReader e = r.Map(name);
+    ConsideredParameter c{index, 0};
+    if (e.Has("relative")) {
+      MapReader rel = e.Map("relative");
+      if (!rel.Read("std", &c.std_dev)) rel.FailMissing("std");
+      RequirePositive(rel, "std", c.std_dev);
+      rel.Finish();
+      c.std_dev *= std::abs(PlantParamAt(nominal, index));
+      if (!(c.std_dev > 0)) e.Fail("relative", fmt::format("{} is 0 in the plant: give an absolute std", name));
+    } else {
+      if (!e.Read("std", &c.std_dev)) e.FailMissing("std");
+      RequirePositive(e, "std", c.std_dev);
+    }
+    e.Finish();
+    out.push_back(c);
+  }
+  r.Finish();
+  std::sort(out.begin(), out.end(), [](const ConsideredParameter& a, const ConsideredParameter& b) { return a.param < b.param; });
+  return out;
+}
+
+}  // namespace
+
 IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const std::string& job_file) {
   IdentifySpec spec;
   if (r.Read("log", &spec.log) && !spec.log.empty()) {
@@ -180,6 +215,7 @@ IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const std::st
   // In the order of RobotParam, the order of the tangent space of the
   // parameter block.
   std::sort(spec.free.begin(), spec.free.end(), [](const FreeParameter& a, const FreeParameter& b) { return a.param < b.param; });
+  if (r.Has("consider")) spec.consider = ReadConsider(r.Map("consider"), nominal, spec.free);
   if (r.Has("noise")) spec.noise = ReadNoise(r.Map("noise"), false);
   if (r.Has("loss")) ReadLoss(r.Map("loss"), &spec);
   if (r.Read("window", &spec.window) && (spec.window < 5 || spec.window % 2 == 0)) {

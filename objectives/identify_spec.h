@@ -32,6 +32,13 @@ struct FreeParameter {
   double upper = 0;
 };
 
+// A plant parameter held fixed at the plant's value whose own uncertainty
+// (a CAD value, say) the estimates' covariance carries (identify.consider).
+struct ConsideredParameter {
+  int param = 0;
+  double std_dev = 0;  // absolute, in the parameter's unit
+};
+
 enum class IdentifyMethod { kEquationError, kMultipleShooting };
 
 // The signals a log carries, in SI units once read.
@@ -68,6 +75,7 @@ struct IdentifySpec {
   LogLayout layout = LogLayout::Default();
   IdentifyMethod method = IdentifyMethod::kEquationError;
   std::vector<FreeParameter> free;
+  std::vector<ConsideredParameter> consider;  // in the plant's parameter order
   NoiseLevels noise;
   LossType loss = LossType::kNone;
   double loss_scale = 1.0;   // in units of the whitened residual (noise standard deviations)

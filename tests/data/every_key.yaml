@@ -82,6 +82,9 @@ identify:
   method: multiple_shooting
   free:
     c: {initial: 0.7, lower: 0.1, upper: 2}
+  consider:
+    I_A: {std: 0.001}
+    K: {relative: {std: 0.2}}
   noise: {x: 0.005, y: 0.005, beta: 0.002, alpha: 0.002, v: 0.005, alpha_dot: 0.01, beta_dot: 0.01}
   loss: {type: huber, scale: 2}
   window: 101

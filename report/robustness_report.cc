@@ -125,12 +125,12 @@ SteadyTorques SteadyTorquesOf(const std::vector<Sample>& run, const Scenario& sc
   SteadyTorques out;
   std::vector<double> u1;
   fmt::memory_buffer rows;
-  fmt::format_to(std::back_inserter(rows), "t,u1,T_L,T_R,u2\n");
+  fmt::format_to(std::back_inserter(rows), "t,u1,T_L,T_R,u2,wheel_L,wheel_R\n");
   for (const Sample& row : run) {
     if (row.t < 0.5 * sc.duration) continue;
     u1.push_back(row.control.u1);
-    fmt::format_to(std::back_inserter(rows), "{},{},{},{},{}\n", row.t, row.control.u1, row.control.T_L, row.control.T_R,
-                   row.control.u2);
+    fmt::format_to(std::back_inserter(rows), "{},{},{},{},{},{},{}\n", row.t, row.control.u1, row.control.T_L, row.control.T_R,
+                   row.control.u2, row.wheel_L, row.wheel_R);
   }
   out.csv = fmt::to_string(rows);
   fmt::memory_buffer spectrum;
@@ -155,12 +155,14 @@ std::string TorqueScript(const std::vector<ScenarioRobustness>& results, const J
     const double end = job.FindScenario(r.scenario)->duration;
     s += GnuplotOutput("torques_" + stem + ".png");
     s += fmt::format("set multiplot layout 2,1 title {}\nset xrange [{}:{}]\nset xlabel 't (s)'\nset ylabel 'torque (N m)'\n"
-                     "plot {} using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', "
-                     "'' using 1:4 with lines lw 1 title 'T_R', '' using 1:5 with lines lw 1 title 'u2'\nset xrange [*:*]\nset logscale y\n"
+                     "plot {} using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L asked', "
+                     "'' using 1:4 with lines lw 1 title 'T_R asked', '' using 1:5 with lines lw 1 title 'u2', "
+                     "'' using 1:6 with lines lw 1 dt 2 title 'T_L received', '' using 1:7 with lines lw 1 dt 2 title 'T_R received'\n"
+                     "set xrange [*:*]\nset logscale y\n"
                      "set xlabel 'frequency (Hz)'\nset ylabel 'amplitude of u1 (N m)'\n"
                      "plot {} using 1:($1 > 0 ? $2 : 1/0) with lines lw 1 title 'u1, second half of the run'\n"
                      "unset logscale y\nset xlabel 't (s)'\nunset multiplot\n",
-                     GnuplotQuote(r.scenario + ": nominal run's commanded torques in steady state"), end - 0.2, end,
+                     GnuplotQuote(r.scenario + ": nominal run's torques in steady state, asked and received at the wheels"), end - 0.2, end,
                      GnuplotQuote("torques_" + stem + ".csv"), GnuplotQuote("spectrum_" + stem + ".csv"));
   }
   return s;
@@ -290,8 +292,9 @@ std::string SummariseRobustness(const Job& job, const Uncertainty& u, const Cost
   }
   fmt::format_to(m, "### Settling times\n\n![settling histogram](settling_histogram.png)\n\n");
   if (!params.empty()) fmt::format_to(m, "### Settling against each drawn parameter\n\n![settling vs parameters](settling_vs_parameters.png)\n");
-  fmt::format_to(m, "\n## Steady-state torques of the nominal run\n\nThe commanded torques of the nominal plant's run over its "
-                    "last 0.2 s, and the amplitude spectrum of u1 over the run's second half (FFTW).\n\n");
+  fmt::format_to(m, "\n## Steady-state torques of the nominal run\n\nThe torques the controller asks of each wheel and those "
+                    "the wheels receive (through the motor's lag, its battery and the gearbox's friction) on the nominal "
+                    "plant's run over its last 0.2 s, and the amplitude spectrum of u1 over the run's second half (FFTW).\n\n");
   for (std::size_t i = 0; i < results.size(); ++i) {
     fmt::format_to(m, "### {}: strongest line {:.4g} N m at {:.4g} Hz\n\n![torques {}](torques_{}.png)\n\n", results[i].scenario,
                    steady[i].peak_amplitude, steady[i].peak_frequency, results[i].scenario, FileStem(results[i].scenario));

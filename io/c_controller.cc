@@ -58,6 +58,32 @@ std::string Provenance(const DeployedController& c, const std::string& name, con
          ". */\n";
 }
 
+// A motor on a plain duty (docs/model.md §13) gives T_s d - k omega: the
+// firmware's duty d = (T + k omega) / T_s, clamped to the battery, gives the
+// torque T at the wheel speeds the reading shows.
+bool HasDuty(const DeployedController& c) {
+  return c.tuned.motor.present && c.tuned.motor.drive == MotorDrive::kVoltage;
+}
+
+const char* kDutyDeclaration = R"(
+#define $N_HAS_DUTY 1
+/* The motors are driven by a duty (the set was tuned for a voltage drive): the duty of each wheel's motor,
+   in [-1, 1], that gives torque[] (T_L, T_R, N m, as $N_step wrote them) at the wheel speeds of the
+   measurement the last $N_step ran on, compensating the back-EMF $N_TUNED_MOTOR_STALL_TORQUE /
+   $N_TUNED_MOTOR_NO_LOAD_SPEED N m s/rad, clamped to the battery. */
+void $N_duty(const $N_state *s, const $R torque[2], $R duty[2]);
+)";
+
+const char* kDuty = R"(
+void $N_duty(const $N_state *s, const $R torque[2], $R duty[2]) {
+  const $R v = s->seen[4], alpha_dot = s->seen[5], beta_dot = s->seen[6];
+  const $R omega_L = (v - ($R)0.5 * plant_D * beta_dot) / plant_R - alpha_dot;
+  const $R omega_R = (v + ($R)0.5 * plant_D * beta_dot) / plant_R - alpha_dot;
+  duty[0] = saturate((torque[0] + motor_back_emf * omega_L) / motor_stall_torque, -1, 1);
+  duty[1] = saturate((torque[1] + motor_back_emf * omega_R) / motor_stall_torque, -1, 1);
+}
+)";
+
 std::string FormatHeader(const DeployedController& c, const std::string& name, const Real& r) {
   const TunedAgainst& t = c.tuned;
   std::string code = Provenance(c, name, r);
@@ -101,6 +127,7 @@ struct $N_state {
   $R filtered[7];               /* the measurement filter's output */
   $R e_x1, e_beta1;             /* integral states of the sliding surfaces */
   $R V_r_prev, beta_dot_r_prev; /* kinematic references of the period before */
+  $R seen[7];                   /* the measurement the last period's law ran on, filtered */
   int started;                  /* 0 until the first period */
 };
 
@@ -111,7 +138,7 @@ void $N_init($N_state *s);
    torque: T_L, T_R (N m) to command until the next period; NaN where the u1 law is singular
    (|zeta g1 + gamma g2| < 1e-12), which the robot must treat as a fault. */
 void $N_step($N_state *s, const $R reading[7], const $R reference[6], $R torque[2]);
-
+$DUTY_DECLARATION
 #ifdef __cplusplus
 }
 #endif
@@ -119,6 +146,8 @@ void $N_step($N_state *s, const $R reading[7], const $R reference[6], $R torque[
 #endif /* $N_H_ */
 )",
                name, r);
+  const std::string declaration = HasDuty(c) ? Fill(kDutyDeclaration, name, r) : "";
+  code.replace(code.find("$DUTY_DECLARATION\n"), std::string("$DUTY_DECLARATION\n").size(), declaration);
   return code;
 }
 
@@ -147,6 +176,13 @@ void FormatConstants(const DeployedController& c, const Real& r, fmt::memory_buf
   }
   if (o.boundary_layer > 0) fmt::format_to(out, "static const $R phi = {}; /* boundary layer */\n", r.lit(o.boundary_layer));
   if (o.torque_limit) fmt::format_to(out, "static const $R torque_limit = {}; /* N m per wheel */\n", r.lit(*o.torque_limit));
+  if (HasDuty(c)) {
+    const MotorModel& m = c.tuned.motor;
+    fmt::format_to(out, "static const $R motor_stall_torque = {}; /* N m at the wheel, zero speed, full voltage */\n",
+                   r.lit(m.stall_torque));
+    fmt::format_to(out, "static const $R motor_back_emf = {}; /* N m s/rad: stall torque over no-load speed */\n",
+                   r.lit(m.stall_torque / m.no_load_speed));
+  }
   for (int i = 0; i < kStateSize; ++i) {
     if (o.lowpass[i] <= 0) continue;
     fmt::format_to(out, "static const $R lowpass_{} = {}; /* 1 - exp(-2 pi f Ts), f = {} Hz */\n", kStateNames[i],
@@ -237,11 +273,12 @@ std::string FormatStep(const ControllerOptions& o) {
   auto switching = [&](const char* s) {
     return o.boundary_layer > 0 ? fmt::format("saturate({} / phi, -1, 1)", s) : fmt::format("sgn({})", s);
   };
-  std::string code = "\nvoid $N_init($N_state *s) {\n  int i;\n  for (i = 0; i < 7; ++i) s->filtered[i] = 0;\n"
+  std::string code = "\nvoid $N_init($N_state *s) {\n  int i;\n  for (i = 0; i < 7; ++i) s->filtered[i] = s->seen[i] = 0;\n"
                      "  s->e_x1 = s->e_beta1 = s->V_r_prev = s->beta_dot_r_prev = 0;\n  s->started = 0;\n}\n\n"
                      "void $N_step($N_state *s, const $R reading[7], const $R reference[6], $R torque[2]) {\n";
   if (filtered) code += FormatFilter(o);
   code += fmt::format("  const $R *m = {};\n", filtered ? "s->filtered" : "reading");
+  code += "  int j;\n  for (j = 0; j < 7; ++j) s->seen[j] = m[j];\n";
   code += R"(  const $R x = m[0], y = m[1], beta = m[2], alpha = m[3], v = m[4], alpha_dot = m[5], beta_dot = m[6];
   const $R x_d = reference[0], y_d = reference[1], beta_d = reference[2];
   const $R V_d = reference[3], V_d_dot = reference[4], beta_dot_d = reference[5];
@@ -326,9 +363,10 @@ std::string FormatSource(const DeployedController& c, const std::string& name, c
   std::string code = fmt::to_string(b);
   if (o.type == ControllerType::kFtsmc || o.boundary_layer <= 0) code += kSign;
   code += kHelpers;
-  if (o.boundary_layer > 0 || o.torque_limit) code += kSaturate;
+  if (o.boundary_layer > 0 || o.torque_limit || HasDuty(c)) code += kSaturate;
   if (o.type == ControllerType::kFtsmc) code += kTerminal;
   code += FormatStep(o);
+  if (HasDuty(c)) code += kDuty;
   return Provenance(c, name, r) + Fill(code, name, r);
 }
 

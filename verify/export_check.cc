@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -17,7 +18,9 @@
 #include "base/input_error.h"
 #include "base/private_folder.h"
 #include "base/program.h"
+#include "core/actuator.h"
 #include "core/lanes.h"
+#include "core/lowpass.h"
 #include "core/simulator.h"
 #include "objectives/metrics.h"
 #include "io/atomic_file.h"
@@ -26,7 +29,8 @@ namespace twbmr {
 namespace {
 
 // The replay driver: per run an int row count, then rows of 13 doubles
-// (reading, reference); it writes T_L, T_R per row as doubles. With a third
+// (reading, reference); it writes T_L, T_R per row as doubles, and after
+// them the two duties where the controller has NAME_duty. With a third
 // argument R it then steps through all rows R more times and prints the
 // seconds per step. It allocates; the controller does not.
 const char* kDriver = R"(#include <stdio.h>
@@ -51,6 +55,16 @@ static double replay(const double *rows, const int *counts, int runs, FILE *out)
       torque[1] = t[1];
       sum += torque[0];
       if (out && fwrite(torque, sizeof torque, 1, out) != 1) exit(3);
+#ifdef $N_HAS_DUTY
+      {
+        $R d[2];
+        double duty[2];
+        $N_duty(&s, t, d);
+        duty[0] = d[0];
+        duty[1] = d[1];
+        if (out && fwrite(duty, sizeof duty, 1, out) != 1) exit(3);
+      }
+#endif
     }
   }
   return sum;
@@ -116,6 +130,32 @@ Scenario WithDeployedController(const Scenario& sc, const ControllerOptions& dep
   return s;
 }
 
+// The duty a voltage-driven motor needs for the controller's torques, from
+// the readings as the controller filters them (docs/model.md §12, §13):
+// d = clamp((T + k omega) / T_s, -1, 1), omega the wheel speeds of the
+// filtered reading, k = T_s / w_0.
+class DutyOfReadings {
+ public:
+  DutyOfReadings(const DeployedController& c, const Scenario& sc) : c_(c) {
+    for (int i = 0; i < kStateSize; ++i) a_[i] = LowpassCoefficient(sc.controller.lowpass[static_cast<std::size_t>(i)], sc.controller.Ts);
+  }
+  std::array<double, 2> Next(const State& h, const ControlOutput& u) {
+    for (int i = 0; i < kStateSize; ++i) y_[i] = started_ && a_[i] < 1 ? LowpassStep(y_[i], h[i], a_[i]) : h[i];
+    started_ = true;
+    const MotorModel& m = c_.tuned.motor;
+    const auto [omega_L, omega_R] = WheelSpeeds(y_[kV], y_[kAlphaDot], y_[kBetaDot], c_.plant.R, c_.plant.D);
+    const double k = m.stall_torque / m.no_load_speed;
+    return {ClampTorque((u.T_L + k * omega_L) / m.stall_torque, -1.0, 1.0),
+            ClampTorque((u.T_R + k * omega_R) / m.stall_torque, -1.0, 1.0)};
+  }
+
+ private:
+  const DeployedController& c_;
+  double a_[kStateSize];
+  State y_ = State::Zero();
+  bool started_ = false;
+};
+
 template <class T>
 void AppendRaw(std::string* bytes, const T& value) {
   bytes->append(reinterpret_cast<const char*>(&value), sizeof value);
@@ -123,7 +163,7 @@ void AppendRaw(std::string* bytes, const T& value) {
 
 // The compiled controller loaded from its shared library, stepped in the
 // simulator's loop. Its state lives in a buffer larger than any NAME_state
-// (eleven reals and an int).
+// (eighteen reals and an int).
 class LoadedController final : public ExternalController {
  public:
   LoadedController(const std::string& library, const std::string& name, CPrecision precision)
@@ -251,8 +291,10 @@ ExportCheck CheckCController(const DeployedController& c, const Job& job, const 
   if (timing_repeats > 0) check.seconds_per_step = std::atof(ReadAll(dir + "/replay.log").c_str());
 
   const std::string torques = ReadAll(dir + "/torques.bin");
+  const bool duty = c.tuned.motor.present && c.tuned.motor.drive == MotorDrive::kVoltage;
   std::size_t at = 0;
   for (std::size_t r = 0; r < runs.size(); ++r) {
+    DutyOfReadings expected(c, scenarios[r]);
     for (const Sample& row : runs[r]) {
       double t[2];
       if (at + sizeof t > torques.size()) {
@@ -268,6 +310,19 @@ ExportCheck CheckCController(const DeployedController& c, const Job& job, const 
         const double d = alike ? 0.0 : std::isnan(exported - simulated) ? HUGE_VAL : std::abs(exported - simulated);
         s.max_difference = std::max(s.max_difference, d);
         s.max_relative = std::max(s.max_relative, d / std::max(1.0, std::abs(simulated)));
+      }
+      if (!duty) continue;
+      double exported[2];
+      if (at + sizeof exported > torques.size()) {
+        check.problem = "the replay wrote fewer duties than it was given rows";
+        return check;
+      }
+      std::memcpy(exported, torques.data() + at, sizeof exported);
+      at += sizeof exported;
+      const std::array<double, 2> want = expected.Next(scenarios[r].sensors.present ? row.seen : row.s, row.control);
+      for (int i = 0; i < 2; ++i) {
+        const double d = std::isnan(exported[i]) && std::isnan(want[i]) ? 0.0 : std::abs(exported[i] - want[i]);
+        s.max_duty_difference = std::max(s.max_duty_difference, std::isnan(d) ? HUGE_VAL : d);
       }
     }
   }

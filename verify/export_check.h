@@ -31,6 +31,7 @@ struct ScenarioReplay {
   int rows = 0;
   double max_difference = 0;  // N m, the largest |T_exported - T_simulator| over both wheels
   double max_relative = 0;    // the same over max(1 N m, |T_simulator|)
+  double max_duty_difference = 0;  // with a voltage drive: the largest |NAME_duty - the duty of the readings|
 };
 
 // One scenario run in closed loop with the compiled controller in place of

@@ -171,4 +171,21 @@ TEST(ExportedCppHeader, LinksUnderEveryStandardFromCpp11) {
 }
 
 }  // namespace
+// A motor on a plain duty: the exported NAME_duty gives, at every row, the
+// duty that makes the motor's T_s d - k omega the controller's torque at the
+// wheel speeds of the filtered reading (computed here from the simulator's
+// readings and filter), on a circle and in balance.
+TEST(ExportedC, TheDutyOfAVoltageDriveCompensatesTheBackEmfOfTheFilteredReading) {
+  Job job;
+  const DeployedController c = DeployGainFile(kSource + "/reports/paper/gains.yaml", kSource + "/tests/data/export_voltage.yaml",
+                                        "", "", &job);
+  ASSERT_TRUE(c.tuned.motor.present);
+  ASSERT_EQ(c.tuned.motor.drive, MotorDrive::kVoltage);
+  const ExportCheck check = CheckCController(c, job, "volt", CPrecision::kDouble, StrictC99("cc"));
+  ASSERT_TRUE(check.compiled) << check.problem;
+  ASSERT_TRUE(check.problem.empty()) << check.problem;
+  ASSERT_EQ(check.scenarios.size(), 2u);
+  for (const ScenarioReplay& s : check.scenarios) EXPECT_LE(s.max_duty_difference, 1e-9) << s.scenario;
+}
+
 }  // namespace twbmr

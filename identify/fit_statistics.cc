@@ -67,6 +67,30 @@ bool AtBound(const FreeParameter& f, double value) {
   return value <= f.lower + 1e-9 * (f.upper - f.lower) || value >= f.upper - 1e-9 * (f.upper - f.lower);
 }
 
+// Evaluation over every parameter block and residual block, in the order
+// the statistics read them.
+ceres::Problem::EvaluateOptions EvaluateAll(const IdentifyProblem* b) {
+  ceres::Problem::EvaluateOptions eo;
+  eo.parameter_blocks.assign(b->blocks.begin(), b->blocks.end());
+  eo.residual_blocks = b->residual_blocks;
+  eo.num_threads = 1;
+  return eo;
+}
+
+// J'J of the whitened residuals at the current point, with J and the
+// residuals.
+Eigen::MatrixXd GramAtSolution(IdentifyProblem* b, ceres::CRSMatrix* J, std::vector<double>* residuals) {
+  double cost = 0;
+  b->problem->Evaluate(EvaluateAll(b), &cost, residuals, nullptr, J);
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(J->num_cols, J->num_cols);
+  for (int row = 0; row < J->num_rows; ++row) {
+    for (int i = J->rows[row]; i < J->rows[row + 1]; ++i) {
+      for (int j = J->rows[row]; j < J->rows[row + 1]; ++j) H(J->cols[i], J->cols[j]) += J->values[i] * J->values[j];
+    }
+  }
+  return H;
+}
+
 // std_dev, its two parts and the correlation from the two covariances.
 void SetStdAndCorrelation(IdentifyResult* res) {
   const Eigen::MatrixXd c = res->noise_covariance + res->consider_covariance;
@@ -91,20 +115,9 @@ void SetStdAndCorrelation(IdentifyResult* res) {
 // eliminating the segment states (a Schur complement).
 Information EvaluateInformation(IdentifyProblem* b, const IdentifySpec& spec) {
   const int n_free = static_cast<int>(spec.free.size());
-  ceres::Problem::EvaluateOptions eo;
-  eo.parameter_blocks.assign(b->blocks.begin(), b->blocks.end());
-  eo.residual_blocks = b->residual_blocks;
-  eo.num_threads = 1;
   ceres::CRSMatrix J;
-  double cost = 0;
   Information info;
-  b->problem->Evaluate(eo, &cost, &info.residuals, nullptr, &J);
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(J.num_cols, J.num_cols);
-  for (int row = 0; row < J.num_rows; ++row) {
-    for (int i = J.rows[row]; i < J.rows[row + 1]; ++i) {
-      for (int j = J.rows[row]; j < J.rows[row + 1]; ++j) H(J.cols[i], J.cols[j]) += J.values[i] * J.values[j];
-    }
-  }
+  const Eigen::MatrixXd H = GramAtSolution(b, &J, &info.residuals);
   if (spec.method == IdentifyMethod::kEquationError) {
     info.score_covariance = NeweyWestScoreCovariance(J, info.residuals, static_cast<int>(b->channels.size()), n_free, b->correlation_lags);
   }
@@ -203,20 +216,11 @@ void ComputeCovariance(IdentifyProblem* b, const IdentifySpec& spec, const Infor
 
 Eigen::MatrixXd FixedSensitivity(IdentifyProblem* b, const IdentifySpec& spec, const std::vector<int>& fixed) {
   const int n_free = static_cast<int>(spec.free.size());
-  ceres::Problem::EvaluateOptions eo;
-  eo.parameter_blocks.assign(b->blocks.begin(), b->blocks.end());
-  eo.residual_blocks = b->residual_blocks;
-  eo.num_threads = 1;
   ceres::CRSMatrix J;
-  double cost = 0;
   std::vector<double> r;
-  b->problem->Evaluate(eo, &cost, &r, nullptr, &J);
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(J.num_cols, J.num_cols);
-  for (int row = 0; row < J.num_rows; ++row) {
-    for (int i = J.rows[row]; i < J.rows[row + 1]; ++i) {
-      for (int j = J.rows[row]; j < J.rows[row + 1]; ++j) H(J.cols[i], J.cols[j]) += J.values[i] * J.values[j];
-    }
-  }
+  const Eigen::MatrixXd H = GramAtSolution(b, &J, &r);
+  const ceres::Problem::EvaluateOptions eo = EvaluateAll(b);
+  double cost = 0;
   // J'B, column by column: B's column is the residuals' central difference
   // in the fixed parameter, which the residual blocks read from the layout.
   Eigen::MatrixXd JtB = Eigen::MatrixXd::Zero(J.num_cols, static_cast<Eigen::Index>(fixed.size()));

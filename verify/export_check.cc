@@ -156,6 +156,13 @@ class DutyOfReadings {
   bool started_ = false;
 };
 
+// |a - b|; NaN is a singular step: 0 where both are, the largest difference
+// where one is.
+double Difference(double a, double b) {
+  const bool alike = a == b || (std::isnan(a) && std::isnan(b));
+  return alike ? 0.0 : std::isnan(a - b) ? HUGE_VAL : std::abs(a - b);
+}
+
 template <class T>
 void AppendRaw(std::string* bytes, const T& value) {
   bytes->append(reinterpret_cast<const char*>(&value), sizeof value);
@@ -293,37 +300,35 @@ ExportCheck CheckCController(const DeployedController& c, const Job& job, const 
   const std::string torques = ReadAll(dir + "/torques.bin");
   const bool duty = c.tuned.motor.present && c.tuned.motor.drive == MotorDrive::kVoltage;
   std::size_t at = 0;
+  // The next two doubles the replay wrote; false past its end.
+  const auto next_pair = [&](double out[2]) {
+    if (at + 2 * sizeof(double) > torques.size()) return false;
+    std::memcpy(out, torques.data() + at, 2 * sizeof(double));
+    at += 2 * sizeof(double);
+    return true;
+  };
   for (std::size_t r = 0; r < runs.size(); ++r) {
     DutyOfReadings expected(c, scenarios[r]);
     for (const Sample& row : runs[r]) {
       double t[2];
-      if (at + sizeof t > torques.size()) {
+      if (!next_pair(t)) {
         check.problem = "the replay wrote fewer torques than it was given rows";
         return check;
       }
-      std::memcpy(t, torques.data() + at, sizeof t);
-      at += sizeof t;
       ScenarioReplay& s = check.scenarios[r];
       for (const auto& [exported, simulated] : {std::pair{t[0], row.control.T_L}, std::pair{t[1], row.control.T_R}}) {
-        // NaN is a singular step: alike when both are, the largest difference when one is.
-        const bool alike = exported == simulated || (std::isnan(exported) && std::isnan(simulated));
-        const double d = alike ? 0.0 : std::isnan(exported - simulated) ? HUGE_VAL : std::abs(exported - simulated);
+        const double d = Difference(exported, simulated);
         s.max_difference = std::max(s.max_difference, d);
         s.max_relative = std::max(s.max_relative, d / std::max(1.0, std::abs(simulated)));
       }
       if (!duty) continue;
       double exported[2];
-      if (at + sizeof exported > torques.size()) {
+      if (!next_pair(exported)) {
         check.problem = "the replay wrote fewer duties than it was given rows";
         return check;
       }
-      std::memcpy(exported, torques.data() + at, sizeof exported);
-      at += sizeof exported;
       const std::array<double, 2> want = expected.Next(scenarios[r].sensors.present ? row.seen : row.s, row.control);
-      for (int i = 0; i < 2; ++i) {
-        const double d = std::isnan(exported[i]) && std::isnan(want[i]) ? 0.0 : std::abs(exported[i] - want[i]);
-        s.max_duty_difference = std::max(s.max_duty_difference, std::isnan(d) ? HUGE_VAL : d);
-      }
+      for (int i = 0; i < 2; ++i) s.max_duty_difference = std::max(s.max_duty_difference, Difference(exported[i], want[i]));
     }
   }
 

@@ -4,7 +4,7 @@ controller: {boundary_layer: 0.011869271084094484, eps: 0.001, lowpass: {x: 14.3
 plant: {D: 0.6, L: 0.5, R: 0.15, m_p: 30.05570547480855, m_w: 2.0, J: 0.029950629771706323, K: 0.015, I_A: 0.005, I_B: 0.00628968295144621, I_C: 0.002, g: 9.81, c: 0.900165565557463}
 tuned_for:
   identified: "configs/robot_identified.yaml"
-  identified_hash: fnv1a64:4cb3c4939b00d7ac
+  identified_hash: fnv1a64:e72c862818c55e01
 start_gains: {kx: 0.72, kbeta: 3.3, c1: 0.0125, c2: 0.012, c3: 3.4, c4: 0.0157, c5: 2.07, k1: 11.8, k2: 1.04, k3: 1.28, k4: 14.6, gamma: 0.138, zeta: 0.14}
 cost: 8.512697056577743
 interrupted: false

@@ -25,6 +25,7 @@ fit:
   rms: {translation: 0.9147488017941082, pitch: 0.9346511257473049, yaw: 0.9437513973926676}
 interrupted: false
 warnings:
+  - "the estimates depend most on the fixed K: a 10 % error in it moves J by 6.52 of its std; if it is a CAD value, give identify.consider: {K: {relative: {std: ...}}} so that the stds carry it"
   - "I_B is poorly determined: 0.00629 +- 0.0029 (46 %)"
 plant: {D: 0.6, L: 0.5, R: 0.15, m_p: 30.05570547480855, m_w: 2.0, J: 0.029950629771706323, K: 0.015, I_A: 0.005, I_B: 0.00628968295144621, I_C: 0.002, g: 9.81, c: 0.900165565557463}
 job: "configs/identify.yaml"

@@ -65,11 +65,11 @@ set xtics norotate
 set format x '% h'
 unset yrange
 set output twbmr_figures.'torques_balance.png'
-set multiplot layout 2,1 title 'balance: nominal run''s commanded torques in steady state'
+set multiplot layout 2,1 title 'balance: nominal run''s torques in steady state, asked and received at the wheels'
 set xrange [3.8:4]
 set xlabel 't (s)'
 set ylabel 'torque (N m)'
-plot 'torques_balance.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R', '' using 1:5 with lines lw 1 title 'u2'
+plot 'torques_balance.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L asked', '' using 1:4 with lines lw 1 title 'T_R asked', '' using 1:5 with lines lw 1 title 'u2', '' using 1:6 with lines lw 1 dt 2 title 'T_L received', '' using 1:7 with lines lw 1 dt 2 title 'T_R received'
 set xrange [*:*]
 set logscale y
 set xlabel 'frequency (Hz)'
@@ -79,11 +79,11 @@ unset logscale y
 set xlabel 't (s)'
 unset multiplot
 set output twbmr_figures.'torques_track.png'
-set multiplot layout 2,1 title 'track: nominal run''s commanded torques in steady state'
+set multiplot layout 2,1 title 'track: nominal run''s torques in steady state, asked and received at the wheels'
 set xrange [4.8:5]
 set xlabel 't (s)'
 set ylabel 'torque (N m)'
-plot 'torques_track.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R', '' using 1:5 with lines lw 1 title 'u2'
+plot 'torques_track.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L asked', '' using 1:4 with lines lw 1 title 'T_R asked', '' using 1:5 with lines lw 1 title 'u2', '' using 1:6 with lines lw 1 dt 2 title 'T_L received', '' using 1:7 with lines lw 1 dt 2 title 'T_R received'
 set xrange [*:*]
 set logscale y
 set xlabel 'frequency (Hz)'
@@ -93,11 +93,11 @@ unset logscale y
 set xlabel 't (s)'
 unset multiplot
 set output twbmr_figures.'torques_disturbed.png'
-set multiplot layout 2,1 title 'disturbed: nominal run''s commanded torques in steady state'
+set multiplot layout 2,1 title 'disturbed: nominal run''s torques in steady state, asked and received at the wheels'
 set xrange [3.8:4]
 set xlabel 't (s)'
 set ylabel 'torque (N m)'
-plot 'torques_disturbed.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L', '' using 1:4 with lines lw 1 title 'T_R', '' using 1:5 with lines lw 1 title 'u2'
+plot 'torques_disturbed.csv' using 1:2 with lines lw 1 title 'u1', '' using 1:3 with lines lw 1 title 'T_L asked', '' using 1:4 with lines lw 1 title 'T_R asked', '' using 1:5 with lines lw 1 title 'u2', '' using 1:6 with lines lw 1 dt 2 title 'T_L received', '' using 1:7 with lines lw 1 dt 2 title 'T_R received'
 set xrange [*:*]
 set logscale y
 set xlabel 'frequency (Hz)'

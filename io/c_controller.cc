@@ -58,13 +58,6 @@ std::string Provenance(const DeployedController& c, const std::string& name, con
          ". */\n";
 }
 
-// A motor on a plain duty (docs/model.md §13) gives T_s d - k omega: the
-// firmware's duty d = (T + k omega) / T_s, clamped to the battery, gives the
-// torque T at the wheel speeds the reading shows.
-bool HasDuty(const DeployedController& c) {
-  return c.tuned.motor.present && c.tuned.motor.drive == MotorDrive::kVoltage;
-}
-
 const char* kDutyDeclaration = R"(
 #define $N_HAS_DUTY 1
 /* The motors are driven by a duty (the set was tuned for a voltage drive): the duty of each wheel's motor,
@@ -74,6 +67,9 @@ const char* kDutyDeclaration = R"(
 void $N_duty(const $N_state *s, const $R torque[2], $R duty[2]);
 )";
 
+// A motor on a plain duty (docs/model.md §13) gives T_s d - k omega: the
+// firmware's duty d = (T + k omega) / T_s, clamped to the battery, gives the
+// torque T at the wheel speeds the reading shows.
 const char* kDuty = R"(
 void $N_duty(const $N_state *s, const $R torque[2], $R duty[2]) {
   const $R v = s->seen[4], alpha_dot = s->seen[5], beta_dot = s->seen[6];
@@ -113,7 +109,7 @@ std::string FormatHeader(const DeployedController& c, const std::string& name, c
                              "#define $N_TUNED_ENCODER_COUNTS {} /* per wheel revolution */\n\n",
                              YamlFloatText(t.motor.present ? t.motor.stall_torque : 0.0),
                              YamlFloatText(t.motor.present ? t.motor.no_load_speed : 0.0),
-                             t.motor.present && t.motor.drive == MotorDrive::kVoltage ? 1 : 0, YamlFloatText(t.coulomb),
+                             t.VoltageDrive() ? 1 : 0, YamlFloatText(t.coulomb),
                              t.encoder_counts),
                  name, r);
   }
@@ -146,7 +142,7 @@ $DUTY_DECLARATION
 #endif /* $N_H_ */
 )",
                name, r);
-  const std::string declaration = HasDuty(c) ? Fill(kDutyDeclaration, name, r) : "";
+  const std::string declaration = c.tuned.VoltageDrive() ? Fill(kDutyDeclaration, name, r) : "";
   code.replace(code.find("$DUTY_DECLARATION\n"), std::string("$DUTY_DECLARATION\n").size(), declaration);
   return code;
 }
@@ -176,7 +172,7 @@ void FormatConstants(const DeployedController& c, const Real& r, fmt::memory_buf
   }
   if (o.boundary_layer > 0) fmt::format_to(out, "static const $R phi = {}; /* boundary layer */\n", r.lit(o.boundary_layer));
   if (o.torque_limit) fmt::format_to(out, "static const $R torque_limit = {}; /* N m per wheel */\n", r.lit(*o.torque_limit));
-  if (HasDuty(c)) {
+  if (c.tuned.VoltageDrive()) {
     const MotorModel& m = c.tuned.motor;
     fmt::format_to(out, "static const $R motor_stall_torque = {}; /* N m at the wheel, zero speed, full voltage */\n",
                    r.lit(m.stall_torque));
@@ -363,10 +359,10 @@ std::string FormatSource(const DeployedController& c, const std::string& name, c
   std::string code = fmt::to_string(b);
   if (o.type == ControllerType::kFtsmc || o.boundary_layer <= 0) code += kSign;
   code += kHelpers;
-  if (o.boundary_layer > 0 || o.torque_limit || HasDuty(c)) code += kSaturate;
+  if (o.boundary_layer > 0 || o.torque_limit || c.tuned.VoltageDrive()) code += kSaturate;
   if (o.type == ControllerType::kFtsmc) code += kTerminal;
   code += FormatStep(o);
-  if (HasDuty(c)) code += kDuty;
+  if (c.tuned.VoltageDrive()) code += kDuty;
   return Provenance(c, name, r) + Fill(code, name, r);
 }
 

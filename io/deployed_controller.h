@@ -30,6 +30,8 @@ struct TunedAgainst {
   // (docs/model.md §13); absent: an ideal torque source.
   MotorModel motor;
   double coulomb = 0;    // N m per wheel
+  // Motors on a plain duty: the exported controller gives their duty (NAME_duty).
+  bool VoltageDrive() const { return motor.present && motor.drive == MotorDrive::kVoltage; }
   int encoder_counts = 0;  // counts per revolution; 0: v and beta_dot measured directly
 };
 TunedAgainst TunedAgainstOf(const Job& job);

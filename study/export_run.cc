@@ -57,7 +57,7 @@ int CheckExport(const ExportSpec& o, const DeployedController& c, const Job& job
     std::cerr << "twbmr: check: NOT met: the exported controller differs from the simulator's by more than 1e-9\n";
     return 1;
   }
-  if (c.tuned.motor.present && c.tuned.motor.drive == MotorDrive::kVoltage) {
+  if (c.tuned.VoltageDrive()) {
     double worst = 0;
     for (const ScenarioReplay& s : check.scenarios) worst = std::max(worst, s.max_duty_difference);
     std::cerr << fmt::format("checked {}_duty against the duty of the filtered readings: largest difference {:.3e}\n", o.node,

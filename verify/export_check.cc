@@ -298,7 +298,7 @@ ExportCheck CheckCController(const DeployedController& c, const Job& job, const 
   if (timing_repeats > 0) check.seconds_per_step = std::atof(ReadAll(dir + "/replay.log").c_str());
 
   const std::string torques = ReadAll(dir + "/torques.bin");
-  const bool duty = c.tuned.motor.present && c.tuned.motor.drive == MotorDrive::kVoltage;
+  const bool duty = c.tuned.VoltageDrive();
   std::size_t at = 0;
   // The next two doubles the replay wrote; false past its end.
   const auto next_pair = [&](double out[2]) {

@@ -57,6 +57,7 @@ std::string RobotText(const IdentifiedRobot& r) {
     if (r.bias[b]) parts.push_back(fmt::format("{} bias {}", kBiasChannelNames[b], YamlFloatText(*r.bias[b])));
   }
   if (r.time_constant) parts.push_back(fmt::format("lag {} s", YamlFloatText(*r.time_constant)));
+  if (r.torque_limit) parts.push_back(fmt::format("torque limit {} N m", YamlFloatText(*r.torque_limit)));
   return parts.empty() ? "nothing" : fmt::format("{}", fmt::join(parts, ", "));
 }
 

@@ -28,9 +28,10 @@ void EmitIdentifiedRobot(YAML::Emitter& out, const IdentifiedRobot& r) {
     }
     out << YAML::EndMap;
   }
-  if (r.time_constant) {
+  if (r.time_constant || r.torque_limit) {
     out << YAML::Key << "actuator" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    EmitKeyFloat(out, "time_constant", *r.time_constant);
+    if (r.time_constant) EmitKeyFloat(out, "time_constant", *r.time_constant);
+    if (r.torque_limit) EmitKeyFloat(out, "torque_limit", *r.torque_limit);
     out << YAML::EndMap;
   }
 }
@@ -132,7 +133,7 @@ void EmitFit(YAML::Emitter& out, const IdentificationFile::Fit& fit) {
 
 // The robot around the plant, in the keys a job gives it.
 void EmitRobot(YAML::Emitter& out, const IdentificationFile& f) {
-  EmitIdentifiedRobot(out, IdentifiedRobot{f.delay, f.bias, f.time_constant});
+  EmitIdentifiedRobot(out, IdentifiedRobot{f.delay, f.bias, f.time_constant, std::nullopt});
 }
 
 // How far a correlation read from a file may be from symmetric and from a
@@ -259,6 +260,11 @@ IdentifiedRobot ReadRobotBlocks(MapReader& root) {
     if (actuator.Read("time_constant", &tau)) {
       RequireNonNegative(actuator, "time_constant", tau);
       robot.time_constant = tau;
+    }
+    double limit = 0;
+    if (actuator.Read("torque_limit", &limit)) {
+      RequirePositive(actuator, "torque_limit", limit);
+      robot.torque_limit = limit;
     }
   }
   return robot;

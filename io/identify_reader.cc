@@ -303,6 +303,15 @@ void ApplyRobot(const IdentifiedRobot& robot, const std::string& path, Job* job)
              [](Scenario& sc) -> double& { return sc.actuator.time_constant; });
     job->actuator.time_constant = *robot.time_constant;
   }
+  if (robot.torque_limit) {
+    // A scenario without a limit (an empty optional) is said as 0.
+    Override(job, "controller.torque_limit", *robot.torque_limit, path,
+             [](Scenario& sc) -> double& {
+               if (!sc.controller.torque_limit) sc.controller.torque_limit = 0.0;
+               return *sc.controller.torque_limit;
+             });
+    job->controller.torque_limit = *robot.torque_limit;
+  }
 }
 
 }  // namespace twbmr

@@ -20,11 +20,14 @@ namespace twbmr {
 
 // The robot around an identified plant (its latency, sensor biases and
 // motor lag), as an identification result gives it and --identified applies
-// to every scenario; absent entries were not identified.
+// to every scenario; absent entries were not identified. The torque limit
+// per wheel is its motors' datasheet value, which a log cannot tell: a
+// result file carries it when its user writes it there.
 struct IdentifiedRobot {
   std::optional<int> delay;
   std::array<std::optional<double>, kNumBiases> bias{};
   std::optional<double> time_constant;
+  std::optional<double> torque_limit;  // N m per wheel
 };
 
 struct Job {

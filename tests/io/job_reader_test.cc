@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <regex>
 
 #include <filesystem>
@@ -171,6 +172,29 @@ TEST(IdentifiedRobot, ReplacesTheJobsGuessesWithAWarningPerKey) {
   EXPECT_TRUE(AnyWarningHas(job, "sensors.bias.alpha"));
   EXPECT_TRUE(AnyWarningHas(job, "actuator.time_constant: the job says 0.005"));
   EXPECT_TRUE(guessed.warnings.empty());
+}
+
+// A robot file may carry its motors' torque limit per wheel, which a log
+// cannot tell: every scenario's controller clamps there, and the job's
+// own limit (50 N m) is reported as replaced. A limit that is not positive
+// is an input error naming the key.
+TEST(IdentifiedRobot, TakesTheTorqueLimitItsFileStates) {
+  const std::string heavy = kTree + "/tests/data/robots/heavy.yaml";
+  const double limit = YAML::LoadFile(heavy)["actuator"]["torque_limit"].as<double>();
+  const Job guessed = LoadJob(kTree + "/configs/robot.yaml");
+  ASSERT_NE(guessed.controller.torque_limit.value(), limit);
+  const Job job = LoadJob(kTree + "/configs/robot.yaml", "", heavy);
+  EXPECT_EQ(job.controller.torque_limit.value(), limit);
+  for (const Scenario& sc : job.scenarios) EXPECT_EQ(sc.controller.torque_limit.value(), limit) << sc.name;
+  EXPECT_TRUE(AnyWarningHas(job, "controller.torque_limit: the job says 50"));
+  std::ifstream in(heavy);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    LoadJob(kTree + "/configs/robot.yaml", "", WriteTemp(Replace(text, "torque_limit: 90", "torque_limit: -5")));
+    FAIL() << "a negative torque limit was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("torque_limit"), std::string::npos) << e.what();
+  }
 }
 
 // The uncertainty draws the bias and the lag with the plant, from the

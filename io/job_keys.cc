@@ -173,6 +173,7 @@ void AddCost(std::vector<JobKey>* t) {
       {p + ".requirements.<metric>", "weight", "number >= 0", "", Num(q.weight), "adds weight (metric / max - 1) past the bound"},
       {p + ".requirements.<metric>", "probability", "number in (0, 1]", "", Num(q.probability), "with samples: met when this fraction of the samples meet it"},
       {p + ".requirements.<metric>", "goal", "true | false", "", "false", "true: a target; missing it on the nominal plant does not make tune exit 4"},
+      {p + ".requirements.<metric>", "hard", "true | false", "", "false", "true: a constraint (Deb's rules): any set that meets it ranks before any that misses it, and among those that miss, the smaller miss first; not with goal"},
       {p + ".bands", "position", "number > 0", "m", Num(b.position), "band of e_x and e_y"},
       {p + ".bands", "speed", "number > 0", "m/s", Num(b.speed), "band of v - V_d"},
       {p + ".bands", "angle", "number > 0", "rad", Num(b.angle), "band of alpha and e_beta"},

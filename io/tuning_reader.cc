@@ -27,6 +27,7 @@ Requirement ReadRequirement(MapReader r, const std::string& metric) {
     r.Fail("probability", fmt::format("must be in (0, 1], got {}", q.probability));
   }
   r.Read("goal", &q.goal);
+  if (r.Read("hard", &q.hard) && q.hard && q.goal) r.Fail("hard", "a goal cannot be hard: a goal may be missed, a hard bound never");
   r.Finish();
   return q;
 }

@@ -10,19 +10,42 @@
 
 namespace twbmr {
 
+namespace {
+
+// How many of the requirements a single run is held to are hard.
+int HardRequirements(const CostSpec& spec) {
+  int n = 0;
+  for (const Requirement& q : spec.requirements) n += q.hard && !(spec.samples > 0 && q.probability < 1);
+  return n;
+}
+
+}  // namespace
+
 double ScenarioCost(const CostSpec& spec, const RunMetrics& m) {
   if (Failed(m.outcome)) {
     const double T = m.duration > 0 ? m.duration : 1.0;
-    return spec.failure_penalty * (2.0 - std::clamp(m.t_end / T, 0.0, 1.0));
+    const double fall = 2.0 - std::clamp(m.t_end / T, 0.0, 1.0);
+    // A fallen run misses every hard requirement by the fallen ratio; the
+    // later it falls, the less it misses.
+    const int hard = HardRequirements(spec);
+    if (hard > 0) return kInfeasibleCost + hard * (kFallenRequirementRatio - 1.0) + fall;
+    return spec.failure_penalty * fall;
   }
   double cost = 0;
   for (const CostTerm& t : spec.terms) cost += t.weight * MetricByName(m, t.metric);
   const std::vector<double> ratios = RequirementRatios(spec, m);
+  double violation = 0;
   for (std::size_t i = 0; i < ratios.size(); ++i) {
-    if (spec.samples > 0 && spec.requirements[i].probability < 1) continue;
-    cost += spec.requirements[i].weight * std::max(0.0, ratios[i] - 1.0);
+    const Requirement& q = spec.requirements[i];
+    if (spec.samples > 0 && q.probability < 1) continue;
+    const double excess = std::max(0.0, ratios[i] - 1.0);
+    if (q.hard) {
+      violation += excess;
+    } else {
+      cost += q.weight * excess;
+    }
   }
-  return cost;
+  return violation > 0 ? kInfeasibleCost + violation : cost;
 }
 
 double AggregateCosts(const CostSpec& spec, std::vector<double> costs) {
@@ -54,7 +77,12 @@ double ProbabilisticPenalty(const CostSpec& spec, const std::vector<RunMetrics>&
     }
     std::sort(ratios.begin(), ratios.end());
     const int k = SamplesToMeet(q.probability, static_cast<int>(ratios.size()));
-    penalty += q.weight * std::max(0.0, ratios[static_cast<std::size_t>(std::max(k, 1) - 1)] - 1.0);
+    const double excess = std::max(0.0, ratios[static_cast<std::size_t>(std::max(k, 1) - 1)] - 1.0);
+    if (q.hard && excess > 0) {
+      penalty += kInfeasibleCost + excess;
+    } else {
+      penalty += q.weight * excess;
+    }
   }
   return penalty;
 }

@@ -31,6 +31,10 @@ struct Requirement {
   // the tuning (tune's exit status stays 0): a target no set may reach
   // together with the others.
   bool goal = false;
+  // A hard requirement is a constraint of the search, not a weighted
+  // penalty: a run that misses it costs kInfeasibleCost plus how far it
+  // misses (the ratio's excess over 1), whatever its terms.
+  bool hard = false;
 };
 
 enum class Combine { kSum, kWorst };
@@ -61,6 +65,13 @@ struct CostSpec {
 // bound, but finite, so that the p-quantile still ranks gain sets (the fall
 // itself is priced by the failure penalty).
 inline constexpr double kFallenRequirementRatio = 10;
+
+// Deb's rules in one number, so that every searcher, which only compares
+// costs, follows them: a candidate that misses a hard requirement costs at
+// least this, above any feasible one (fallen runs cost at most 2
+// failure_penalty per scenario), and among infeasible candidates the one
+// that misses by less ranks first.
+inline constexpr double kInfeasibleCost = 1e9;
 
 // The costs of one scenario's samples as one: mean, worst or CVaR.
 double AggregateCosts(const CostSpec& spec, std::vector<double> costs);

@@ -72,6 +72,54 @@ SweepPoint MeasurePoint(const Job& job, const TuneResult& r, double value, const
   return p;
 }
 
+void PrintPoint(const SweepPoint& p, bool torque, const std::string& requirement) {
+  const std::string settle = std::isinf(p.settle) ? "never settles" : fmt::format("settle {:.3f} s", p.settle);
+  std::cout << fmt::format("{} {:>8.4g}: {}, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
+                           torque ? "torque limit" : requirement, p.value, settle, p.overshoot, p.peak,
+                           p.up ? "" : " (falls)");
+}
+
+// Meets its own bound: stays up and the swept metric within it.
+bool Feasible(const SweepPoint& p) { return p.up && p.swept <= p.value; }
+
+// The front, tightest bound first: each point's search starts from the set
+// of the point before it (which meets this looser bound too), and a point
+// keeps that set where its own search found none that settles sooner. No
+// point is worse than one found before, and a looser bound never settles
+// later than a tighter one. Every tuning spans all ranks. False when
+// interrupted, with the points done so far in *points.
+bool TuneFront(const Job& base, const StageSpec& stage, const std::optional<Strategy>& strategy, const SweepSpec& o,
+               std::vector<SweepPoint>* points) {
+  std::vector<int> order(o.values.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return o.values[a] < o.values[b]; });
+  std::vector<std::optional<SweepPoint>> done(o.values.size());
+  const SweepPoint* tighter = nullptr;
+  for (const int i : order) {
+    Job job = Variant(base, stage, strategy, o, o.values[i], false);
+    if (tighter && Feasible(*tighter)) job.gains = tighter->gains;
+    TuneOptions t;
+    t.threads = o.threads;
+    t.seed = base.tuning->seed;
+    t.progress = !o.quiet && ProcessCount() == 1;
+    const TuneResult r = Tune(job, *job.tuning, t);
+    if (r.interrupted) break;  // keep the points done so far
+    SweepPoint p = MeasurePoint(job, r, o.values[i], o.requirement);
+    if (tighter && Feasible(*tighter) && (!Feasible(p) || tighter->settle < p.settle)) {
+      const double value = p.value;
+      p = *tighter;
+      p.value = value;
+    }
+    if (IsRootProcess()) PrintPoint(p, false, o.requirement);
+    done[i] = p;
+    tighter = &*done[i];
+  }
+  for (const std::optional<SweepPoint>& p : done) {
+    if (p) points->push_back(*p);
+  }
+  return points->size() == o.values.size();
+}
+
 // A point as the doubles it travels between ranks as.
 std::vector<double> EncodePoint(const SweepPoint& p) {
   std::vector<double> row = {p.value, p.cost, p.settle, p.overshoot, p.peak, p.swept, p.front, p.up ? 1.0 : 0.0};
@@ -88,13 +136,6 @@ SweepPoint DecodePoint(const std::vector<double>& x) {
   std::copy(x.begin() + 8, x.begin() + 8 + kNumGains, g.begin());
   p.gains = Gains::FromArray(g);
   return p;
-}
-
-void PrintPoint(const SweepPoint& p, bool torque, const std::string& requirement) {
-  const std::string settle = std::isinf(p.settle) ? "never settles" : fmt::format("settle {:.3f} s", p.settle);
-  std::cout << fmt::format("{} {:>8.4g}: {}, overshoot {:.3f} rad, peak torque {:.0f} N m{}\n",
-                           torque ? "torque limit" : requirement, p.value, settle, p.overshoot, p.peak,
-                           p.up ? "" : " (falls)");
 }
 
 std::string SweepCsv(const std::vector<SweepPoint>& points, const std::string& what) {
@@ -179,32 +220,35 @@ int RunSweep(const SweepSpec& o) {
   }
   MakeDirectories(o.out, "output");
   InstallInterruptHandlers();
-  const std::vector<double>& values = torque ? o.torque_limits : o.values;
-  // In an MPI job each rank tunes every N-th point with its own threads, and
-  // the points come back to every rank in order.
-  const int ranks = ProcessCount();
-  const auto tune_point = [&](int i) -> std::optional<std::vector<double>> {
-    const Job job = Variant(base, stage, strategy, o, values[i], torque);
-    TuneOptions t;
-    t.threads = o.threads;
-    t.seed = base.tuning->seed;
-    t.progress = !o.quiet && ranks == 1;
-    t.in_this_process = true;
-    const TuneResult r = Tune(job, *job.tuning, t);
-    if (r.interrupted) return std::nullopt;  // keep the points done so far
-    const SweepPoint p = MeasurePoint(job, r, values[i], torque ? "" : o.requirement);
-    if (ranks == 1) PrintPoint(p, torque, o.requirement);
-    return EncodePoint(p);
-  };
   std::vector<SweepPoint> points;
-  for (const std::vector<double>& row : StripedOverProcesses(static_cast<int>(values.size()), tune_point)) {
-    points.push_back(DecodePoint(row));
+  if (torque) {
+    // In an MPI job each rank tunes every N-th limit with its own threads,
+    // and the points come back to every rank in order.
+    const int ranks = ProcessCount();
+    const auto tune_point = [&](int i) -> std::optional<std::vector<double>> {
+      const Job job = Variant(base, stage, strategy, o, o.torque_limits[i], true);
+      TuneOptions t;
+      t.threads = o.threads;
+      t.seed = base.tuning->seed;
+      t.progress = !o.quiet && ranks == 1;
+      t.in_this_process = true;
+      const TuneResult r = Tune(job, *job.tuning, t);
+      if (r.interrupted) return std::nullopt;  // keep the points done so far
+      const SweepPoint p = MeasurePoint(job, r, o.torque_limits[i], "");
+      if (ranks == 1) PrintPoint(p, true, o.requirement);
+      return EncodePoint(p);
+    };
+    for (const std::vector<double>& row : StripedOverProcesses(static_cast<int>(o.torque_limits.size()), tune_point)) {
+      points.push_back(DecodePoint(row));
+    }
+    if (ranks > 1 && IsRootProcess()) {
+      for (const SweepPoint& p : points) PrintPoint(p, true, o.requirement);
+    }
+  } else {
+    TuneFront(base, stage, strategy, o, &points);
   }
   const bool stopped = AgreeStop();
   if (!IsRootProcess()) return stopped ? InterruptExitStatus() : 0;  // rank 0 alone writes
-  if (ranks > 1) {
-    for (const SweepPoint& p : points) PrintPoint(p, torque, o.requirement);
-  }
   if (!torque) {
     FillFront(&points);
     for (const SweepPoint& p : points) {

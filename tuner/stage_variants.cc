@@ -4,25 +4,38 @@
 
 namespace twbmr {
 
+namespace {
+
+Requirement HardBound(const std::string& metric, double bound) {
+  Requirement q;
+  q.metric = metric;
+  q.max = bound;
+  q.weight = kHardWeight;
+  q.hard = true;
+  return q;
+}
+
+}  // namespace
+
 StageSpec WithHardBound(StageSpec stage, const std::string& metric, double bound) {
   bool found = false;
   for (Requirement& r : stage.cost.requirements) {
     if (r.metric == metric) {
-      r.max = bound, r.weight = kHardWeight, found = true;
+      r.max = bound, r.weight = kHardWeight, r.hard = true, found = true;
     } else {
       r.weight = std::min(r.weight, kSoftWeight);
     }
   }
-  if (!found) stage.cost.requirements.push_back({metric, bound, kHardWeight});
+  if (!found) stage.cost.requirements.push_back(HardBound(metric, bound));
   return stage;
 }
 
 StageSpec WithHardSettling(StageSpec stage, double settle) {
   bool found = false;
   for (Requirement& r : stage.cost.requirements) {
-    if (r.metric == "settle_all") r.max = settle, r.weight = std::max(r.weight, kHardWeight), found = true;
+    if (r.metric == "settle_all") r.max = settle, r.weight = std::max(r.weight, kHardWeight), r.hard = true, found = true;
   }
-  if (!found) stage.cost.requirements.push_back({"settle_all", settle, kHardWeight});
+  if (!found) stage.cost.requirements.push_back(HardBound("settle_all", settle));
   return stage;
 }
 

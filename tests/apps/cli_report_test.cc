@@ -268,8 +268,11 @@ TEST(Cli, OvershootSweepHonoursEachBoundAndItsFrontNeverRises) {
   for (int k = 0; k < 3; ++k) {
     const auto& [bound, up, settle, overshoot, peak, front] = rows[by_bound[k]];
     ASSERT_EQ(up, 1) << "bound " << bound;
-    EXPECT_LE(overshoot, bound + 1e-3) << "the bound is hard";
+    EXPECT_LE(overshoot, bound) << "the bound is hard";
     EXPECT_LE(front, settle) << "the front is at least as good as the bound's own run";
+    if (k > 0) {
+      EXPECT_LE(settle, rows[by_bound[k - 1]][2]) << "bound " << bound << ": its own set settles no later than the tighter bound's";
+    }
     double fastest_within = std::numeric_limits<double>::infinity();
     for (const auto& q : rows) {
       if (q[3] <= bound) fastest_within = std::min(fastest_within, q[2]);

@@ -60,7 +60,7 @@ tuning:
         scenarios: [balance, track]
         weights: [1, 0.5]
         terms: {settle_alpha: 1, itae_alpha: 1}
-        requirements: {overshoot_alpha: {max: 0.4, weight: 100, probability: 0.9}}
+        requirements: {overshoot_alpha: {max: 0.4, weight: 100, probability: 0.9, hard: true}}
         combine: sum
         failure_penalty: 100000
         bands: {position: 0.05, speed: 0.05, angle: 0.02}

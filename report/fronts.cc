@@ -80,8 +80,10 @@ std::string FrontsSection(const std::vector<Front>& fronts, const std::string& f
   auto o = std::back_inserter(out);
   fmt::format_to(o, "## Fronts a motor can drive\n\nThe balancing stage re-tuned at each overshoot bound "
                     "(`twbmr sweep --requirement overshoot_alpha`), without a torque limit and with every scenario's "
-                    "per-wheel torque clamped (`--torque-limit`). Each cell is the fastest settling of any set of that "
-                    "sweep within the bound, with the peak torque per wheel of the set tuned for the bound.\n\n"
+                    "per-wheel torque clamped (`--torque-limit`), tightest bound first: each bound's search starts from "
+                    "the set kept for the bound before it and keeps that set unless it finds one that settles sooner. "
+                    "Each cell is the fastest settling of any set of that sweep within the bound, with the peak torque "
+                    "per wheel of the set kept for the bound.\n\n"
                     "| overshoot bound (rad) |");
   for (const Front& f : fronts) fmt::format_to(o, " {} (`{}/`) |", Label(f), f.folder);
   fmt::format_to(o, "\n|---:|{}\n", fmt::join(std::vector<std::string>(fronts.size(), "---:|"), ""));

@@ -47,9 +47,10 @@ inline std::uint64_t NoiseSeed(std::uint64_t sensors_seed, Stream stream, int j)
 inline std::uint64_t StartPointSeed(std::uint64_t tuning_seed, int stage, int start) {
   return tuning_seed * 1000003ull + static_cast<std::uint64_t>(stage) * 1009ull + static_cast<std::uint64_t>(start);
 }
+// Scattered, so that no two (stage, start, round) of a tuning share a seed.
 inline unsigned long RoundSeed(unsigned long tuning_seed, int stage, int start, int round) {
-  return tuning_seed * 131 + static_cast<unsigned long>(stage) * 17 + static_cast<unsigned long>(start) +
-         static_cast<unsigned long>(round) * 104729ul;
+  return seeds::Mix(StartPointSeed(tuning_seed, stage, start) ^ 0x726f756e64000000ull ^  // "round"
+                    static_cast<std::uint64_t>(round) << 32);
 }
 // Where fork `start` of a halving round begins around its survivor's best.
 inline std::uint64_t ForkPointSeed(std::uint64_t tuning_seed, int stage, int start, int round) {

@@ -13,7 +13,14 @@ namespace twbmr {
 
 // The lag: over [t_k, t_k+1) the plant receives, on u1 and u2 alike,
 //   w(t) = u_k + (w_k - u_k) exp(-(t - t_k) / tau),   w_0 = 0,
-// evaluated at every RK4 stage time; tau = 0 is the ideal actuator, w = u_k.
+// evaluated at every RK4 stage time; tau <= kIdealLag is the ideal
+// actuator, w = u_k.
+// A time constant at or below this is the ideal actuator, in the simulator
+// and in identification alike: the lag's decay over a sample is then 0 to
+// double precision, and its derivatives, which identification needs,
+// underflow.
+inline constexpr double kIdealLag = 1e-7;
+
 // The decay exp(-s / tau) a time s after the sample,
 template <class T>
 T LagDecay(double s, const T& tau) {
@@ -53,7 +60,7 @@ struct FrictionModel {
 };
 
 struct ActuatorModel {
-  double time_constant = 0;  // s; 0: ideal
+  double time_constant = 0;  // s; at most kIdealLag: ideal
   MotorModel motor;
   FrictionModel friction;
 };

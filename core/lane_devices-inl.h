@@ -234,7 +234,7 @@ class LaneActuator {
  public:
   LaneActuator(const LaneSharedInputs& shared, const LaneRunInputs* lanes, int n) : half_step_(0.5 * shared.Ts / shared.substeps) {
     const L tau = Gather(n, [&](int i) { return lanes[i].time_constant; });
-    ideal_ = tau <= L(0.0);
+    ideal_ = tau <= L(kIdealLag);
     any_lag_ = BitsOf(NotOf(ideal_)) != 0;
     tau_ = IfElse(ideal_, L(1.0), tau);
     decay_per_sample_ = LagDecay(shared.Ts, tau_);

@@ -34,7 +34,7 @@ struct LaneRunInputs {
   double noise[kStateSize], bias[kStateSize];
   std::uint64_t seed;             // the sensors' noise stream
   int delay;                      // the sensors' delay, samples
-  double time_constant;           // the actuator's lag; 0: ideal
+  double time_constant;           // the actuator's lag; at most kIdealLag: ideal
   bool motor;                     // a motor on a battery (docs/model.md §13)
   bool voltage_drive;             // its drive: true a plain duty, false a current loop
   double stall_torque, no_load_speed;

@@ -6,14 +6,11 @@
 
 #include <vector>
 
+#include "core/actuator.h"
 #include "objectives/log_data.h"
 #include "objectives/savitzky_golay.h"
 
 namespace twbmr {
-
-// A time constant at or below this is the ideal actuator (w = u): the lag's
-// derivatives vanish there and its exponentials underflow.
-inline constexpr double kIdealLag = 1e-7;
 
 // The motor's torque at a log's first row is unknown: the log may start with
 // the motor at rest, at the first command or mid-run. Whatever it was, its

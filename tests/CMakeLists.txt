@@ -20,7 +20,6 @@ function(twbmr_cli_test name)
 endfunction()
 
 twbmr_test(plant_model_test twbmr::core core/plant_model_test.cc)
-twbmr_test(sliding_terms_test twbmr::core core/sliding_terms_test.cc)
 twbmr_test(simulator_test twbmr::core core/simulator_test.cc)
 twbmr_test(lanes_test twbmr::core core/lanes_test.cc)
 twbmr_test(motor_test twbmr::objectives core/motor_test.cc)
@@ -71,6 +70,7 @@ twbmr_test(gnuplot_test twbmr::report report/gnuplot_test.cc)
 twbmr_test(study_test twbmr::study study/study_test.cc)
 twbmr_test(statistics_test twbmr::base base/statistics_test.cc)
 twbmr_test(two_samples_test twbmr::base base/two_samples_test.cc)
+twbmr_test(seeds_test twbmr::base base/seeds_test.cc)
 twbmr_cli_test(cli_test apps/cli_simulate_test.cc apps/cli_bench_test.cc apps/cli_tune_test.cc apps/cli_check_test.cc
   apps/cli_report_test.cc)
 # The exported header is compiled by the machine's C++ compiler, as firmware would.

@@ -50,9 +50,14 @@ TEST(Cli, BenchCountsTheStepsItTimes) {
   // The timed loop is part of the process: no longer than it, so at least
   // the rows over the process's time per second.
   const double seconds = Figure(r.output, "seconds");
-  EXPECT_GT(seconds, 0);
   EXPECT_LE(seconds, process);
   EXPECT_GE(Figure(r.output, "steps_per_second"), 0.99 * 3 * 10001 / process);
+  // The figures are one timing said three ways, each to its printed digits:
+  // seconds to 1e-4, ms_per_run to 5 significant digits.
+  const double ms_per_run = Figure(r.output, "ms_per_run");
+  EXPECT_NEAR(seconds, 3 * ms_per_run / 1000, 1e-4);
+  EXPECT_NEAR(Figure(r.output, "steps_per_second"), 3 * 10001 / (3 * ms_per_run / 1000),
+              2e-4 * Figure(r.output, "steps_per_second"));
   const double mib = Figure(r.output, "peak_memory_mib");
   EXPECT_GT(mib, 1);     // the process itself
   EXPECT_LT(mib, 1024);  // and no run kept in memory

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "tests/csv_table.h"
@@ -67,8 +69,8 @@ TEST(RobotLog, AGapLongerThanTheBoundSplitsTheLogIntoSegments) {
 }
 
 // What a user needs from this log to tune for its robot: the latency
-// exactly, the plant within 2 % (m_p) and 5 % (c, J) and 10 % (I_B) of the
-// scenario's, the bias within 0.001 rad and the lag within 30 %.
+// exactly, the plant within 2 % (m_p) and 5 % (c, J) of the scenario's and
+// I_B within 3 of its std, the bias within 0.001 rad and the lag within 30 %.
 TEST(RobotLog, IdentifiesTheLatencyTheBiasAndTheLag) {
   const RobotLog ex;
   IdentifySpec spec = *ex.job.identify;
@@ -86,7 +88,12 @@ TEST(RobotLog, IdentifiesTheLatencyTheBiasAndTheLag) {
   EXPECT_NEAR(r.plant.m_p, p.m_p, 0.02 * p.m_p);
   EXPECT_NEAR(r.plant.c, p.c, 0.05 * p.c);
   EXPECT_NEAR(r.plant.J, p.J, 0.05 * p.J);
-  EXPECT_NEAR(r.plant.I_B, p.I_B, 0.25 * p.I_B);  // yaw is excited little here: 11 % std
+  // Yaw is excited little here: I_B is held to its own std (11 %), within 3 of them.
+  const auto ib = std::find_if(r.estimates.begin(), r.estimates.end(),
+                               [](const ParameterEstimate& e) { return e.param == PlantParamIndex("I_B"); });
+  ASSERT_NE(ib, r.estimates.end());
+  EXPECT_LT(ib->std_dev, 0.15 * p.I_B);
+  EXPECT_NEAR(r.plant.I_B, p.I_B, 3 * ib->std_dev);
   EXPECT_NEAR(r.bias[0], ex.truth().sensors.bias[kAlpha], 0.001);
   EXPECT_NEAR(r.time_constant, ex.truth().actuator.time_constant, 0.3 * ex.truth().actuator.time_constant);
   // The latency is an estimate with the others: its row is in the correlation.

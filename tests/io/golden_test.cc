@@ -11,6 +11,7 @@
 
 #include "core/simulator.h"
 #include "io/job_reader.h"
+#include "objectives/metrics.h"
 
 namespace twbmr {
 namespace {
@@ -131,13 +132,18 @@ TEST(PaperJob, StartingGainsBalanceFromOneRadian) {
   const auto rows = RecordRun(job.plant, *job.gains, *sc, &s);
   EXPECT_EQ(s.outcome, Outcome::kCompleted);
   EXPECT_DOUBLE_EQ(rows.back().t, 10.0);
-  // alpha comes within 0.02 rad and stays there
+  // alpha comes within 0.02 rad (the angle band) and stays there after
+  // about 3.2 s, as docs/tuning.md says; the run's settle_alpha metric,
+  // accumulated as the lanes run, finds the same row.
   std::size_t first_in = rows.size();
   for (std::size_t k = rows.size(); k-- > 0;) {
-    if (std::abs(rows[k].s[kAlpha]) > 0.02) break;
+    if (std::abs(rows[k].s[kAlpha]) > Bands{}.angle) break;
     first_in = k;
   }
-  EXPECT_LT(rows[first_in].t, 9.0);
+  ASSERT_LT(first_in, rows.size());
+  EXPECT_NEAR(rows[first_in].t, 3.2, 0.05);
+  const RunMetrics m = EvaluateScenario(job.plant, *job.gains, *sc);
+  EXPECT_NEAR(m.signal[kSigAlpha].settle, rows[first_in].t, job.controller.Ts + 1e-12);
 }
 
 }  // namespace

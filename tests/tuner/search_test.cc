@@ -4,6 +4,8 @@
 #include <iterator>
 #include <set>
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "base/interrupt.h"
@@ -68,7 +70,12 @@ TEST_P(PagmoMethod, SpendsItsBudgetExactlyImprovesAndIgnoresTheWorkers) {
   const TuneResult one = TuneWith(job, 1);
   const TuneResult three = TuneWith(job, 3);
   EXPECT_EQ(one.evaluations, 3 * 70);
-  EXPECT_LT(one.final_cost, StartCost(job));
+  // The set it reports is the best it evaluated, and better than the start
+  // by more than the noise of a stepwise settling time.
+  double best_seen = std::numeric_limits<double>::infinity();
+  for (const HistoryRow& row : one.history) best_seen = std::min(best_seen, row.cost);
+  EXPECT_EQ(one.final_cost, best_seen);
+  EXPECT_LT(one.final_cost, 0.9 * StartCost(job));
   const StageSpec& stage = job.tuning->stages[0];
   const Objective objective(job.plant, stage.cost, ResolveScenarios(job, stage.cost));
   EXPECT_EQ(objective.Evaluate(one.best).cost, one.final_cost);

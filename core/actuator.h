@@ -103,4 +103,33 @@ T CoulombFriction(const T& omega, const T& coulomb, const T& smoothing) {
   return coulomb * tanh(omega / smoothing);
 }
 
+// A robot's two wheel drives as identification fits them: the motor's and
+// the gearbox's parameters in the scalar the fit differentiates.
+template <class T>
+struct WheelDriveT {
+  bool motor = false;
+  MotorDrive drive = MotorDrive::kCurrent;
+  T stall, no_load, coulomb;
+  double smoothing = 0.05;
+};
+
+// The torques (u1, u2) the plant receives when the lagged commands (w1, w2)
+// drive the wheels through the motors and the gearboxes (docs/model.md §13)
+// at the wheels' speeds omega_L, omega_R: split into wheels, each limited by
+// its motor and slowed by its friction, and summed again.
+template <class T>
+std::pair<T, T> DrivenTorques(const T& w1, const T& w2, const T& omega_L, const T& omega_R, const WheelDriveT<T>& d) {
+  T left = T(0.5) * (w1 - w2), right = T(0.5) * (w1 + w2);
+  if (d.motor) {
+    const T slope = d.stall / d.no_load;
+    const bool current = d.drive == MotorDrive::kCurrent;
+    left = current ? CurrentDriveTorque(left, omega_L, d.stall, slope) : VoltageDriveTorque(left, omega_L, d.stall, slope);
+    right = current ? CurrentDriveTorque(right, omega_R, d.stall, slope) : VoltageDriveTorque(right, omega_R, d.stall, slope);
+  }
+  const T smoothing(d.smoothing);
+  left = left - CoulombFriction(omega_L, d.coulomb, smoothing);
+  right = right - CoulombFriction(omega_R, d.coulomb, smoothing);
+  return {left + right, right - left};
+}
+
 }  // namespace twbmr

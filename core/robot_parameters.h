@@ -1,7 +1,8 @@
 // The parameters of a robot that identification estimates and uncertainty
 // draws: the plant's twelve (in the order of kPlantParamNames), the sensors'
-// biases on the channels identification fits (docs/model.md §10) and the
-// actuator's time constant (§12), as one index space.
+// biases on the channels identification fits (docs/model.md §10), the
+// actuator's time constant (§12), its motor's stall torque and no-load speed
+// and its gearbox's Coulomb friction (§13), as one index space.
 #pragma once
 
 #include <string>
@@ -17,6 +18,9 @@ enum RobotParam : int {
   kBiasAlphaDot,
   kBiasBetaDot,
   kActuatorTau,
+  kMotorStall,
+  kMotorNoLoad,
+  kFrictionCoulomb,
   kNumRobotParams
 };
 inline constexpr int kNumBiases = kActuatorTau - kBiasAlpha;
@@ -24,11 +28,20 @@ inline constexpr int kNumBiases = kActuatorTau - kBiasAlpha;
 inline constexpr int kBiasStateIndex[kNumBiases] = {3, 4, 5, 6};  // alpha, v, alpha_dot, beta_dot
 inline constexpr const char* kBiasChannelNames[kNumBiases] = {"alpha", "v", "alpha_dot", "beta_dot"};
 
-// "m_p", "sensors.bias.alpha", "actuator.time_constant".
+// The motor's and the gearbox's parameters, which only a robot whose
+// actuator names a motor or friction has.
+inline bool IsDriveParam(int param) { return param >= kMotorStall && param < kNumRobotParams; }
+
+// "m_p", "sensors.bias.alpha", "actuator.time_constant", "actuator.motor.stall_torque".
 inline std::string RobotParamName(int param) {
   if (param < kNumPlantParams) return kPlantParamNames[param];
   if (param < kActuatorTau) return std::string("sensors.bias.") + kBiasChannelNames[param - kBiasAlpha];
-  return "actuator.time_constant";
+  switch (param) {
+    case kMotorStall: return "actuator.motor.stall_torque";
+    case kMotorNoLoad: return "actuator.motor.no_load_speed";
+    case kFrictionCoulomb: return "actuator.friction.coulomb";
+    default: return "actuator.time_constant";
+  }
 }
 // The index of a name, or -1.
 inline int RobotParamIndex(const std::string& name) {

@@ -11,12 +11,15 @@
 namespace twbmr {
 namespace {
 
-// Masses, lengths, the radius and the inertias must be positive; the
-// friction c, the wheel inertia K about a diameter and the actuator's lag
-// must not be negative; a bias may be anything.
+// Masses, lengths, the radius, the inertias and the motor's stall torque and
+// no-load speed must be positive; the friction c, the wheel inertia K about
+// a diameter, the actuator's lag and the gearbox's Coulomb friction must not
+// be negative; a bias may be anything.
 bool Possible(int param, double value) {
   if (!std::isfinite(value)) return false;
-  if (param >= kNumPlantParams) return param != kActuatorTau || value >= 0;
+  if (param == kMotorStall || param == kMotorNoLoad) return value > 0;
+  if (param == kActuatorTau || param == kFrictionCoulomb) return value >= 0;
+  if (param >= kNumPlantParams) return true;
   const std::string name = kPlantParamNames[param];
   if (name == "c" || name == "K") return value >= 0;
   if (name == "g") return true;
@@ -109,6 +112,12 @@ Scenario SampleScenario(const Scenario& sc, const PlantDraw& draw, int j, Stream
       PlantParamAt(s.plant, param) = value;
     } else if (param == kActuatorTau) {
       s.actuator.time_constant = value;
+    } else if (param == kMotorStall) {
+      s.actuator.motor.stall_torque = value;
+    } else if (param == kMotorNoLoad) {
+      s.actuator.motor.no_load_speed = value;
+    } else if (param == kFrictionCoulomb) {
+      s.actuator.friction.coulomb = value;
     } else {
       s.sensors.bias[kBiasStateIndex[param - kBiasAlpha]] = value;
     }

@@ -1,5 +1,6 @@
 #include "identify/identifier.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -29,11 +30,70 @@ std::unique_ptr<ceres::LossFunction> MakeLoss(const IdentifySpec& spec) {
   }
 }
 
+// The wheel drive the fit's robot has: the job's motor, and its gearbox's
+// friction where the job states one or the fit frees it.
+DriveShape DriveShapeOf(const IdentifySpec& spec) {
+  DriveShape d;
+  d.motor = spec.motor.present;
+  d.drive = spec.motor.drive;
+  d.friction = spec.friction.coulomb > 0 ||
+               std::any_of(spec.free.begin(), spec.free.end(), [](const FreeParameter& f) { return f.param == kFrictionCoulomb; });
+  d.smoothing = spec.friction.smoothing;
+  return d;
+}
+
+// A log tells the motor's stall torque and no-load speed apart from an
+// ideal torque source only where the motors were at their voltage limit: a
+// current loop gives the torque asked everywhere else. Far fewer rows than
+// this at the fitted limit means the fit only pushed the limit up to the
+// largest torque the log asks for.
+constexpr int kMinRowsAtVoltageLimit = 50;
+
+// The rows of the log at which a wheel's motor, as fitted, could not give
+// the torque the lagged command asked at the logged wheel speeds.
+int RowsAtVoltageLimit(const IdentifyProblem& b, const IdentifySpec& spec, const LogData& log) {
+  const double* theta = b.theta;
+  const double stall = theta[kMotorStall], slope = stall / theta[kMotorNoLoad];
+  const PlantParams p = PlantFromArray(theta);
+  int rows = 0;
+  for (int k = 0; k < log.size(); ++k) {
+    const auto [omega_L, omega_R] = WheelSpeeds(log.v[k] - theta[kBiasV], log.alpha_dot[k] - theta[kBiasAlphaDot],
+                                                log.beta_dot[k] - theta[kBiasBetaDot], p.R, p.D);
+    const double w1 = b.torques.w1[k], w2 = b.torques.w2[k];
+    bool limited = false;
+    for (const auto& [w, omega] : {std::pair{0.5 * (w1 - w2), omega_L}, std::pair{0.5 * (w1 + w2), omega_R}}) {
+      limited = limited || (spec.motor.drive == MotorDrive::kCurrent ? CurrentDriveTorque(w, omega, stall, slope) != w
+                                                                      : std::abs(w) > stall);
+    }
+    rows += limited;
+  }
+  return rows;
+}
+
+void CheckMotorLimitSeen(const IdentifyProblem& b, const IdentifySpec& spec, const LogData& log) {
+  const bool motor_free = std::any_of(spec.free.begin(), spec.free.end(), [](const FreeParameter& f) {
+    return f.param == kMotorStall || f.param == kMotorNoLoad;
+  });
+  if (!motor_free) return;
+  const int rows = RowsAtVoltageLimit(b, spec, log);
+  if (rows >= kMinRowsAtVoltageLimit) return;
+  throw NotIdentifiable(fmt::format(
+      "actuator.motor.stall_torque and no_load_speed are not identifiable from {}: the motors are at their voltage "
+      "limit in {} of its {} rows as fitted (at least {} are needed); a log tells them apart only where the torque "
+      "asked is more than the motor gives, at more than one wheel speed (docs/identification.md). Fix them at the "
+      "datasheet's values, or log a run that drives the motors into their limit",
+      log.file, rows, log.size(), kMinRowsAtVoltageLimit));
+}
+
 void InitProblem(IdentifyProblem* b, const PlantParams& nominal, const IdentifySpec& spec, const LogData& log) {
   for (int i = 0; i < kNumPlantParams; ++i) b->theta[i] = PlantParamAt(nominal, i);
   for (int i = 0; i < kNumBiases; ++i) b->theta[kBiasAlpha + i] = spec.bias[i];
   b->theta[kActuatorTau] = spec.time_constant;
+  b->theta[kMotorStall] = spec.motor.stall_torque;
+  b->theta[kMotorNoLoad] = spec.motor.no_load_speed;
+  b->theta[kFrictionCoulomb] = spec.friction.coulomb;
   for (const FreeParameter& f : spec.free) b->theta[f.param] = f.initial;
+  b->drive = DriveShapeOf(spec);
   std::copy(b->theta, b->theta + kNumRobotParams, b->layout.fixed);
   b->layout.n = static_cast<int>(spec.free.size());
   b->block_size = b->layout.n <= kSmallBlock ? kSmallBlock : kNumRobotParams;
@@ -138,7 +198,7 @@ void BuildMultipleShooting(IdentifyProblem* b, const IdentifySpec& spec, const L
   for (const Stretch& s : stretches) {
     for (int i = 0; i <= s.segments; ++i) b->segment_states[s.state + i] = StartingState(log, s.first + i * length, b->theta);
     for (int i = 0; i < s.segments; ++i) {
-      auto* r = new SegmentResidual{&log, &b->torques, &b->layout, s.first + i * length, length, {}, {}, loss};
+      auto* r = new SegmentResidual{&log, &b->torques, &b->layout, s.first + i * length, length, {}, {}, loss, &b->drive};
       for (int c = 0; c < kShootSize; ++c) {
         r->sigma[c] = sigma[c];
         r->continuity_sigma[c] = 0.01 * sigma[c];  // continuity is (nearly) a constraint
@@ -252,6 +312,11 @@ IdentifyResult FitAtDelay(const PlantParams& nominal, const IdentifySpec& spec, 
   res.plant = PlantFromArray(b.theta);
   for (int i = 0; i < kNumBiases; ++i) res.bias[i] = b.theta[kBiasAlpha + i];
   res.time_constant = b.theta[kActuatorTau];
+  res.motor = spec.motor;
+  res.motor.stall_torque = b.theta[kMotorStall];
+  res.motor.no_load_speed = b.theta[kMotorNoLoad];
+  res.friction = spec.friction;
+  res.friction.coulomb = b.theta[kFrictionCoulomb];
   for (const FreeParameter& f : spec.free) res.estimates.push_back({f.param, f.initial, b.theta[f.param], 0, false});
   // The solver's last evaluation may have been a step it refused.
   if (b.torques.tau != b.theta[kActuatorTau]) b.torques.Update(log, b.theta[kActuatorTau], b.sg.get());
@@ -260,6 +325,7 @@ IdentifyResult FitAtDelay(const PlantParams& nominal, const IdentifySpec& spec, 
     return res;
   }
 
+  CheckMotorLimitSeen(b, spec, log);
   const Information info = EvaluateInformation(&b, spec);
   res.condition = CheckIdentifiable(spec, info.H, b.theta, &res);
   // Multiple shooting's residuals are white: scale ceres' covariance by the

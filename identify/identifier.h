@@ -53,6 +53,8 @@ struct IdentifyResult {
   PlantParams plant;              // the nominal plant with the estimates in
   double bias[kNumBiases] = {0, 0, 0, 0};  // the sensors' biases (the job's where not free)
   double time_constant = 0;       // the actuator's lag (the job's where not free)
+  MotorModel motor;               // the motor and the gearbox (the job's where not free)
+  FrictionModel friction;
   int delay = 0;                  // the latency, samples
   bool delay_profiled = false;
   std::vector<LatencyCandidate> profile;  // every candidate, by delay

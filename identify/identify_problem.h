@@ -40,6 +40,7 @@ struct IdentifyProblem {
   std::unique_ptr<ceres::LossFunction> loss;
   std::unique_ptr<SavitzkyGolay> sg;  // equation error only
   WheelTorques torques;
+  DriveShape drive;  // the motor and the gearbox the residuals drive the wheels through
   std::unique_ptr<LagUpdate> lag_update;
   double theta[kNumRobotParams];  // every robot parameter, the free ones as last solved
   BlockLayout layout;

@@ -77,6 +77,8 @@ IdentificationFile ToIdentificationFile(const IdentifyResult& r, const IdentifyP
     if (Estimated(r, kBiasAlpha + b)) f.bias[b] = r.bias[b];
   }
   if (Estimated(r, kActuatorTau)) f.time_constant = r.time_constant;
+  if (Estimated(r, kMotorStall) || Estimated(r, kMotorNoLoad)) f.motor = r.motor;
+  if (Estimated(r, kFrictionCoulomb)) f.friction = r.friction;
   f.job = p.job_file;
   f.job_hash = p.job_hash;
   f.log = p.log_file;

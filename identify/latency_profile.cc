@@ -236,6 +236,16 @@ std::vector<Eigen::Vector4d> ResimulateInSegments(const IdentifyResult& r, const
   const std::vector<double>* channel[kShootSize] = {&log.v, &log.alpha, &log.alpha_dot, &log.beta_dot};
   const double bias[kShootSize] = {r.bias[kBiasV - kBiasAlpha], r.bias[0], r.bias[kBiasAlphaDot - kBiasAlpha],
                                    r.bias[kBiasBetaDot - kBiasAlpha]};
+  // The fitted motor and gearbox, as the residuals drive the wheels.
+  DriveShape drive;
+  drive.motor = r.motor.present;
+  drive.drive = r.motor.drive;
+  drive.friction = r.friction.coulomb > 0;
+  drive.smoothing = r.friction.smoothing;
+  double theta[kNumRobotParams] = {};
+  theta[kMotorStall] = r.motor.stall_torque;
+  theta[kMotorNoLoad] = r.motor.no_load_speed;
+  theta[kFrictionCoulomb] = r.friction.coulomb;
   for (const auto& [first, last] : log.segments) {
     State s = State::Zero();
     double w1 = 0, w2 = 0;
@@ -251,7 +261,7 @@ std::vector<Eigen::Vector4d> ResimulateInSegments(const IdentifyResult& r, const
       if (k + 1 == last) break;
       const bool ideal = r.time_constant <= kIdealLag;
       const LaggedInputs<double> inputs(log.u1(k), log.u2(k), w1, w2, r.time_constant, log.t[k], log.h(k), ideal);
-      s = Rk4Step(r.plant, s, log.t[k], log.h(k), inputs);
+      s = StepOnLog(r.plant, s, inputs, &drive, theta, log.t[k], log.h(k));
       std::tie(w1, w2) = inputs.End();
     }
   }

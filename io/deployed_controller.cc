@@ -58,6 +58,10 @@ std::string RobotText(const IdentifiedRobot& r) {
   }
   if (r.time_constant) parts.push_back(fmt::format("lag {} s", YamlFloatText(*r.time_constant)));
   if (r.torque_limit) parts.push_back(fmt::format("torque limit {} N m", YamlFloatText(*r.torque_limit)));
+  if (r.motor) {
+    parts.push_back(fmt::format("motor {} N m, {} rad/s", YamlFloatText(r.motor->stall_torque), YamlFloatText(r.motor->no_load_speed)));
+  }
+  if (r.friction) parts.push_back(fmt::format("friction {} N m", YamlFloatText(r.friction->coulomb)));
   return parts.empty() ? "nothing" : fmt::format("{}", fmt::join(parts, ", "));
 }
 

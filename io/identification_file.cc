@@ -28,10 +28,23 @@ void EmitIdentifiedRobot(YAML::Emitter& out, const IdentifiedRobot& r) {
     }
     out << YAML::EndMap;
   }
-  if (r.time_constant || r.torque_limit) {
+  if (r.time_constant || r.torque_limit || r.motor || r.friction) {
     out << YAML::Key << "actuator" << YAML::Value << YAML::Flow << YAML::BeginMap;
     if (r.time_constant) EmitKeyFloat(out, "time_constant", *r.time_constant);
     if (r.torque_limit) EmitKeyFloat(out, "torque_limit", *r.torque_limit);
+    if (r.motor) {
+      out << YAML::Key << "motor" << YAML::Value << YAML::BeginMap;
+      EmitKeyFloat(out, "stall_torque", r.motor->stall_torque);
+      EmitKeyFloat(out, "no_load_speed", r.motor->no_load_speed);
+      out << YAML::Key << "drive" << YAML::Value << (r.motor->drive == MotorDrive::kVoltage ? "voltage" : "current");
+      out << YAML::EndMap;
+    }
+    if (r.friction) {
+      out << YAML::Key << "friction" << YAML::Value << YAML::BeginMap;
+      EmitKeyFloat(out, "coulomb", r.friction->coulomb);
+      EmitKeyFloat(out, "smoothing", r.friction->smoothing);
+      out << YAML::EndMap;
+    }
     out << YAML::EndMap;
   }
 }
@@ -133,7 +146,7 @@ void EmitFit(YAML::Emitter& out, const IdentificationFile::Fit& fit) {
 
 // The robot around the plant, in the keys a job gives it.
 void EmitRobot(YAML::Emitter& out, const IdentificationFile& f) {
-  EmitIdentifiedRobot(out, IdentifiedRobot{f.delay, f.bias, f.time_constant, std::nullopt});
+  EmitIdentifiedRobot(out, IdentifiedRobot{f.delay, f.bias, f.time_constant, std::nullopt, f.motor, f.friction});
 }
 
 // How far a correlation read from a file may be from symmetric and from a
@@ -266,6 +279,8 @@ IdentifiedRobot ReadRobotBlocks(MapReader& root) {
       RequirePositive(actuator, "torque_limit", limit);
       robot.torque_limit = limit;
     }
+    if (actuator.Has("motor")) robot.motor = ReadMotor(actuator.Map("motor"));
+    if (actuator.Has("friction")) robot.friction = ReadFriction(actuator.Map("friction"));
   }
   return robot;
 }
@@ -295,7 +310,8 @@ IdentifiedDistribution ReadIdentifiedDistribution(const std::string& path, doubl
   Eigen::VectorXd std_dev(n);
   for (int i = 0; i < n; ++i) {
     const int index = RobotParamIndex(names[i]);
-    if (index < 0) params.Fail(names[i], "unknown parameter (a plant parameter, sensors.bias.CHANNEL or actuator.time_constant)");
+    if (index < 0) params.Fail(names[i], "unknown parameter (a plant parameter, sensors.bias.CHANNEL, actuator.time_constant, "
+                                   "actuator.motor.stall_torque, actuator.motor.no_load_speed or actuator.friction.coulomb)");
     id.params.push_back(index);
     MapReader e = params.Map(names[i]);
     if (!e.Read("value", &id.value[i])) e.FailMissing("value");

@@ -1,7 +1,7 @@
 // The file `twbmr identify` writes (docs/model.md §8), read and written here
 // only: `parameters: {NAME: {value, std}}` with their correlation, the fit's
 // statistics, warnings, the whole identified `plant:`, the robot around it
-// (`sensors: {delay, bias}`, `actuator: {time_constant}`) and provenance.
+// (`sensors: {delay, bias}`, `actuator: {time_constant, motor, friction}`) and provenance.
 // identify/ fills an IdentificationFile; tune, robustness and simulate read
 // the parts they use.
 #pragma once
@@ -68,6 +68,8 @@ struct IdentificationFile {
   std::optional<int> delay;
   std::array<std::optional<double>, kNumBiases> bias{};
   std::optional<double> time_constant;
+  std::optional<MotorModel> motor;
+  std::optional<FrictionModel> friction;
   // Provenance.
   std::string job, job_hash, log, log_hash, ceres_version;
 };

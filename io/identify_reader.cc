@@ -17,10 +17,37 @@ namespace {
 
 // Parameters identification may free: not the geometry (D, R) nor gravity,
 // which a user measures with a ruler or knows; the biases of the channels the
-// fit uses; the actuator's lag.
+// fit uses; the actuator's lag, its motor and its gearbox's friction.
 constexpr const char* kMayBeFree =
     "m_p c I_A I_B I_C J K L m_w sensors.bias.alpha sensors.bias.v sensors.bias.alpha_dot sensors.bias.beta_dot "
-    "actuator.time_constant";
+    "actuator.time_constant actuator.motor.stall_torque actuator.motor.no_load_speed actuator.friction.coulomb";
+
+// Where a free parameter starts when its entry gives no `initial`: the job's
+// value (the plant's, the motor's datasheet values, the friction it states).
+double JobValue(int index, const PlantParams& nominal, const ActuatorModel& actuator) {
+  if (index < kNumPlantParams) return PlantParamAt(nominal, index);
+  switch (index) {
+    case kMotorStall: return actuator.motor.stall_torque;
+    case kMotorNoLoad: return actuator.motor.no_load_speed;
+    case kFrictionCoulomb: return actuator.friction.coulomb;
+    default: return 0.0;
+  }
+}
+
+// The motor's and the gearbox's parameters act through the torque a wheel
+// gets at the speed it turns, which the fit knows only along a simulated
+// run, and only for a motor the job has.
+void CheckDriveParameter(MapReader& free, const std::string& name, int index, const IdentifySpec& spec,
+                         const ActuatorModel& actuator) {
+  if (!IsDriveParam(index)) return;
+  if (spec.method != IdentifyMethod::kMultipleShooting) {
+    free.Fail(name, "is identified with method: multiple_shooting only: the torque a wheel gets depends on its speed "
+                    "along the run");
+  }
+  if (index != kFrictionCoulomb && !actuator.motor.present) {
+    free.Fail(name, "needs the job's actuator.motor (its drive, and the datasheet's values as the start)");
+  }
+}
 
 bool MayBeFree(const std::string& name) {
   for (const char* n : {"m_p", "c", "I_A", "I_B", "I_C", "J", "K", "L", "m_w"}) {
@@ -173,8 +200,11 @@ std::vector<ConsideredParameter> ReadConsider(MapReader r, const PlantParams& no
 
 }  // namespace
 
-IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const std::string& job_file) {
+IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const ActuatorModel& actuator,
+                          const std::string& job_file) {
   IdentifySpec spec;
+  spec.motor = actuator.motor;
+  spec.friction = actuator.friction;
   if (r.Read("log", &spec.log) && !spec.log.empty()) {
     const std::filesystem::path log(spec.log);
     if (log.is_relative()) spec.log = (std::filesystem::path(job_file).parent_path() / log).string();
@@ -208,8 +238,8 @@ IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const std::st
   for (const std::string& name : names) {
     if (!MayBeFree(name)) free.Fail(name, std::string("cannot be identified: expected one of ") + kMayBeFree);
     const int index = RobotParamIndex(name);
-    const double start = index < kNumPlantParams ? PlantParamAt(nominal, index) : 0.0;
-    spec.free.push_back(ReadFreeParameter(free.Map(name), index, start));
+    CheckDriveParameter(free, name, index, spec, actuator);
+    spec.free.push_back(ReadFreeParameter(free.Map(name), index, JobValue(index, nominal, actuator)));
   }
   free.Finish();
   // In the order of RobotParam, the order of the tangent space of the
@@ -279,6 +309,20 @@ void Override(Job* job, const std::string& key, T identified, const std::string&
                                       static_cast<double>(identified)));
 }
 
+// Sets a block of every scenario to the identified one (set(sc) does it and
+// says whether the scenario had it already), with a warning naming the
+// scenarios where the job said otherwise.
+template <class Set>
+void OverrideEach(Job* job, const std::string& key, const std::string& file, const std::string& identified, Set set) {
+  std::vector<std::string> where;
+  for (Scenario& sc : job->scenarios) {
+    if (!set(sc)) where.push_back(sc.name);
+  }
+  if (where.empty()) return;
+  job->warnings.push_back(fmt::format("{}: {}: the job says otherwise (scenarios {}), {} identified {}: the identification wins",
+                                      job->file, key, fmt::join(where, ", "), file, identified));
+}
+
 }  // namespace
 
 void ApplyIdentifiedRobot(const std::string& path, Job* job) { ApplyRobot(ReadIdentifiedRobot(path), path, job); }
@@ -311,6 +355,28 @@ void ApplyRobot(const IdentifiedRobot& robot, const std::string& path, Job* job)
                return *sc.controller.torque_limit;
              });
     job->controller.torque_limit = *robot.torque_limit;
+  }
+  if (robot.motor) {
+    const MotorModel& m = *robot.motor;
+    OverrideEach(job, "actuator.motor", path,
+                 fmt::format("stall_torque {:.6g} N m, no_load_speed {:.6g} rad/s", m.stall_torque, m.no_load_speed),
+                 [&](Scenario& sc) {
+                   const MotorModel& was = sc.actuator.motor;
+                   const bool same = was.present && was.stall_torque == m.stall_torque && was.no_load_speed == m.no_load_speed &&
+                                     was.drive == m.drive;
+                   sc.actuator.motor = m;
+                   return same;
+                 });
+    job->actuator.motor = m;
+  }
+  if (robot.friction) {
+    const FrictionModel& f = *robot.friction;
+    OverrideEach(job, "actuator.friction", path, fmt::format("coulomb {:.6g} N m", f.coulomb), [&](Scenario& sc) {
+      const bool same = sc.actuator.friction.coulomb == f.coulomb && sc.actuator.friction.smoothing == f.smoothing;
+      sc.actuator.friction = f;
+      return same;
+    });
+    job->actuator.friction = f;
   }
 }
 

@@ -12,7 +12,8 @@
 namespace twbmr {
 
 // job_file locates the log (a relative path is relative to the job file).
-IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const std::string& job_file);
+IdentifySpec ReadIdentify(MapReader r, const PlantParams& nominal, const ActuatorModel& actuator,
+                          const std::string& job_file);
 LogSpec ReadLogSpec(MapReader r);
 
 // The robot an identification result found around its plant: its

@@ -208,8 +208,6 @@ void RequireBelowNyquist(MapReader& r, const ControllerOptions& c) {
   r.Fail(r.Has("Ts") ? "Ts" : "lowpass", problem);
 }
 
-namespace {
-
 MotorModel ReadMotor(MapReader r) {
   MotorModel m;
   m.present = true;
@@ -234,8 +232,6 @@ FrictionModel ReadFriction(MapReader r) {
   r.Finish();
   return f;
 }
-
-}  // namespace
 
 ActuatorModel ReadActuator(MapReader r) {
   ActuatorModel a;
@@ -339,7 +335,7 @@ Job LoadJob(const std::string& path, const std::string& plant_file, const std::s
     job.robustness = ReadCost(checked, job);
   }
   if (root.Has("identify")) {
-    job.identify = ReadIdentify(root.Map("identify"), job.plant, path);
+    job.identify = ReadIdentify(root.Map("identify"), job.plant, job.actuator, path);
     // What is not free is held at the job's values.
     for (int b = 0; b < kNumBiases; ++b) job.identify->bias[b] = job.sensors.bias[kBiasStateIndex[b]];
     job.identify->time_constant = job.actuator.time_constant;

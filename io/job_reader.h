@@ -28,5 +28,8 @@ SensorModel ReadSensors(MapReader r);
 LowpassCutoffs ReadLowpass(MapReader r);
 // Every cutoff below the Nyquist rate 1/(2 Ts) of the options' Ts.
 void RequireBelowNyquist(MapReader& r, const ControllerOptions& c);
+// actuator.motor and actuator.friction (docs/model.md §13).
+MotorModel ReadMotor(MapReader r);
+FrictionModel ReadFriction(MapReader r);
 ActuatorModel ReadActuator(MapReader r);
 }  // namespace twbmr

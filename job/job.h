@@ -28,6 +28,8 @@ struct IdentifiedRobot {
   std::array<std::optional<double>, kNumBiases> bias{};
   std::optional<double> time_constant;
   std::optional<double> torque_limit;  // N m per wheel
+  std::optional<MotorModel> motor;     // an identified motor (docs/model.md §13)
+  std::optional<FrictionModel> friction;
 };
 
 struct Job {

@@ -208,6 +208,44 @@ struct LaggedInputs {
   }
 };
 
+// Which parts of a wheel drive the fit's robot has (docs/model.md §13);
+// their parameters are robot parameters, in the block or held.
+struct DriveShape {
+  bool motor = false;
+  MotorDrive drive = MotorDrive::kCurrent;
+  bool friction = false;
+  double smoothing = 0.05;
+
+  bool any() const { return motor || friction; }
+  template <typename T>
+  WheelDriveT<T> Of(const T* theta) const {
+    return {motor, drive, theta[kMotorStall], theta[kMotorNoLoad], friction ? theta[kFrictionCoulomb] : T(0), smoothing};
+  }
+};
+
+// The lagged torques through the wheel drives, at each RK4 stage's state.
+template <typename T>
+struct DrivenInputs {
+  const LaggedInputs<T>& lagged;
+  const PlantParamsT<T>& p;
+  WheelDriveT<T> drive;
+
+  std::pair<T, T> operator()(const StateT<T>& x, double t) const {
+    const auto [w1, w2] = lagged(t);
+    const auto [omega_L, omega_R] = WheelSpeeds(x[kV], x[kAlphaDot], x[kBetaDot], p.R, p.D);
+    return DrivenTorques(w1, w2, omega_L, omega_R, drive);
+  }
+};
+
+// One period of the plant from s under the logged torques, through the lag
+// and, where the robot has them (shape, or nullptr for none), its wheel drives.
+template <typename T>
+StateT<T> StepOnLog(const PlantParamsT<T>& p, const StateT<T>& s, const LaggedInputs<T>& inputs, const DriveShape* shape,
+                    const T* theta, double t_k, double h) {
+  if (!shape || !shape->any()) return Rk4Step(p, s, t_k, h, inputs);
+  return Rk4Step(p, s, t_k, h, DrivenInputs<T>{inputs, p, shape->Of(theta)});
+}
+
 // Output error of one segment of multiple shooting: from its free initial
 // state z0, simulate samples k0 .. k0 + length with the logged torques
 // through the lag, each over its own sample period; the residuals are the
@@ -222,6 +260,7 @@ struct SegmentResidual {
   double sigma[kShootSize];
   double continuity_sigma[kShootSize];
   ScalarLoss loss;
+  const DriveShape* drive = nullptr;  // none: the lagged torques reach the plant
 
   int num_residuals() const { return kShootSize * (length + 1); }
 
@@ -243,7 +282,7 @@ struct SegmentResidual {
       }
       const T u1(log->u1(k)), u2(log->u2(k));
       const LaggedInputs<T> inputs(u1, u2, w1, w2, tau, log->t[k], log->h(k), ideal);
-      s = Rk4Step(p, s, log->t[k], log->h(k), inputs);
+      s = StepOnLog(p, s, inputs, drive, theta, log->t[k], log->h(k));
       std::tie(w1, w2) = inputs.End();
     }
     for (int c = 0; c < kShootSize; ++c) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/actuator.h"
 #include "core/robot_parameters.h"
 
 namespace twbmr {
@@ -93,6 +94,10 @@ struct IdentifySpec {
   // time constant the job states (the plant's come with the plant).
   double bias[kNumBiases] = {0, 0, 0, 0};
   double time_constant = 0;
+  // The job's motor and gearbox (docs/model.md §13): their drive and
+  // smoothing, and the values of their parameters not free.
+  MotorModel motor;
+  FrictionModel friction;
 
   // The longest lag the fit may meet: the free lag's upper bound, else the
   // lag the job states (s).

@@ -43,6 +43,7 @@ fi
 # The shipped logs, and what identification finds in the robot's.
 build/twbmr log configs/identify.yaml --out "$logs/excited.csv"
 build/twbmr log configs/identify_robot_log.yaml --columns-of configs/identify_robot_log.yaml --out "$logs/robot.csv"
+build/twbmr log configs/identify_motor.yaml --out "$logs/motor.csv"
 if [ -z "$out" ]; then
   build/twbmr identify configs/identify_robot_log.yaml --out configs/robot_log_identified.yaml --quiet
   bash scripts/main.sh "$@"

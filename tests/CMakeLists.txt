@@ -60,6 +60,7 @@ twbmr_test(checkpoint_test twbmr::tuner tuner/checkpoint_test.cc)
 twbmr_test(identify_test twbmr::identify identify/identify_test.cc)
 twbmr_test(robot_log_test twbmr::identify identify/robot_log_test.cc)
 twbmr_test(golden_log_test twbmr::identify identify/golden_log_test.cc)
+twbmr_test(motor_identify_test twbmr::identify identify/motor_identify_test.cc)
 target_link_libraries(golden_log_test PRIVATE yaml-cpp)
 # Checks the residuals of objectives/ with Ceres' own differentiation.
 twbmr_test(identify_residuals_test twbmr::identify identify/identify_residuals_test.cc)

@@ -121,6 +121,43 @@ TEST(IdentifyResiduals, SegmentAutodiffMatchesFiniteDifferences) {
   }
 }
 
+// The same through a voltage-driven motor and the gearbox's friction (both
+// smooth away from the battery's clamp, which the torques here stay below):
+// the derivatives in the stall torque, the no-load speed and the friction
+// are the automatic ones too.
+TEST(IdentifyResiduals, SegmentThroughTheWheelDrivesMatchesFiniteDifferences) {
+  const LogData log = ExampleLog();
+  WheelTorques torques;
+  torques.Update(log, kLag, nullptr);
+  const BlockLayout layout = AllFree();
+  DriveShape drive;
+  drive.motor = true;
+  drive.drive = MotorDrive::kVoltage;
+  drive.friction = true;
+  drive.smoothing = 0.5;
+  const SegmentResidual r{&log, &torques, &layout, 2000, 50, {0.005, 0.002, 0.01, 0.01}, {5e-5, 2e-5, 1e-4, 1e-4},
+                          {LossType::kNone, 2.0}, &drive};
+  const ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kShootSize, kShootSize, kNumRobotParams> autodiff(
+      new SegmentResidual(r), r.num_residuals());
+  const ceres::NumericDiffCostFunction<SegmentResidual, ceres::CENTRAL, ceres::DYNAMIC, kShootSize, kShootSize,
+                                       kNumRobotParams>
+      numeric(new SegmentResidual(r), ceres::TAKE_OWNERSHIP, r.num_residuals());
+  const double z0[kShootSize] = {log.v[2000] + 0.01, log.alpha[2000], log.alpha_dot[2000], log.beta_dot[2000]};
+  const double z1[kShootSize] = {log.v[2050], log.alpha[2050], log.alpha_dot[2050], log.beta_dot[2050]};
+  std::array<double, kNumRobotParams> theta = Theta();
+  theta[kMotorStall] = 500;  // above every torque asked: the duty never clamps
+  theta[kMotorNoLoad] = 40;
+  theta[kFrictionCoulomb] = 0.5;
+  ExpectSameJacobians(autodiff, numeric, {z0, z1, theta.data()}, 1e-5);
+  // And the drive changes the residuals: it is in the path.
+  const SegmentResidual bare{&log, &torques, &layout, 2000, 50, {0.005, 0.002, 0.01, 0.01}, {5e-5, 2e-5, 1e-4, 1e-4},
+                             {LossType::kNone, 2.0}};
+  std::vector<double> with(r.num_residuals()), without(r.num_residuals());
+  r(z0, z1, theta.data(), with.data());
+  bare(z0, z1, theta.data(), without.data());
+  EXPECT_NE(with, without);
+}
+
 // The cache's derivatives in the lag against central differences of the
 // cache recomputed at tau +- dtau, and its w against the closed form of a
 // step: a command held from w = 0 reaches u (1 - exp(-t / tau)).

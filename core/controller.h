@@ -36,6 +36,11 @@ struct ControllerOptions {
   double boundary_layer = 0;          // phi; 0 keeps sgn(), > 0 uses clamp(S/phi, -1, 1)
   std::optional<double> torque_limit; // N m per wheel; none when empty
   LowpassCutoffs lowpass{};           // Hz per state channel of the measurement filter; 0: unfiltered
+
+  // Whether the options make a controller; when not, the key ("eps",
+  // "lowpass.v") and what is wrong with it. Every reader of options (a job,
+  // a gain file, the Python module) checks them with this.
+  bool IsValid(std::string* key, std::string* error) const;
 };
 
 // What one sample of the controller computes.

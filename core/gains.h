@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <string_view>
 
 namespace twbmr {
@@ -24,6 +25,10 @@ struct Gains {
   double k4 = 0;     // 1/s, proportional reaching gain on S_beta (eq. 56)
   double gamma = 0;  // weight of S_x in S = zeta S_alpha + gamma S_x (eq. 46)
   double zeta = 0;   // weight of S_alpha (eq. 46)
+
+  // Whether every gain is a finite number >= 0; when not, the first one that
+  // is not and what is wrong (every reader of gains checks them with this).
+  bool IsValid(std::string* key, std::string* error) const;
 
   std::array<double, kNumGains> ToArray() const {
     return {kx, kbeta, c1, c2, c3, c4, c5, k1, k2, k3, k4, gamma, zeta};

@@ -75,15 +75,12 @@ GainFile ReadGainFile(const std::string& path) {
       if (!ParseControllerType(type, &t)) c.Fail("type", "expected ftsmc or hsmc, got '" + type + "'");
       file.type = t;
     }
-    if (c.Read("boundary_layer", &value)) {
-      RequireNonNegative(c, "boundary_layer", value);
-      file.boundary_layer = value;
-    }
-    if (c.Read("eps", &value)) {
-      RequirePositive(c, "eps", value);
-      file.eps = value;
-    }
+    if (c.Read("boundary_layer", &value)) file.boundary_layer = value;
+    if (c.Read("eps", &value)) file.eps = value;
     if (c.Has("lowpass")) file.lowpass = ReadLowpass(c.Map("lowpass"));
+    // The file's own options; its cutoffs meet a job's Ts where they are applied.
+    std::string key, problem;
+    if (!file.Options().IsValid(&key, &problem)) c.Fail(key, problem);
     c.Finish();
   }
   file.gains = ReadGains(root.Map("gains"));
@@ -107,11 +104,10 @@ void ApplyControllerOptions(const GainSet& set, Job* job, const std::string& sou
   job->controller.lowpass = set.lowpass;
   for (Scenario& sc : job->scenarios) {
     sc = WithOptions(sc, set);
-    const int i = ChannelAtNyquist(sc.controller.lowpass, sc.controller.Ts);
-    if (i >= 0) {
-      throw InputError(fmt::format("{}: controller.lowpass.{}: {} Hz is not below the Nyquist rate {} Hz of scenario "
-                                   "'{}' (Ts = {} s)", source, kStateNames[i], sc.controller.lowpass[i],
-                                   NyquistRate(sc.controller.Ts), sc.name, sc.controller.Ts));
+    std::string key, problem;
+    if (!sc.controller.IsValid(&key, &problem)) {
+      throw InputError(fmt::format("{}: controller.{}: {} (scenario '{}', Ts = {} s)", source, key, problem, sc.name,
+                                   sc.controller.Ts));
     }
   }
 }

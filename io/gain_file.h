@@ -32,6 +32,14 @@ struct GainFile {
   std::optional<IdentifiedRobot> tuned_for;
 
   bool HasOptions() const { return type || boundary_layer || eps || lowpass; }
+  // The file's boundary layer and eps over the defaults, without its cutoffs,
+  // which only a job's Ts can check.
+  ControllerOptions Options() const {
+    ControllerOptions o;
+    if (boundary_layer) o.boundary_layer = *boundary_layer;
+    if (eps) o.eps = *eps;
+    return o;
+  }
 };
 
 // Emits {kx: ..., ..., zeta: ...} as the current value.

@@ -16,10 +16,6 @@
 namespace twbmr {
 namespace {
 
-void RequireOddPositive(MapReader& r, const std::string& key, int value) {
-  if (value <= 0 || value % 2 == 0) r.Fail(key, fmt::format("must be a positive odd integer, got {}", value));
-}
-
 ControllerType ReadControllerType(MapReader& r, ControllerType base) {
   std::string type;
   if (!r.Read("type", &type)) return base;
@@ -166,22 +162,17 @@ PlantParams ReadPlant(MapReader r, PlantParams p) {
 
 ControllerOptions ReadController(MapReader r, ControllerOptions c) {
   c.type = ReadControllerType(r, c.type);
-  if (r.Read("Ts", &c.Ts)) RequirePositive(r, "Ts", c.Ts);
-  if (r.Read("substeps", &c.substeps) && c.substeps < 1) {
-    r.Fail("substeps", fmt::format("must be >= 1, got {}", c.substeps));
-  }
-  const char* exponents[4] = {"q1", "p1", "q2", "p2"};
-  int* fields[4] = {&c.q1, &c.p1, &c.q2, &c.p2};
-  for (int i = 0; i < 4; ++i) {
-    if (r.Read(exponents[i], fields[i])) RequireOddPositive(r, exponents[i], *fields[i]);
-  }
-  if (c.q1 >= c.p1) r.Fail(r.Has("q1") ? "q1" : "p1", fmt::format("needs q1 < p1, got q1 = {}, p1 = {}", c.q1, c.p1));
-  if (c.q2 >= c.p2) r.Fail(r.Has("q2") ? "q2" : "p2", fmt::format("needs q2 < p2, got q2 = {}, p2 = {}", c.q2, c.p2));
-  if (r.Read("eps", &c.eps)) RequirePositive(r, "eps", c.eps);
-  if (r.Read("boundary_layer", &c.boundary_layer)) RequireNonNegative(r, "boundary_layer", c.boundary_layer);
-  if (r.Read("torque_limit", &c.torque_limit) && c.torque_limit) RequirePositive(r, "torque_limit", *c.torque_limit);
+  r.Read("Ts", &c.Ts);
+  r.Read("substeps", &c.substeps);
+  r.Read("q1", &c.q1);
+  r.Read("p1", &c.p1);
+  r.Read("q2", &c.q2);
+  r.Read("p2", &c.p2);
+  r.Read("eps", &c.eps);
+  r.Read("boundary_layer", &c.boundary_layer);
+  r.Read("torque_limit", &c.torque_limit);
   if (r.Has("lowpass")) c.lowpass = ReadLowpass(r.Map("lowpass"));
-  RequireBelowNyquist(r, c);
+  RequireValid(r, c);
   r.Finish();
   return c;
 }
@@ -195,17 +186,22 @@ LowpassCutoffs ReadLowpass(MapReader r) {
   return f;
 }
 
-void RequireBelowNyquist(MapReader& r, const ControllerOptions& c) {
-  const int i = ChannelAtNyquist(c.lowpass, c.Ts);
-  if (i < 0) return;
-  const std::string problem = fmt::format("the cutoff of {} ({} Hz) must be below the Nyquist rate 1/(2 Ts) = {} Hz",
-                                          kStateNames[i], c.lowpass[i], NyquistRate(c.Ts));
-  // At the cutoff where this mapping names it, else at the Ts that made it too high.
-  if (r.Has("lowpass")) {
-    MapReader lowpass(r.Node("lowpass"), r.KeyPath("lowpass"), r.file());
-    if (lowpass.Has(kStateNames[i])) lowpass.Fail(kStateNames[i], problem);
+void RequireValid(MapReader& r, const ControllerOptions& c) {
+  std::string key, problem;
+  if (c.IsValid(&key, &problem)) return;
+  const std::size_t dot = key.find('.');
+  if (dot != std::string::npos) {
+    // A cutoff: where this mapping names it, else at the Ts that made it too high.
+    const std::string map = key.substr(0, dot), channel = key.substr(dot + 1);
+    if (r.Has(map)) {
+      MapReader lowpass(r.Node(map), r.KeyPath(map), r.file());
+      if (lowpass.Has(channel)) lowpass.Fail(channel, problem);
+    }
+    r.Fail(r.Has("Ts") ? "Ts" : map, problem);
   }
-  r.Fail(r.Has("Ts") ? "Ts" : "lowpass", problem);
+  // An exponent pair that is out of order, at whichever of the two is written here.
+  if (!r.Has(key) && (key == "q1" || key == "q2")) key = key == "q1" ? "p1" : "p2";
+  r.Fail(key, problem);
 }
 
 MotorModel ReadMotor(MapReader r) {
@@ -246,12 +242,10 @@ Gains ReadGains(MapReader r) {
   std::array<double, kNumGains> a{};
   std::vector<std::string> missing;
   for (int i = 0; i < kNumGains; ++i) {
-    if (r.Read(kGainNames[i], &a[i])) {
-      RequireNonNegative(r, kGainNames[i], a[i]);
-    } else {
-      missing.push_back(kGainNames[i]);
-    }
+    if (!r.Read(kGainNames[i], &a[i])) missing.push_back(kGainNames[i]);
   }
+  std::string key, problem;
+  if (!Gains::FromArray(a).IsValid(&key, &problem)) r.Fail(key, problem);
   // A misspelt gain first (its message names the one it resembles), then
   // every missing one in one message.
   r.Finish();

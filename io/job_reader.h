@@ -26,8 +26,9 @@ Scenario ReadScenario(MapReader r, const PlantParams& nominal, const ControllerO
 SensorModel ReadSensors(MapReader r);
 // controller.lowpass: a cutoff > 0 (Hz) per named state channel.
 LowpassCutoffs ReadLowpass(MapReader r);
-// Every cutoff below the Nyquist rate 1/(2 Ts) of the options' Ts.
-void RequireBelowNyquist(MapReader& r, const ControllerOptions& c);
+// Fails at the key ControllerOptions::IsValid names (a cutoff at the Ts that
+// made it too high where the mapping does not name the cutoff).
+void RequireValid(MapReader& r, const ControllerOptions& c);
 // actuator.motor and actuator.friction (docs/model.md §13).
 MotorModel ReadMotor(MapReader r);
 FrictionModel ReadFriction(MapReader r);

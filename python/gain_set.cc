@@ -47,20 +47,18 @@ std::array<double, kNumGains> FromSequence(const py::handle& seq) {
 }
 
 Gains Checked(const std::array<double, kNumGains>& a) {
-  for (int i = 0; i < kNumGains; ++i) {
-    if (!(a[i] >= 0) || !std::isfinite(a[i])) {
-      throw InputError(fmt::format("gains.{}: must be a finite number >= 0, got {}", kGainNames[i], a[i]));
-    }
-  }
-  return Gains::FromArray(a);
+  const Gains g = Gains::FromArray(a);
+  std::string key, problem;
+  if (!g.IsValid(&key, &problem)) throw InputError(fmt::format("gains.{}: {}", key, problem));
+  return g;
 }
 
 GainFile Make(const py::handle& gains, std::optional<double> boundary_layer, std::optional<double> eps) {
   GainFile f = GainFileFrom(gains);
   if (boundary_layer) f.boundary_layer = boundary_layer;
   if (eps) f.eps = eps;
-  if (f.boundary_layer && !(*f.boundary_layer >= 0)) throw InputError("boundary_layer: must be >= 0");
-  if (f.eps && !(*f.eps > 0)) throw InputError("eps: must be > 0");
+  std::string key, problem;
+  if (!f.Options().IsValid(&key, &problem)) throw InputError(key + ": " + problem);
   return f;
 }
 

@@ -72,6 +72,7 @@ twbmr_test(study_test twbmr::study study/study_test.cc)
 twbmr_test(statistics_test twbmr::base base/statistics_test.cc)
 twbmr_test(two_samples_test twbmr::base base/two_samples_test.cc)
 twbmr_test(seeds_test twbmr::base base/seeds_test.cc)
+twbmr_test(controller_options_test twbmr::core core/controller_options_test.cc)
 twbmr_cli_test(cli_test apps/cli_simulate_test.cc apps/cli_bench_test.cc apps/cli_tune_test.cc apps/cli_check_test.cc
   apps/cli_report_test.cc)
 # The exported header is compiled by the machine's C++ compiler, as firmware would.

@@ -101,6 +101,19 @@ TEST(IdentifyResiduals, EquationErrorAutodiffMatchesFiniteDifferences) {
   ExpectSameJacobians(autodiff, numeric, {theta.data()}, 1e-6);
 }
 
+// A segment of samples 2000 .. 2050 from a start off the log's, its
+// automatic derivatives against central differences.
+void ExpectSegmentJacobians(const SegmentResidual& r, const LogData& log, const std::array<double, kNumRobotParams>& theta) {
+  const ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kShootSize, kShootSize, kNumRobotParams> autodiff(
+      new SegmentResidual(r), r.num_residuals());
+  const ceres::NumericDiffCostFunction<SegmentResidual, ceres::CENTRAL, ceres::DYNAMIC, kShootSize, kShootSize,
+                                       kNumRobotParams>
+      numeric(new SegmentResidual(r), ceres::TAKE_OWNERSHIP, r.num_residuals());
+  const double z0[kShootSize] = {log.v[2000] + 0.01, log.alpha[2000], log.alpha_dot[2000], log.beta_dot[2000]};
+  const double z1[kShootSize] = {log.v[2050], log.alpha[2050], log.alpha_dot[2050], log.beta_dot[2050]};
+  ExpectSameJacobians(autodiff, numeric, {z0, z1, theta.data()}, 1e-5);
+}
+
 TEST(IdentifyResiduals, SegmentAutodiffMatchesFiniteDifferences) {
   const LogData log = ExampleLog();
   WheelTorques torques;
@@ -109,15 +122,7 @@ TEST(IdentifyResiduals, SegmentAutodiffMatchesFiniteDifferences) {
   // Smooth losses only: Huber's kink defeats finite differences near it.
   for (LossType loss : {LossType::kNone, LossType::kCauchy}) {
     const SegmentResidual r{&log, &torques, &layout, 2000, 50, {0.005, 0.002, 0.01, 0.01}, {5e-5, 2e-5, 1e-4, 1e-4}, {loss, 2.0}};
-    const ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kShootSize, kShootSize, kNumRobotParams> autodiff(
-        new SegmentResidual(r), r.num_residuals());
-    const ceres::NumericDiffCostFunction<SegmentResidual, ceres::CENTRAL, ceres::DYNAMIC, kShootSize, kShootSize,
-                                         kNumRobotParams>
-        numeric(new SegmentResidual(r), ceres::TAKE_OWNERSHIP, r.num_residuals());
-    const double z0[kShootSize] = {log.v[2000] + 0.01, log.alpha[2000], log.alpha_dot[2000], log.beta_dot[2000]};
-    const double z1[kShootSize] = {log.v[2050], log.alpha[2050], log.alpha_dot[2050], log.beta_dot[2050]};
-    const std::array<double, kNumRobotParams> theta = Theta();
-    ExpectSameJacobians(autodiff, numeric, {z0, z1, theta.data()}, 1e-5);
+    ExpectSegmentJacobians(r, log, Theta());
   }
 }
 
@@ -137,18 +142,13 @@ TEST(IdentifyResiduals, SegmentThroughTheWheelDrivesMatchesFiniteDifferences) {
   drive.smoothing = 0.5;
   const SegmentResidual r{&log, &torques, &layout, 2000, 50, {0.005, 0.002, 0.01, 0.01}, {5e-5, 2e-5, 1e-4, 1e-4},
                           {LossType::kNone, 2.0}, &drive};
-  const ceres::AutoDiffCostFunction<SegmentResidual, ceres::DYNAMIC, kShootSize, kShootSize, kNumRobotParams> autodiff(
-      new SegmentResidual(r), r.num_residuals());
-  const ceres::NumericDiffCostFunction<SegmentResidual, ceres::CENTRAL, ceres::DYNAMIC, kShootSize, kShootSize,
-                                       kNumRobotParams>
-      numeric(new SegmentResidual(r), ceres::TAKE_OWNERSHIP, r.num_residuals());
-  const double z0[kShootSize] = {log.v[2000] + 0.01, log.alpha[2000], log.alpha_dot[2000], log.beta_dot[2000]};
-  const double z1[kShootSize] = {log.v[2050], log.alpha[2050], log.alpha_dot[2050], log.beta_dot[2050]};
   std::array<double, kNumRobotParams> theta = Theta();
   theta[kMotorStall] = 500;  // above every torque asked: the duty never clamps
   theta[kMotorNoLoad] = 40;
   theta[kFrictionCoulomb] = 0.5;
-  ExpectSameJacobians(autodiff, numeric, {z0, z1, theta.data()}, 1e-5);
+  ExpectSegmentJacobians(r, log, theta);
+  const double z0[kShootSize] = {log.v[2000] + 0.01, log.alpha[2000], log.alpha_dot[2000], log.beta_dot[2000]};
+  const double z1[kShootSize] = {log.v[2050], log.alpha[2050], log.alpha_dot[2050], log.beta_dot[2050]};
   // And the drive changes the residuals: it is in the path.
   const SegmentResidual bare{&log, &torques, &layout, 2000, 50, {0.005, 0.002, 0.01, 0.01}, {5e-5, 2e-5, 1e-4, 1e-4},
                              {LossType::kNone, 2.0}};

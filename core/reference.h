@@ -1,6 +1,8 @@
 // Reference trajectories (docs/model.md §2).
 #pragma once
 
+#include <array>
+
 #include <cmath>
 
 namespace twbmr {
@@ -14,6 +16,18 @@ struct ReferenceSample {
   double V_d_dot = 0;     // m/s^2
   double beta_dot_d = 0;  // rad/s
 };
+
+// A reference sample as a vector (the exported controller's reference[]),
+// its entries by name, in this order.
+enum ReferenceEntry : int { kRefXd = 0, kRefYd, kRefBetad, kRefVd, kRefVdDot, kRefBetaDotd, kReferenceSize };
+inline constexpr const char* kReferenceNames[kReferenceSize] = {"x_d", "y_d", "beta_d", "V_d", "V_d_dot", "beta_dot_d"};
+inline std::array<double, kReferenceSize> ReferenceVector(const ReferenceSample& r) {
+  return {r.x_d, r.y_d, r.beta_d, r.V_d, r.V_d_dot, r.beta_dot_d};
+}
+
+// The wheels' torques as a vector (the exported controller's torque[]).
+enum WheelEntry : int { kWheelL = 0, kWheelR, kNumWheels };
+inline constexpr const char* kWheelTorqueNames[kNumWheels] = {"T_L", "T_R"};
 
 enum class ReferenceType { kHold, kLine, kCircle };
 

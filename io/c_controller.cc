@@ -44,6 +44,25 @@ std::string Fill(std::string code, const std::string& name, const Real& r) {
   return code;
 }
 
+// "ALPHA_DOT" of "alpha_dot", "X_D" of "x_d": the C names of vector entries.
+std::string Upper(const std::string& name) {
+  std::string u = name;
+  for (char& ch : u) ch = static_cast<char>(ch >= 'a' && ch <= 'z' ? ch - 'a' + 'A' : ch);
+  return u;
+}
+
+// The entries of reading[], reference[] and torque[] by name, from the
+// simulator's own lists of them (core/state.h, core/reference.h).
+std::string VectorEntries() {
+  std::string code = "/* The entries of reading[], reference[] and torque[], by name. */\nenum {\n";
+  for (int i = 0; i < kStateSize; ++i) code += fmt::format("  $N_READING_{} = {},\n", Upper(kStateNames[i]), i);
+  code += fmt::format("  $N_READING_SIZE = {},\n", kStateSize);
+  for (int i = 0; i < kReferenceSize; ++i) code += fmt::format("  $N_REFERENCE_{} = {},\n", Upper(kReferenceNames[i]), i);
+  code += fmt::format("  $N_REFERENCE_SIZE = {},\n", kReferenceSize);
+  code += fmt::format("  $N_TORQUE_L = {},\n  $N_TORQUE_R = {},\n  $N_TORQUE_SIZE = {}\n}};\n\n", kWheelL, kWheelR, kNumWheels);
+  return code;
+}
+
 const char* TypeName(ControllerType t) { return t == ControllerType::kFtsmc ? "FTSMC" : "HSMC"; }
 
 // The first comment of both files: where the set came from. Text of files
@@ -64,19 +83,19 @@ const char* kDutyDeclaration = R"(
    in [-1, 1], that gives torque[] (T_L, T_R, N m, as $N_step wrote them) at the wheel speeds of the
    measurement the last $N_step ran on, compensating the back-EMF $N_TUNED_MOTOR_STALL_TORQUE /
    $N_TUNED_MOTOR_NO_LOAD_SPEED N m s/rad, clamped to the battery. */
-void $N_duty(const $N_state *s, const $R torque[2], $R duty[2]);
+void $N_duty(const $N_state *s, const $R torque[$N_TORQUE_SIZE], $R duty[$N_TORQUE_SIZE]);
 )";
 
 // A motor on a plain duty (docs/model.md §13) gives T_s d - k omega: the
 // firmware's duty d = (T + k omega) / T_s, clamped to the battery, gives the
 // torque T at the wheel speeds the reading shows.
 const char* kDuty = R"(
-void $N_duty(const $N_state *s, const $R torque[2], $R duty[2]) {
-  const $R v = s->seen[4], alpha_dot = s->seen[5], beta_dot = s->seen[6];
+void $N_duty(const $N_state *s, const $R torque[$N_TORQUE_SIZE], $R duty[$N_TORQUE_SIZE]) {
+  const $R v = s->seen[$N_READING_V], alpha_dot = s->seen[$N_READING_ALPHA_DOT], beta_dot = s->seen[$N_READING_BETA_DOT];
   const $R omega_L = (v - ($R)0.5 * plant_D * beta_dot) / plant_R - alpha_dot;
   const $R omega_R = (v + ($R)0.5 * plant_D * beta_dot) / plant_R - alpha_dot;
-  duty[0] = saturate((torque[0] + motor_back_emf * omega_L) / motor_stall_torque, -1, 1);
-  duty[1] = saturate((torque[1] + motor_back_emf * omega_R) / motor_stall_torque, -1, 1);
+  duty[$N_TORQUE_L] = saturate((torque[$N_TORQUE_L] + motor_back_emf * omega_L) / motor_stall_torque, -1, 1);
+  duty[$N_TORQUE_R] = saturate((torque[$N_TORQUE_R] + motor_back_emf * omega_R) / motor_stall_torque, -1, 1);
 }
 )";
 
@@ -117,13 +136,14 @@ std::string FormatHeader(const DeployedController& c, const std::string& name, c
 extern "C" {
 #endif
 
+$VECTOR_ENTRIES
 typedef struct $N_state $N_state;
 /* All the controller's memory; the caller owns it (on the stack, say). */
 struct $N_state {
-  $R filtered[7];               /* the measurement filter's output */
+  $R filtered[$N_READING_SIZE]; /* the measurement filter's output */
   $R e_x1, e_beta1;             /* integral states of the sliding surfaces */
   $R V_r_prev, beta_dot_r_prev; /* kinematic references of the period before */
-  $R seen[7];                   /* the measurement the last period's law ran on, filtered */
+  $R seen[$N_READING_SIZE];     /* the measurement the last period's law ran on, filtered */
   int started;                  /* 0 until the first period */
 };
 
@@ -133,7 +153,8 @@ void $N_init($N_state *s);
    as the sensors hand them now. reference: x_d, y_d, beta_d, V_d, V_d_dot, beta_dot_d now.
    torque: T_L, T_R (N m) to command until the next period; NaN where the u1 law is singular
    (|zeta g1 + gamma g2| < 1e-12), which the robot must treat as a fault. */
-void $N_step($N_state *s, const $R reading[7], const $R reference[6], $R torque[2]);
+void $N_step($N_state *s, const $R reading[$N_READING_SIZE], const $R reference[$N_REFERENCE_SIZE],
+             $R torque[$N_TORQUE_SIZE]);
 $DUTY_DECLARATION
 #ifdef __cplusplus
 }
@@ -144,6 +165,7 @@ $DUTY_DECLARATION
                name, r);
   const std::string declaration = c.tuned.VoltageDrive() ? Fill(kDutyDeclaration, name, r) : "";
   code.replace(code.find("$DUTY_DECLARATION\n"), std::string("$DUTY_DECLARATION\n").size(), declaration);
+  code.replace(code.find("$VECTOR_ENTRIES\n"), std::string("$VECTOR_ENTRIES\n").size(), Fill(VectorEntries(), name, r));
   return code;
 }
 
@@ -251,14 +273,15 @@ std::string FormatFilter(const ControllerOptions& o) {
   std::string code =
       "  /* The measurement filter, y_0 = h_0 and y_k = y_(k-1) + a (h_k - y_(k-1)) on the filtered channels. */\n"
       "  int i;\n"
-      "  for (i = 0; i < 7; ++i) {\n"
+      "  for (i = 0; i < $N_READING_SIZE; ++i) {\n"
       "    if (!s->started) s->filtered[i] = reading[i];\n"
       "  }\n"
       "  if (s->started) {\n";
   for (int i = 0; i < kStateSize; ++i) {
+    const std::string at = "$N_READING_" + Upper(kStateNames[i]);
     code += o.lowpass[i] > 0 ? fmt::format("    s->filtered[{0}] = s->filtered[{0}] + lowpass_{1} * (reading[{0}] - s->filtered[{0}]);\n",
-                                           i, kStateNames[i])
-                             : fmt::format("    s->filtered[{0}] = reading[{0}];\n", i);
+                                           at, kStateNames[i])
+                             : fmt::format("    s->filtered[{0}] = reading[{0}];\n", at);
   }
   return code + "  }\n";
 }
@@ -269,15 +292,18 @@ std::string FormatStep(const ControllerOptions& o) {
   auto switching = [&](const char* s) {
     return o.boundary_layer > 0 ? fmt::format("saturate({} / phi, -1, 1)", s) : fmt::format("sgn({})", s);
   };
-  std::string code = "\nvoid $N_init($N_state *s) {\n  int i;\n  for (i = 0; i < 7; ++i) s->filtered[i] = s->seen[i] = 0;\n"
+  std::string code = "\nvoid $N_init($N_state *s) {\n  int i;\n  for (i = 0; i < $N_READING_SIZE; ++i) s->filtered[i] = s->seen[i] = 0;\n"
                      "  s->e_x1 = s->e_beta1 = s->V_r_prev = s->beta_dot_r_prev = 0;\n  s->started = 0;\n}\n\n"
-                     "void $N_step($N_state *s, const $R reading[7], const $R reference[6], $R torque[2]) {\n";
+                     "void $N_step($N_state *s, const $R reading[$N_READING_SIZE], const $R reference[$N_REFERENCE_SIZE],\n"
+                     "             $R torque[$N_TORQUE_SIZE]) {\n";
   if (filtered) code += FormatFilter(o);
   code += fmt::format("  const $R *m = {};\n", filtered ? "s->filtered" : "reading");
-  code += "  int j;\n  for (j = 0; j < 7; ++j) s->seen[j] = m[j];\n";
-  code += R"(  const $R x = m[0], y = m[1], beta = m[2], alpha = m[3], v = m[4], alpha_dot = m[5], beta_dot = m[6];
-  const $R x_d = reference[0], y_d = reference[1], beta_d = reference[2];
-  const $R V_d = reference[3], V_d_dot = reference[4], beta_dot_d = reference[5];
+  code += "  int j;\n  for (j = 0; j < $N_READING_SIZE; ++j) s->seen[j] = m[j];\n";
+  for (int i = 0; i < kStateSize; ++i) code += fmt::format("  const $R {0} = m[$N_READING_{1}];\n", kStateNames[i], Upper(kStateNames[i]));
+  for (int i = 0; i < kReferenceSize; ++i) {
+    code += fmt::format("  const $R {0} = reference[$N_REFERENCE_{1}];\n", kReferenceNames[i], Upper(kReferenceNames[i]));
+  }
+  code += R"(
 
   /* Tracking errors in the robot's frame. */
   const $R dx = x_d - x, dy = y_d - y;
@@ -336,9 +362,9 @@ std::string FormatStep(const ControllerOptions& o) {
   code += "  /* The wheels' torques";
   code += o.torque_limit ? ", each within the limit. */\n" : ". */\n";
   code += o.torque_limit
-              ? "  torque[0] = saturate(($R)0.5 * (u1 - u2), -torque_limit, torque_limit);\n"
-                "  torque[1] = saturate(($R)0.5 * (u1 + u2), -torque_limit, torque_limit);\n"
-              : "  torque[0] = ($R)0.5 * (u1 - u2);\n  torque[1] = ($R)0.5 * (u1 + u2);\n";
+              ? "  torque[$N_TORQUE_L] = saturate(($R)0.5 * (u1 - u2), -torque_limit, torque_limit);\n"
+                "  torque[$N_TORQUE_R] = saturate(($R)0.5 * (u1 + u2), -torque_limit, torque_limit);\n"
+              : "  torque[$N_TORQUE_L] = ($R)0.5 * (u1 - u2);\n  torque[$N_TORQUE_R] = ($R)0.5 * (u1 + u2);\n";
   code += R"(
   /* Forward Euler on the integral states, after the torques. */
   s->e_x1 = s->e_x1 + Ts * e_x1_dot;

@@ -201,6 +201,13 @@ PYBIND11_MODULE(twbmr, m) {
   m.doc() = "twbmr: simulate, cost and identify the hybrid backstepping + FTSMC controller of a two-wheeled robot";
   m.attr("__version__") = TWBMR_VERSION;
   m.attr("GAIN_NAMES") = py::tuple(py::cast(std::vector<std::string>(std::begin(kGainNames), std::end(kGainNames))));
+  // The entries of the exported controller's reading[], reference[] and
+  // torque[], in order, as its header's NAME_READING_* names them.
+  m.attr("READING_NAMES") = py::tuple(py::cast(std::vector<std::string>(std::begin(kStateNames), std::end(kStateNames))));
+  m.attr("REFERENCE_NAMES") =
+      py::tuple(py::cast(std::vector<std::string>(std::begin(kReferenceNames), std::end(kReferenceNames))));
+  m.attr("TORQUE_NAMES") =
+      py::tuple(py::cast(std::vector<std::string>(std::begin(kWheelTorqueNames), std::end(kWheelTorqueNames))));
   // Bad input raises InputError with the CLI's message (file:line:col: key).
   static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
   static py::exception<NotIdentifiable> not_identifiable(m, "NotIdentifiable", PyExc_RuntimeError);

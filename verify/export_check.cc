@@ -28,8 +28,8 @@
 namespace twbmr {
 namespace {
 
-// The replay driver: per run an int row count, then rows of 13 doubles
-// (reading, reference); it writes T_L, T_R per row as doubles, and after
+// The replay driver: per run an int row count, then rows of
+// NAME_READING_SIZE + NAME_REFERENCE_SIZE doubles (reading, reference); it writes T_L, T_R per row as doubles, and after
 // them the two duties where the controller has NAME_duty. With a third
 // argument R it then steps through all rows R more times and prints the
 // seconds per step. It allocates; the controller does not.
@@ -39,17 +39,19 @@ const char* kDriver = R"(#include <stdio.h>
 
 #include "$N.h"
 
+#define ROW ($N_READING_SIZE + $N_REFERENCE_SIZE)
+
 static double replay(const double *rows, const int *counts, int runs, FILE *out) {
   double sum = 0;
   int r, k, i;
   for (r = 0; r < runs; ++r) {
     $N_state s;
     $N_init(&s);
-    for (k = 0; k < counts[r]; ++k, rows += 13) {
-      $R reading[7], reference[6], t[2];
-      double torque[2];
-      for (i = 0; i < 7; ++i) reading[i] = ($R)rows[i];
-      for (i = 0; i < 6; ++i) reference[i] = ($R)rows[7 + i];
+    for (k = 0; k < counts[r]; ++k, rows += ROW) {
+      $R reading[$N_READING_SIZE], reference[$N_REFERENCE_SIZE], t[$N_TORQUE_SIZE];
+      double torque[$N_TORQUE_SIZE];
+      for (i = 0; i < $N_READING_SIZE; ++i) reading[i] = ($R)rows[i];
+      for (i = 0; i < $N_REFERENCE_SIZE; ++i) reference[i] = ($R)rows[$N_READING_SIZE + i];
       $N_step(&s, reading, reference, t);
       torque[0] = t[0];
       torque[1] = t[1];
@@ -57,8 +59,8 @@ static double replay(const double *rows, const int *counts, int runs, FILE *out)
       if (out && fwrite(torque, sizeof torque, 1, out) != 1) exit(3);
 #ifdef $N_HAS_DUTY
       {
-        $R d[2];
-        double duty[2];
+        $R d[$N_TORQUE_SIZE];
+        double duty[$N_TORQUE_SIZE];
         $N_duty(&s, t, d);
         duty[0] = d[0];
         duty[1] = d[1];
@@ -81,9 +83,9 @@ int main(int argc, char **argv) {
   if (!in || !out) return 2;
   while (fread(&count, sizeof count, 1, in) == 1) {
     counts = (int *)realloc(counts, sizeof(int) * (size_t)(runs + 1));
-    rows = (double *)realloc(rows, sizeof(double) * 13 * (size_t)(total + count));
+    rows = (double *)realloc(rows, sizeof(double) * ROW * (size_t)(total + count));
     if (!counts || !rows) return 3;
-    if (fread(rows + 13 * (size_t)total, sizeof(double) * 13, (size_t)count, in) != (size_t)count) return 3;
+    if (fread(rows + ROW * (size_t)total, sizeof(double) * ROW, (size_t)count, in) != (size_t)count) return 3;
     counts[runs++] = count;
     total += count;
   }
@@ -185,14 +187,15 @@ class LoadedController final : public ExternalController {
 
   void Reset() { init_(state_); }
   void Step(const double reading[kStateSize], const ReferenceSample& ref, double torque[2]) override {
-    const double r[6] = {ref.x_d, ref.y_d, ref.beta_d, ref.V_d, ref.V_d_dot, ref.beta_dot_d};
+    const std::array<double, kReferenceSize> vector = ReferenceVector(ref);
+    const double* r = vector.data();
     if (!float_) {
       reinterpret_cast<void (*)(void*, const double*, const double*, double*)>(step_)(state_, reading, r, torque);
       return;
     }
-    float h[kStateSize], rf[6], t[2];
+    float h[kStateSize], rf[kReferenceSize], t[kNumWheels];
     for (int i = 0; i < kStateSize; ++i) h[i] = static_cast<float>(reading[i]);
-    for (int i = 0; i < 6; ++i) rf[i] = static_cast<float>(r[i]);
+    for (int i = 0; i < kReferenceSize; ++i) rf[i] = static_cast<float>(r[i]);
     reinterpret_cast<void (*)(void*, const float*, const float*, float*)>(step_)(state_, h, rf, t);
     torque[0] = t[0];
     torque[1] = t[1];
@@ -276,9 +279,7 @@ ExportCheck CheckCController(const DeployedController& c, const Job& job, const 
     for (const Sample& row : runs.back()) {
       const State& h = sc.sensors.present ? row.seen : row.s;
       for (int i = 0; i < kStateSize; ++i) AppendRaw(&readings, h[i]);
-      for (const double r : {row.ref.x_d, row.ref.y_d, row.ref.beta_d, row.ref.V_d, row.ref.V_d_dot, row.ref.beta_dot_d}) {
-        AppendRaw(&readings, r);
-      }
+      for (const double r : ReferenceVector(row.ref)) AppendRaw(&readings, r);
     }
   }
   WriteFileAtomically(dir + "/readings.bin", readings);

@@ -141,6 +141,32 @@ TEST(ExportedC, HostileTextInTheGainFileStaysInsideComments) {
   EXPECT_LE(check.MaxRelative(), kTolerance);
 }
 
+// The header names every entry of the interface's vectors in the order the
+// model fixes (docs/model.md §1 for the state; x_d, y_d, beta_d, V_d,
+// V_d_dot, beta_dot_d for the reference), and the interface is declared
+// with those names, not with bare sizes.
+TEST(ExportedC, TheHeaderNamesEveryEntryOfItsVectors) {
+  Job job;
+  const DeployedController c = DeployGainFile(kGains, kJob, "", "", &job);
+  const std::string header = FormatCController(c, "bal", CPrecision::kDouble).header;
+  const char* reading[] = {"X", "Y", "BETA", "ALPHA", "V", "ALPHA_DOT", "BETA_DOT"};
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NE(header.find("bal_READING_" + std::string(reading[i]) + " = " + std::to_string(i) + ","), std::string::npos)
+        << reading[i];
+  }
+  const char* reference[] = {"X_D", "Y_D", "BETA_D", "V_D", "V_D_DOT", "BETA_DOT_D"};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NE(header.find("bal_REFERENCE_" + std::string(reference[i]) + " = " + std::to_string(i) + ","), std::string::npos)
+        << reference[i];
+  }
+  EXPECT_NE(header.find("bal_TORQUE_L = 0,"), std::string::npos);
+  EXPECT_NE(header.find("bal_TORQUE_R = 1,"), std::string::npos);
+  EXPECT_NE(header.find("const double reading[bal_READING_SIZE], const double reference[bal_REFERENCE_SIZE]"),
+            std::string::npos)
+      << header;
+  EXPECT_EQ(header.find("reading[7]"), std::string::npos);
+}
+
 // The C++ header of constants links in a program of two translation units
 // that index its arrays at run time and bind its values to references, in
 // every standard from C++11 on (a static constexpr member would need a

@@ -12,7 +12,7 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTWBMR_SANITIZE=ON -
 # The libraries' tests but the exported header's (it needs the whole binary)
 # and identify_test's and the spectrum's (slow to build under the
 # sanitizers, and covered by the Release run).
-targets=(plant_model_test sliding_terms_test simulator_test uncertainty_test sliding_linearisation_test robust_cost_test
+targets=(plant_model_test controller_options_test hard_requirement_test seeds_test simulator_test uncertainty_test sliding_linearisation_test robust_cost_test
          metrics_test golden_test lanes_test job_reader_test job_reference_test yaml_writer_test batch_evaluator_test
          tuner_test search_test checkpoint_test robot_log_test identify_residuals_test study_test statistics_test)
 cmake --build build-asan -j "$(nproc)" --target "${targets[@]}"
